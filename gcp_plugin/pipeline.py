@@ -9,7 +9,7 @@ import logging
 import math
 import os
 import re
-from concurrent.futures import ThreadPoolExecutor, as_completed
+from concurrent.futures import as_completed
 from dataclasses import asdict, dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
@@ -44,6 +44,7 @@ class DetectParams:
     coded: Optional[str] = None  # a coded target dictionary (coded.CODED_TYPES) instead of templates
     gcp_pattern: str = "GCP{id}"  # GCP name of a coded marker, unless id_mapping names it
     id_mapping: Optional[Dict[int, str]] = None
+    scheduler: Optional[str] = None  # a Dask scheduler address: tiles run on its workers (executor.task_pool)
 
     def check(self) -> None:
         if not 64 <= self.chunk_size <= 65536:
@@ -192,43 +193,52 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
     return suppress(hits), raw
 
 
+def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectParams, cancelled=None):
+    """Read and search one tile: ("ok", (candidates, raw)), ("empty", None) or ("error", reason).
+
+    A plain function of plain inputs, so it runs in a local thread or on a Dask worker alike.
+    """
+    if cancelled is not None and cancelled():
+        raise Cancelled("cancelled")
+    try:
+        grey, valid = read_tile(path, tile)
+    except GcpError:
+        raise
+    except Exception as exc:  # GDAL/rasterio read failure of one tile: logged, the run goes on
+        return "error", first_line(exc)
+    if not valid.any():
+        return "empty", None
+    return "ok", search_tile(grey, valid, plan, params, cancelled)
+
+
 def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, cancelled, warn) -> List[Candidate]:
     """Read and match every tile of one raster (in parallel), then merge duplicates across tiles."""
-
-    def work(tile: Tile):
-        if cancelled is not None and cancelled():
-            raise Cancelled("cancelled")
-        try:
-            grey, valid = read_tile(job.path, tile)
-        except GcpError:
-            raise
-        except Exception as exc:  # GDAL/rasterio read failure of one tile: logged, the run goes on
-            return None, first_line(exc)
-        if not valid.any():
-            empty.append(tile.index)
-            return ([], 0), None
-        return search_tile(grey, valid, plan, params, cancelled), None
+    from .executor import task_pool
 
     results: Dict[int, tuple] = {}
-    empty: List[int] = []  # tiles without one valid pixel
-    with ThreadPoolExecutor(max_workers=min(params.max_workers, max(1, len(job.tiles)))) as pool:
-        futures = {pool.submit(work, t): t for t in job.tiles}
+    remote = bool(params.scheduler)  # a remote job cannot call back into this process
+    with task_pool(params.max_workers, params.scheduler, len(job.tiles)) as pool:
+        futures = {pool.submit(tile_job, job.path, t, plan, params, None if remote else cancelled): t
+                   for t in job.tiles}
         try:
             for fut in as_completed(futures):
+                if cancelled is not None and cancelled():
+                    raise Cancelled("cancelled")
                 results[futures[fut].index] = fut.result()
                 tick()
         except BaseException:
             for f in futures:
                 f.cancel()
             raise
+    empty = [i for i, (kind, _) in results.items() if kind == "empty"]  # tiles without one valid pixel
     merged: List[Candidate] = []
     failed = []
     for tile in job.tiles:  # tile order, never completion order
-        found, error = results[tile.index]
-        if error is not None:
-            failed.append({"tile": tile.index, "col": tile.col, "row": tile.row, "reason": error})
+        kind, found = results[tile.index]
+        if kind == "error":
+            failed.append({"tile": tile.index, "col": tile.col, "row": tile.row, "reason": found})
             continue
-        cands, raw = found
+        cands, raw = found if kind == "ok" else ([], 0)
         flooded = raw > params.max_candidates_per_tile
         if flooded:
             warn(
