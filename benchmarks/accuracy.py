@@ -43,7 +43,7 @@ def score(pixels, truth):
     return recall, precision, rmse
 
 
-def scenes(size: int, out: str):
+def scenes(size: int, out: str, reuse: bool = False):
     """(name, raster path, template image, truth, engine scales, georeferenced)."""
     made = []
     n_t, n_d = max(8, (size // 512) ** 2 // 2), max(12, (size // 512) ** 2 // 2)
@@ -51,7 +51,8 @@ def scenes(size: int, out: str):
     def ortho(name, kind_size, template_px, yaw, seed, **render):
         targets, distractors = synthetic.layout(size, size, n_t, n_d, kind_size, seed=seed, max_angle_deg=yaw)
         path = os.path.join(out, f"{name}.tif")
-        synthetic.render_orthophoto(path, size, size, targets + distractors, seed=seed, **render)
+        if not (reuse and os.path.exists(path)):
+            synthetic.render_orthophoto(path, size, size, targets + distractors, seed=seed, **render)
         truth = np.array([(t.x, t.y) for t in targets])
         made.append((name, path, render_target("checkerboard", template_px), truth, (1.0, 0.75, 0.5), True))
 
@@ -77,8 +78,9 @@ def scenes(size: int, out: str):
             s = Shape(kinds[k % len(kinds)], x, y, rng.uniform(60, 200), rng.uniform(0, 360))
         shapes.append(s)
     path = os.path.join(out, "frame.tif")
-    synthetic.render_orthophoto(path, w, h, shapes, crs=None, seed=5, noise_sigma=3.0, blur_sigma=1.2,
-                                shadows=((w * 0.4, 0.0, 60.0),), jpeg_quality=80)
+    if not (reuse and os.path.exists(path)):
+        synthetic.render_orthophoto(path, w, h, shapes, crs=None, seed=5, noise_sigma=3.0, blur_sigma=1.2,
+                                    shadows=((w * 0.4, 0.0, 60.0),), jpeg_quality=80)
     t0 = targets[0]
     half = int(0.65 * t0.size)
     import rasterio
@@ -98,19 +100,24 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size", type=int, default=4096, help="side of the rendered orthophotos (default 4096)")
     ap.add_argument("--out", default=os.path.join(os.path.dirname(HERE), "build", "bench"))
+    ap.add_argument("--reuse", action="store_true",
+                    help="keep rasters rendered by an earlier run with the same --size and --out (rendering is slow)")
+    ap.add_argument("--no-baseline", action="store_true", help="time and score the engine only")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     rows = []
-    for name, path, tpl, truth, scales, georef in scenes(args.size, args.out):
+    for name, path, tpl, truth, scales, georef in scenes(args.size, args.out, args.reuse):
         t = time.perf_counter()
         res = run_detection([path], [make_template("target", tpl)], DetectParams(scales=scales), hash_inputs=False)
         t_engine = time.perf_counter() - t
         hits = res.exported if georef else [r for r in res.records if r.reason == "no_georeference"]
         e = score([r.pixel for r in hits], truth)
-        t = time.perf_counter()
-        base = baseline.detect(path, tpl)
-        t_base = time.perf_counter() - t
-        b = score([(x, y) for x, y, _, _ in base], truth)
+        b, t_base = (None, None, None), None
+        if not args.no_baseline:
+            t = time.perf_counter()
+            base = baseline.detect(path, tpl)
+            t_base = time.perf_counter() - t
+            b = score([(x, y) for x, y, _, _ in base], truth)
         rows.append((name, len(truth), e, t_engine, b, t_base))
         print(f"done: {name}", file=sys.stderr)
 
@@ -121,7 +128,7 @@ def main() -> int:
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for name, n, e, te, b, tb in rows:
         print(f"| {name} | {n} | {fmt(e[0])} | {fmt(e[1])} | {fmt(e[2])} | {te:.1f} | "
-              f"{fmt(b[0])} | {fmt(b[1])} | {fmt(b[2])} | {tb:.1f} |")
+              f"{fmt(b[0])} | {fmt(b[1])} | {fmt(b[2])} | {fmt(tb, 1)} |")
     return 0
 
 

@@ -59,6 +59,9 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--overlap", type=int, default=None,
                    help="tile overlap in px; default 256, raised automatically to the largest template footprint")
     d.add_argument("--max-workers", type=int, default=4, help="tiles read and matched at once (default 4)")
+    d.add_argument("--scheduler", metavar="ADDRESS",
+                   help="a Dask scheduler (tcp://host:8786): tiles run on its workers, which need the engine and "
+                        "the rasters under the same paths (needs dask[distributed])")
     d.add_argument("--min-threshold", type=float, default=0.75, help="floor of the correlation cut-off (default 0.75)")
     d.add_argument("--k-sigma", type=float, default=1.5, help="cut-off = max(min_threshold, mean + k*std of the response) (default 1.5)")
     d.add_argument("--scales", default="1.0,0.75,0.5",
@@ -98,7 +101,7 @@ def _detect(args) -> int:
     params = DetectParams(
         chunk_size=args.chunk_size, overlap=args.overlap, max_workers=args.max_workers,
         min_threshold=args.min_threshold, k_sigma=args.k_sigma, scales=parse_scales(args.scales),
-        target_crs=args.target_crs, rotation=not args.no_rotation,
+        target_crs=args.target_crs, rotation=not args.no_rotation, scheduler=(args.scheduler or "").strip() or None,
     )
     coded = args.target_type in CODED_TYPES and not args.template
     if coded:

@@ -181,30 +181,43 @@ def read_tile(path: str, tile: Tile) -> Tuple[np.ndarray, np.ndarray]:
     """
     with _gdal_env():
         data, valid = _read_bands(path, tile)
-    data = data.astype(np.float32, copy=False)
-    finite = np.all(np.isfinite(data), axis=0)
-    valid &= finite
-    if data.shape[0] >= 3:
-        grey = np.tensordot(_LUMA, np.where(finite, data, 0.0)[:3], axes=1).astype(np.float32)
-    else:
-        grey = np.where(finite[None], data, 0.0)[0].astype(np.float32)
+    if data.dtype.kind == "f":
+        finite = np.all(np.isfinite(data), axis=0)
+        valid &= finite
+        if not finite.all():
+            data = np.where(finite[None], data, 0)
+    grey = _grey(data)
     if not valid.all():
         fill = float(grey[valid].mean()) if valid.any() else 0.0
         grey[~valid] = fill
-    return np.ascontiguousarray(grey), valid
+    return grey, valid
+
+
+def _grey(data: np.ndarray) -> np.ndarray:
+    """One float32 grey band from (bands, rows, cols): Rec. 601 luma of the first three, or band 1."""
+    import cv2
+
+    if data.shape[0] < 3:
+        return np.ascontiguousarray(data[0], dtype=np.float32)
+    if data.dtype in (np.uint8, np.uint16, np.float32):  # OpenCV weights them without a float copy
+        grey = cv2.addWeighted(data[0], float(_LUMA[0]), data[1], float(_LUMA[1]), 0.0, dtype=cv2.CV_32F)
+        return cv2.scaleAdd(data[2].astype(np.float32), float(_LUMA[2]), grey)
+    return np.tensordot(_LUMA, data[:3].astype(np.float32), axes=1).astype(np.float32)
 
 
 def _read_bands(path: str, tile: Tile) -> Tuple[np.ndarray, np.ndarray]:
     """The tile's colour bands (palette expanded) and the mask of pixels valid in every band and alpha."""
-    from rasterio.enums import ColorInterp
+    from rasterio.enums import ColorInterp, MaskFlags
     from rasterio.windows import Window
 
     with _open(path) as src:
         window = Window(tile.col, tile.row, tile.width, tile.height)
         bands, alpha = _band_roles(src)
         data = src.read(bands, window=window)
-        masks = src.read_masks(bands, window=window)
-        valid = np.all(masks > 0, axis=0)
+        if all(src.mask_flag_enums[b - 1] == [MaskFlags.all_valid] for b in bands):
+            valid = np.ones(data.shape[1:], dtype=bool)  # no nodata, mask or alpha: nothing to read
+        else:
+            valid = np.all(src.read_masks(bands, window=window) > 0, axis=0)
         if alpha is not None:
             valid &= src.read(alpha, window=window) > 0
         if len(bands) == 1 and src.colorinterp[bands[0] - 1] == ColorInterp.palette:

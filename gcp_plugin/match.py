@@ -15,6 +15,7 @@ the top-left pixel (GDAL/rasterio), already moved from OpenCV's template corner 
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -22,9 +23,9 @@ import numpy as np
 from .errors import Cancelled, TemplateError
 from .targets import Template
 
-COARSE_KERNEL = 20  # target diameter at the search level, px
+COARSE_KERNEL = 10  # target diameter at the search level, px
 MIN_KERNEL = 8  # smallest kernel that still carries a pattern
-COARSE_MARGIN = 0.1  # the coarse cut-off floor sits this far below min_threshold
+COARSE_MARGIN = 0.05  # the coarse cut-off floor sits this far below min_threshold
 BASIS_ENERGY = 0.97  # share of the rotated copies' energy the basis keeps
 NMS_FRACTION = 0.75  # hits closer than this fraction of the larger footprint are one target
 
@@ -38,20 +39,43 @@ def opencv_corner_to_centre(col, row, width, height):
     return col + width / 2.0, row + height / 2.0
 
 
+@lru_cache(maxsize=512)
 def _disc(size: int) -> np.ndarray:
+    """The disc inscribed in a ``size`` px square (read-only: shared between calls)."""
     c = size / 2.0
     yy, xx = np.mgrid[0:size, 0:size] + 0.5
-    return np.hypot(xx - c, yy - c) <= c
+    disc = np.hypot(xx - c, yy - c) <= c
+    disc.flags.writeable = False
+    return disc
 
 
-def disc_kernel(image: np.ndarray, size: int, angle_deg: float) -> Tuple[np.ndarray, np.ndarray]:
+_BLURRED: Dict[Tuple[int, float], Tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _blurred(image: np.ndarray, sigma: float) -> np.ndarray:
+    """``image`` low-passed before it is shrunk; kept per (image, sigma), since the same templates
+    are shrunk for every candidate (the image itself is kept with it, so its id stays its own)."""
+    import cv2
+
+    key = (id(image), sigma)
+    hit = _BLURRED.get(key)
+    if hit is None or hit[0] is not image:
+        if len(_BLURRED) > 256:
+            _BLURRED.clear()
+        hit = (image, cv2.GaussianBlur(image, (0, 0), sigma))
+        _BLURRED[key] = hit
+    return hit[1]
+
+
+def disc_kernel(image: np.ndarray, size: int, angle_deg: float, stretch: float = 1.0) -> Tuple[np.ndarray, np.ndarray]:
     """``image`` turned clockwise (as seen on screen, y down) by ``angle_deg`` and resized so its
-    shorter side is ``size`` px, restricted to the inscribed disc, zero mean and unit norm there."""
+    shorter side is ``size`` px (times ``stretch``), restricted to the inscribed ``size`` px disc,
+    zero mean and unit norm there."""
     import cv2
 
     h, w = image.shape
-    scale = size / float(min(h, w))
-    src = image if scale >= 0.75 else cv2.GaussianBlur(image, (0, 0), 0.5 / scale)
+    scale = size * stretch / float(min(h, w))
+    src = image if scale >= 0.75 else _blurred(image, round(0.5 / scale, 2))
     # cv2 turns counter-clockwise on screen for a positive angle; its centre is in index coordinates
     mat = cv2.getRotationMatrix2D((w / 2.0 - 0.5, h / 2.0 - 0.5), -angle_deg, scale)
     mat[0, 2] += size / 2.0 - w / 2.0
@@ -250,6 +274,37 @@ def normalise(grey: np.ndarray, valid: np.ndarray) -> np.ndarray:
     return ((grey - float(vals.mean())) / std).astype(np.float32)
 
 
+def _octave(octaves: Dict[int, np.ndarray], k: int) -> np.ndarray:
+    """The image halved ``log2(k)`` times (k a power of two), each from the one before."""
+    import cv2
+
+    if k not in octaves:
+        prev = _octave(octaves, k // 2)
+        octaves[k] = cv2.resize(prev, (max(1, prev.shape[1] // 2), max(1, prev.shape[0] // 2)),
+                                interpolation=cv2.INTER_AREA)
+    return octaves[k]
+
+
+def _level(grey: np.ndarray, level: float, octaves: Dict[int, np.ndarray]):
+    """``grey`` decimated by ``level`` (from the nearest halved copy below it), normalised to zero
+    mean and unit deviation, with the full-resolution pixels per level pixel in x and y."""
+    import cv2
+
+    h, w = grey.shape
+    k = 1
+    while 2 * k <= level and min(h, w) // (2 * k) >= 1:
+        k *= 2
+    src = _octave(octaves, k)
+    sw, sh = max(1, int(round(w / level))), max(1, int(round(h / level)))
+    # the remaining factor is below 2: linear resampling keeps the pattern sharper than a second
+    # area average (which lets more look-alikes through the coarse cut-off)
+    small = src if (sw, sh) == (src.shape[1], src.shape[0]) else \
+        cv2.resize(src, (sw, sh), interpolation=cv2.INTER_LINEAR)
+    sx, sy = src.shape[1] * k / small.shape[1], src.shape[0] * k / small.shape[0]
+    std = float(small.std()) or 1.0
+    return ((small - float(small.mean())) / std).astype(np.float32), sx, sy
+
+
 def coarse_candidates(
     grey: np.ndarray,
     valid: np.ndarray,
@@ -268,18 +323,14 @@ def coarse_candidates(
     floor = max(0.0, min_threshold - COARSE_MARGIN)
     found: List[Candidate] = []
     levels: Dict[float, Tuple[np.ndarray, float, float]] = {}
+    octaves: Dict[int, np.ndarray] = {1: grey}
     for search in plan.searches:
         if cancelled is not None and cancelled():
             raise Cancelled("cancelled")
         if search.full_size > min(h, w):
             continue
         if search.level not in levels:
-            if search.level == 1.0:
-                levels[search.level] = (grey, 1.0, 1.0)
-            else:
-                sw, sh = max(1, int(round(w / search.level))), max(1, int(round(h / search.level)))
-                small = cv2.resize(grey, (sw, sh), interpolation=cv2.INTER_AREA)
-                levels[search.level] = (small, w / sw, h / sh)
+            levels[search.level] = _level(grey, search.level, octaves)
         small, sx, sy = levels[search.level]
         bank = plan.banks[(search.template, search.size)]
         if bank.size > min(small.shape):
@@ -310,7 +361,10 @@ def coarse_candidates(
     found = suppress(found, prefer_larger=True)
     for c in found:
         c.ambiguous = False  # decided on full-resolution scores, after verification
-    raw = len(found)  # distinct places, whatever the number of scales and templates
+    # Distinct places that already pass the acceptance threshold at the coarse level, whatever the
+    # number of scales and templates: a tile with more of them than the cap is flooded. (The ones
+    # between the coarse floor and the threshold are verified too, strongest first, within the cap.)
+    raw = sum(1 for c in found if c.score >= min_threshold)
     return found[:max_candidates], raw
 
 

@@ -19,10 +19,10 @@ from .errors import Cancelled, CrsError, GcpError, InputError
 from .gate import Aoi, apply_gate
 from .georef import Georef, TransformerCache, build_georef, crs_label, parse_crs
 from .io import RasterInfo, Tile, file_sha256, first_line, plan_tiles, raster_info, read_tile
-from .match import Candidate, SearchPlan, build_plan, coarse_candidates, normalise, suppress
+from .match import COARSE_KERNEL, Candidate, SearchPlan, build_plan, coarse_candidates, suppress
 from .projdata import ensure_proj_data
 from .records import VALIDATED, Detection
-from .refine import refine, verify
+from .refine import refine, verify, verify_reach
 from .targets import Template
 
 log = logging.getLogger("gcp_plugin")
@@ -68,7 +68,7 @@ class DetectParams:
         return d
 
 
-SCALE_RATIO = 1.12  # steps of a scale range: the coarse search tolerates about +-6 % in size
+SCALE_RATIO = 1.25  # steps of a scale range: the coarse search and the verification scan cover +-12 %
 
 
 def parse_scales(text: str) -> Tuple[float, ...]:
@@ -94,12 +94,12 @@ def parse_scales(text: str) -> Tuple[float, ...]:
 
 def search_margin(footprint: float) -> float:
     """How far (px) the full-resolution check looks around a coarse candidate."""
-    return max(2.0, 1.5 * footprint / 20.0)
+    return max(2.0, 1.5 * footprint / COARSE_KERNEL)
 
 
 def needed_overlap(footprint: float) -> int:
     """Overlap that holds a target of ``footprint`` px and its verification window whole."""
-    return int(math.ceil(footprint + 2 * (search_margin(footprint) + 1) + 2))
+    return int(math.ceil(2 * verify_reach(footprint, search_margin(footprint)) + 2))
 
 
 DEFAULT_OVERLAP = 256
@@ -177,7 +177,9 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
     """Candidates of one tile, verified and refined at full resolution, in tile coordinates."""
     if params.coded:
         return coded_tile(grey, valid, params)
-    norm = normalise(grey, valid)
+    # Every stage is invariant to gain and offset: the coarse levels are normalised each, and the
+    # full-resolution checks subtract their patch's mean.
+    norm = grey
     cands, raw = coarse_candidates(
         norm, valid, plan, params.min_threshold, params.k_sigma, params.max_candidates_per_tile, cancelled,
     )
@@ -185,7 +187,7 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
     for c in cands:
         if cancelled is not None and cancelled():
             raise Cancelled("cancelled")
-        hit = verify(norm, plan, c, search_margin(c.footprint))
+        hit = verify(norm, plan, c, search_margin(c.footprint), params.min_threshold)
         if hit is None or hit.score < params.min_threshold:
             continue
         refine(norm, plan, hit)

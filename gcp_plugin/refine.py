@@ -12,6 +12,7 @@ The uncertainty is the standard error of the fitted centre: residual variance ti
 inverse normal matrix, as a single radial 1-sigma value in pixels.
 """
 
+import math
 from dataclasses import dataclass
 from typing import Optional
 
@@ -169,55 +170,166 @@ def is_point_symmetric(template: np.ndarray, min_score: float = 0.9) -> bool:
     return denom > 0 and float((a * b).sum()) / denom >= min_score
 
 
-def verify(grey: np.ndarray, plan, cand, search_px: float):
-    """Full-resolution check of a coarse candidate: the exact rotated, scaled template around it.
+# The coarse search is off by up to half a scale step (pipeline.SCALE_RATIO 1.25: +-12 %), a few
+# degrees and about one coarse pixel. Verification first settles scale and angle on a patch
+# resampled so the target is MID_KERNEL px across (cheap, and sharp enough to tell a target from
+# a look-alike), then measures the score and position once at full resolution.
+MID_KERNEL = 24
+VERIFY_FACTORS = (0.87, 0.93, 1.0, 1.07, 1.15)
+VERIFY_ANGLE_STEP = 3.0  # degrees either side of the coarse angle
+# A candidate whose best score over the scale scan stays this far below the acceptance threshold is
+# dropped before the angle refinement: no refinement gains that much.
+VERIFY_REJECT_MARGIN = 0.2
+VERIFY_FIRST_MARGIN = 0.35  # the same, for the first look at the coarse scale alone
 
-    Returns a new candidate with the full-resolution NCC as its score, its position, angle and
-    scale refined by parabolas through a 3 x 3 grid of angles and scales; or None when the
-    search window does not lie inside ``grey`` (a neighbouring tile holds the target whole).
+
+class _Level:
+    """A patch of the image around a candidate at one resolution, with NCC scoring of kernels."""
+
+    def __init__(self, grey, x0, y0, x1, y1, factor):
+        import cv2
+
+        patch = grey[y0:y1, x0:x1]
+        if factor > 1.0:
+            size = (max(1, int(round((x1 - x0) / factor))), max(1, int(round((y1 - y0) / factor))))
+            patch = cv2.resize(patch, size, interpolation=cv2.INTER_AREA)
+        self.sx, self.sy = (x1 - x0) / patch.shape[1], (y1 - y0) / patch.shape[0]
+        self.patch = (patch - float(patch.mean())).astype(np.float32)
+        self.x0, self.y0 = x0, y0
+        self.norms = {}
+
+    def score(self, kern: np.ndarray):
+        """Best NCC of ``kern`` over the patch: (score, x, y) with x, y in full-resolution pixels."""
+        size = kern.shape[0]
+        if size > min(self.patch.shape):
+            return None
+        if size not in self.norms:
+            self.norms[size] = np.maximum(_local_norm(self.patch, size), 1e-6)
+        ncc = _ccorr(self.patch, kern) / self.norms[size]
+        iy, ix = np.unravel_index(int(ncc.argmax()), ncc.shape)
+        dx, dy = _peak_offset(ncc, iy, ix)
+        return (float(ncc[iy, ix]), self.x0 + (ix + dx + size / 2.0) * self.sx,
+                self.y0 + (iy + dy + size / 2.0) * self.sy)
+
+
+def _window(grey, x, y, reach):
+    """Integer bounds of a square of half-side ``reach`` around (x, y), or None if it leaves ``grey``."""
+    h, w = grey.shape
+    x0, y0 = int(np.floor(x - reach)), int(np.floor(y - reach))
+    x1, y1 = int(np.ceil(x + reach)), int(np.ceil(y + reach))
+    if x0 < 0 or y0 < 0 or x1 > w or y1 > h:
+        return None
+    return x0, y0, x1, y1
+
+
+def verify_reach(footprint: float, search_px: float) -> float:
+    """Half-side of the square :func:`verify` reads around a candidate of ``footprint`` px."""
+    return 0.5 * footprint * VERIFY_FACTORS[-1] + search_px + max(1.0, footprint / MID_KERNEL) + 1.0
+
+
+def verify(grey: np.ndarray, plan, cand, search_px: float, min_score: float = -1.0):
+    """Check of a coarse candidate with the exact rotated, scaled template around it.
+
+    Returns a new candidate with the full-resolution NCC as its score, and its position, angle and
+    scale (refined by parabolas through a scale scan and three angles); or None when the window
+    does not lie inside ``grey`` (a neighbouring tile holds the target whole), or when the best scale
+    scores below ``min_score - VERIFY_REJECT_MARGIN``.
     """
-    import cv2
-
-    from .match import Candidate, disc_kernel, local_norm
+    from .match import SCALE_TIE, Candidate
 
     template = plan.templates[cand.template].image
     base = float(min(template.shape))
-    h, w = grey.shape
+    full = base * cand.scale  # expected disc diameter at full resolution, px
+    factor = max(1.0, full / MID_KERNEL)
+    box = _window(grey, cand.x, cand.y, verify_reach(full, search_px))
+    if box is None:
+        return None
+    mid_level = _Level(grey, *box, factor)
     turn = cand.angle is not None
-    angles = (-1.5, 0.0, 1.5) if turn else (0.0,)
-    factors = (0.95, 1.0, 1.05)
-    grid = np.full((len(angles), len(factors)), -np.inf)
-    where = {}
-    r = int(np.ceil(search_px)) + 1
-    for j, f in enumerate(factors):
-        size = max(8, int(round(base * cand.scale * f)))
-        x0 = int(np.floor(cand.x - size / 2.0)) - r
-        y0 = int(np.floor(cand.y - size / 2.0)) - r
-        x1, y1 = x0 + size + 2 * r, y0 + size + 2 * r
-        if x0 < 0 or y0 < 0 or x1 > w or y1 > h:
+    looks = {}
+
+    def look(f: float, da: float = 0.0):
+        key = (round(f, 6), round(da, 6))
+        if key not in looks:
+            size = max(8, int(round(full * f / factor)))
+            kern = _kernel(template, size, (cand.angle or 0.0) + da, full * f / factor / size)
+            looks[key] = mid_level.score(kern)
+        return looks[key]
+
+    first = look(1.0)
+    if first is None or first[0] < min_score - VERIFY_FIRST_MARGIN:
+        return None
+    scan = [look(f) for f in VERIFY_FACTORS]
+    if any(c is None for c in scan):
+        return None
+    vals = np.array([c[0] for c in scan])
+    if vals.max() < min_score - VERIFY_REJECT_MARGIN:
+        return None
+    # Self-similar targets (a checkerboard) score alike at every scale inside their own extent:
+    # the largest scale that is as good as the best is the real one.
+    j = int(np.nonzero(vals >= vals.max() - SCALE_TIE)[0].max())
+    f = VERIFY_FACTORS[j]
+    off = _parabola(vals, j)  # geometric steps: interpolate the exponent
+    if off > 0:
+        f *= (VERIFY_FACTORS[j + 1] / f) ** off
+    elif off < 0:
+        f *= (f / VERIFY_FACTORS[j - 1]) ** off
+    angle = cand.angle
+    if turn:
+        row = [look(f, da) for da in (-VERIFY_ANGLE_STEP, 0.0, VERIFY_ANGLE_STEP)]
+        if any(c is None for c in row):
             return None
-        patch = grey[y0:y1, x0:x1]
-        for i, da in enumerate(angles):
-            kern, disc = disc_kernel(template, size, (cand.angle or 0.0) + da)
-            ncc = cv2.matchTemplate(patch, kern, cv2.TM_CCORR) / np.maximum(local_norm(patch, disc), 1e-6)
-            iy, ix = np.unravel_index(int(ncc.argmax()), ncc.shape)
-            grid[i, j] = float(ncc[iy, ix])
-            dx, dy = _peak_offset(ncc, iy, ix)
-            where[(i, j)] = (x0 + ix + dx + size / 2.0, y0 + iy + dy + size / 2.0, size / base)
-    i, j = np.unravel_index(int(np.argmax(grid)), grid.shape)
-    x, y, scale = where[(i, j)]
-    angle = cand.angle + angles[i] + 1.5 * _parabola(grid[:, j], i) if turn else cand.angle
-    scale *= 1.0 + 0.05 * _parabola(grid[i, :], j)
-    return Candidate(x, y, float(grid[i, j]), float(scale), angle, cand.template, base * scale,
+        angle = cand.angle + VERIFY_ANGLE_STEP * _parabola(np.array([c[0] for c in row]), 1)
+    best = look(f, (angle - cand.angle) if turn else 0.0)
+    if best is None:
+        return None
+    x, y = best[1], best[2]
+    scale = cand.scale * f
+    size_px = full * f
+    if factor > 1.0:  # the score and position at full resolution, in a window of one mid-level pixel
+        size = max(8, int(round(size_px)))
+        box = _window(grey, x, y, 0.5 * size + factor + 2)
+        if box is None:
+            return None
+        found = _Level(grey, *box, 1.0).score(_kernel(template, size, angle or 0.0, size_px / size))
+        if found is None:
+            return None
+        best = found
+    return Candidate(best[1], best[2], float(best[0]), float(scale), angle, cand.template, base * scale,
                      cand.valid_fraction, cand.flooded)
 
 
-def _parabola(vals: np.ndarray, k: int) -> float:
+def _kernel(template: np.ndarray, size: int, angle: float, stretch: float) -> np.ndarray:
+    """The template at ``angle``, ``size`` px across its disc, scaled by ``stretch`` inside it (so a
+    scale between two integer sizes is matched exactly)."""
+    from .match import disc_kernel
+
+    if abs(stretch - 1.0) < 1e-3:
+        return disc_kernel(template, size, angle)[0]
+    return disc_kernel(template, size, angle, stretch)[0]
+
+
+def _ccorr(patch: np.ndarray, kern: np.ndarray) -> np.ndarray:
+    import cv2
+
+    return cv2.matchTemplate(patch, kern, cv2.TM_CCORR)
+
+
+def _local_norm(patch: np.ndarray, size: int) -> np.ndarray:
+    from .match import _disc, local_norm
+
+    return local_norm(patch, _disc(size))
+
+
+def _parabola(vals, k: int) -> float:
     """Offset (in grid steps, within +-0.5) of the peak of a parabola through vals[k-1..k+1]."""
-    if k == 0 or k == len(vals) - 1 or not np.all(np.isfinite(vals)):
+    if k == 0 or k == len(vals) - 1:
         return 0.0
-    den = vals[k - 1] - 2.0 * vals[k] + vals[k + 1]
-    return float(np.clip(0.5 * (vals[k - 1] - vals[k + 1]) / den, -0.5, 0.5)) if den < 0 else 0.0
+    a, b, c = float(vals[k - 1]), float(vals[k]), float(vals[k + 1])
+    if not (math.isfinite(a) and math.isfinite(b) and math.isfinite(c)):
+        return 0.0
+    den = a - 2.0 * b + c
+    return min(0.5, max(-0.5, 0.5 * (a - c) / den)) if den < 0 else 0.0
 
 
 def _peak_offset(resp: np.ndarray, iy: int, ix: int):

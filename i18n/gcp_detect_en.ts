@@ -4,67 +4,67 @@
     <context>
         <name>AccuracyReportAlgorithm</name>
         <message>
-            <location filename="../processing/accuracy_report.py" line="16" />
+            <location filename="../processing/accuracy_report.py" line="15" />
             <source>Accuracy report</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="17" />
+            <location filename="../processing/accuracy_report.py" line="16" />
             <source>Control</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="19" />
+            <location filename="../processing/accuracy_report.py" line="18" />
             <source>HTML report of the control's accuracy against the survey: RMSE x, y and radial, mean and max error, the NSSDA 95 % horizontal accuracy (1.7308 x RMSE_r), a per-point table, an image chip with a crosshair for every marker and a residual vector plot (PNGs beside the HTML).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="26" />
+            <location filename="../processing/accuracy_report.py" line="25" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="27" />
+            <location filename="../processing/accuracy_report.py" line="26" />
             <source>The VALIDATED layer of Detect GCP targets (run with surveyed GCPs).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="28" />
+            <location filename="../processing/accuracy_report.py" line="27" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="30" />
+            <location filename="../processing/accuracy_report.py" line="29" />
             <source>The edited REVIEW layer: markers ticked 'accept' are included.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="31" />
+            <location filename="../processing/accuracy_report.py" line="30" />
             <source>Title</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="32" />
+            <location filename="../processing/accuracy_report.py" line="31" />
             <source>Title of the report page.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="33" />
+            <location filename="../processing/accuracy_report.py" line="32" />
             <source>HTML files (*.html)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="33" />
+            <location filename="../processing/accuracy_report.py" line="32" />
             <source>Report</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="34" />
+            <location filename="../processing/accuracy_report.py" line="33" />
             <source>The HTML file; its PNGs are written beside it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="46" />
+            <location filename="../processing/accuracy_report.py" line="45" />
             <source>{n} points, RMSE radial {r} m, NSSDA 95 % {a} m</source>
             <translation type="unfinished" />
         </message>
@@ -228,264 +228,274 @@
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="154" />
-            <source>Minimum correlation</source>
+            <source>Dask scheduler</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="156" />
-            <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
+            <location filename="../processing/detect_targets.py" line="155" />
+            <source>Address of a Dask scheduler (tcp://host:8786): the tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="160" />
-            <source>Adaptive cut-off k (sigma)</source>
+            <source>Minimum correlation</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="162" />
-            <source>Cut-off = max(minimum correlation, mean + k x std of the correlation surface). Raise to 2-2.5 when a tile floods with candidates.</source>
+            <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="166" />
-            <source>Template scales</source>
+            <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="168" />
-            <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 12 %.</source>
+            <source>Cut-off = max(minimum correlation, mean + k x std of the correlation surface). Raise to 2-2.5 when a tile floods with candidates.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="172" />
+            <source>Template scales</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="174" />
+            <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 12 %.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="178" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="173" />
+            <location filename="../processing/detect_targets.py" line="179" />
             <source>Project identifier written into the audit log.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="176" />
+            <location filename="../processing/detect_targets.py" line="182" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="177" />
+            <location filename="../processing/detect_targets.py" line="183" />
             <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="181" />
+            <location filename="../processing/detect_targets.py" line="187" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="182" />
+            <location filename="../processing/detect_targets.py" line="188" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="185" />
+            <location filename="../processing/detect_targets.py" line="191" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="186" />
+            <location filename="../processing/detect_targets.py" line="192" />
             <source>ellipsoidal</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="186" />
+            <location filename="../processing/detect_targets.py" line="192" />
             <source>not declared</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="186" />
+            <location filename="../processing/detect_targets.py" line="192" />
             <source>orthometric</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="187" />
+            <location filename="../processing/detect_targets.py" line="193" />
             <source>Carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="190" />
+            <location filename="../processing/detect_targets.py" line="196" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="192" />
+            <location filename="../processing/detect_targets.py" line="198" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="195" />
+            <location filename="../processing/detect_targets.py" line="201" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="197" />
+            <location filename="../processing/detect_targets.py" line="203" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="200" />
+            <location filename="../processing/detect_targets.py" line="206" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="202" />
+            <location filename="../processing/detect_targets.py" line="208" />
             <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="206" />
+            <location filename="../processing/detect_targets.py" line="212" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="208" />
+            <location filename="../processing/detect_targets.py" line="214" />
             <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="212" />
+            <location filename="../processing/detect_targets.py" line="218" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="214" />
+            <location filename="../processing/detect_targets.py" line="220" />
             <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="218" />
-            <location filename="../processing/detect_targets.py" line="238" />
+            <location filename="../processing/detect_targets.py" line="224" />
+            <location filename="../processing/detect_targets.py" line="244" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="219" />
+            <location filename="../processing/detect_targets.py" line="225" />
             <source>Markers that passed every check, in the target CRS.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="222" />
-            <location filename="../processing/detect_targets.py" line="239" />
+            <location filename="../processing/detect_targets.py" line="228" />
+            <location filename="../processing/detect_targets.py" line="245" />
             <source>Markers for review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="223" />
+            <location filename="../processing/detect_targets.py" line="229" />
             <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="226" />
+            <location filename="../processing/detect_targets.py" line="232" />
             <source>Surveyed GCPs not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="228" />
+            <location filename="../processing/detect_targets.py" line="234" />
             <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="231" />
+            <location filename="../processing/detect_targets.py" line="237" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="231" />
+            <location filename="../processing/detect_targets.py" line="237" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="232" />
+            <location filename="../processing/detect_targets.py" line="238" />
             <source>Audit JSON: summary, parameters, inputs with SHA-256, versions, every detection.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="235" />
+            <location filename="../processing/detect_targets.py" line="241" />
             <source>CSV files (*.csv)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="235" />
+            <location filename="../processing/detect_targets.py" line="241" />
             <source>Export CSV</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="236" />
+            <location filename="../processing/detect_targets.py" line="242" />
             <source>Validated markers as CSV (image_path, pixel_x, pixel_y, projected_x, projected_y, confidence, ...).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="240" />
+            <location filename="../processing/detect_targets.py" line="246" />
             <source>Target CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="250" />
-            <location filename="../processing/detect_targets.py" line="278" />
+            <location filename="../processing/detect_targets.py" line="256" />
+            <location filename="../processing/detect_targets.py" line="284" />
             <source>no input raster given</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="252" />
+            <location filename="../processing/detect_targets.py" line="258" />
             <source>Incorrect parameter value for {name}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="271" />
+            <location filename="../processing/detect_targets.py" line="277" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="324" />
+            <location filename="../processing/detect_targets.py" line="331" />
             <source>the AOI layer holds no polygon</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="343" />
+            <location filename="../processing/detect_targets.py" line="350" />
             <source>no input could be processed: </source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="347" />
+            <location filename="../processing/detect_targets.py" line="354" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="363" />
+            <location filename="../processing/detect_targets.py" line="370" />
             <source>could not write a marker to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="376" />
+            <location filename="../processing/detect_targets.py" line="383" />
             <source>{v} validated, {r} for review; target CRS {crs}; audit {audit}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="391" />
+            <location filename="../processing/detect_targets.py" line="398" />
             <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="405" />
+            <location filename="../processing/detect_targets.py" line="412" />
             <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="409" />
+            <location filename="../processing/detect_targets.py" line="416" />
             <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="413" />
+            <location filename="../processing/detect_targets.py" line="420" />
             <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>
@@ -513,92 +523,92 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="36" />
+            <location filename="../processing/export_markers.py" line="24" />
             <source>Export markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="37" />
+            <location filename="../processing/export_markers.py" line="25" />
             <source>Control</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="39" />
+            <location filename="../processing/export_markers.py" line="27" />
             <source>Writes the control for the photogrammetry engine from VALIDATED and the operator's edited REVIEW layer: review markers ticked &lt;b&gt;accept&lt;/b&gt; are included, moved points are turned back into pixel coordinates through the raster's inverse geotransform and their residuals re-measured. Every operator decision (accept, note, move, who, when) goes into the audit log written beside it. For an orthophoto run the image coordinates refer to the orthophoto.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="48" />
+            <location filename="../processing/export_markers.py" line="36" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="49" />
+            <location filename="../processing/export_markers.py" line="37" />
             <source>The VALIDATED layer of Detect GCP targets.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="50" />
+            <location filename="../processing/export_markers.py" line="38" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="52" />
+            <location filename="../processing/export_markers.py" line="40" />
             <source>The REVIEW layer after the operator's edits: ticked 'accept' markers are exported.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="53" />
+            <location filename="../processing/export_markers.py" line="41" />
             <source>Format</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="55" />
+            <location filename="../processing/export_markers.py" line="43" />
             <source>The photogrammetry engine to write for.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="56" />
+            <location filename="../processing/export_markers.py" line="44" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="57" />
+            <location filename="../processing/export_markers.py" line="45" />
             <source>Prefix of the file names when OUTPUT is a folder.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="58" />
+            <location filename="../processing/export_markers.py" line="46" />
             <source>Output file, or folder for two-file formats</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="59" />
+            <location filename="../processing/export_markers.py" line="47" />
             <source>The file to write (ODM, .points); Metashape and Pix4D write two files into this folder.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="60" />
+            <location filename="../processing/export_markers.py" line="48" />
             <source>Export audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="61" />
+            <location filename="../processing/export_markers.py" line="49" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="62" />
+            <location filename="../processing/export_markers.py" line="50" />
             <source>What was exported, from which decisions, with the files' SHA-256.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="96" />
+            <location filename="../processing/export_markers.py" line="84" />
             <source>no marker to export</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="97" />
+            <location filename="../processing/export_markers.py" line="85" />
             <source>{n} markers written as {fmt}</source>
             <translation type="unfinished" />
         </message>

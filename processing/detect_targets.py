@@ -151,6 +151,12 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             True,
         )
         self.add(
+            QgsProcessingParameterString("SCHEDULER", self.tr("Dask scheduler"), "", optional=True),
+            "Address of a Dask scheduler (tcp://host:8786): the tiles run on its workers instead of here, with "
+            "the same results. Every worker needs the engine (see the README) and must read the rasters under "
+            "the same paths; only paths and parameters are sent, never pixels. Empty: run here.", True,
+        )
+        self.add(
             QgsProcessingParameterNumber("MIN_THRESHOLD", self.tr("Minimum correlation"), NUMBER_DOUBLE,
                                          _DEFAULTS.min_threshold, minValue=0.0, maxValue=1.0),
             "Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.",
@@ -301,6 +307,7 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
                 k_sigma=self.parameterAsDouble(parameters, "K_SIGMA", context),
                 scales=parse_scales(self.parameterAsString(parameters, "SCALES", context)),
                 target_crs=target_crs, rotation=self.parameterAsBoolean(parameters, "ROTATION", context),
+                scheduler=(self.parameterAsString(parameters, "SCHEDULER", context) or "").strip() or None,
             )
             params.check()
             size = None

@@ -50,7 +50,7 @@ def fuzz_settings(default_examples: int):
 
 
 SIDE, TARGET = 96, 24  # a small valid GeoTIFF: one 24 px checkerboard, deflate-compressed 64 px tiles
-PARAMS = dict(chunk_size=128, overlap=40, max_workers=2, scales=(1.0,))
+PARAMS = dict(chunk_size=128, overlap=48, max_workers=2, scales=(1.0,))
 
 
 @pytest.fixture(scope="module")

@@ -25,7 +25,7 @@ import gcp_detect.gcp_plugin as engine
 import numpy as np
 import pytest
 from gcp_detect.gcp_plugin.errors import OutputError
-from gcp_detect.gcp_plugin.pipeline import DetectParams, output_paths, run_detection, write_outputs
+from gcp_detect.gcp_plugin.pipeline import DetectParams, needed_overlap, output_paths, run_detection, write_outputs
 from gcp_detect.gcp_plugin.targets import load_templates
 
 PLUGIN_DIR = Path(engine.__file__).parent.parent  # build/pkgroot/gcp_detect, the plugin folder
@@ -146,7 +146,7 @@ def test_unusable_template_is_one_error_line(detect, bad_inputs, tmp_path, case,
 
 def test_overlap_below_the_footprint_is_one_error_line(detect, bad_inputs):
     proc = detect(bad_inputs.get("good"), tiling=["--chunk-size", "256", "--overlap", "20", "--scales", "1.0"])
-    one_line(proc, "error", "overlap 20 px", "footprint", "template 'template'", "at least 55")
+    one_line(proc, "error", "overlap 20 px", "footprint", "template 'template'", f"at least {needed_overlap(44)}")
 
 
 def test_template_larger_than_a_tile_with_an_explicit_overlap_is_one_error_line(detect, bad_inputs):
@@ -345,11 +345,11 @@ def test_interrupted_run_keeps_the_previous_outputs_byte_identical(bad_inputs, t
 
     out = tmp_path / "out"
     before = previous
-    # 64 px tiles 4 px apart: thousands of tiles, so the run is surely interrupted in its middle.
+    # 128 px tiles 8 px apart: thousands of tiles, so the run is surely interrupted in its middle.
     # stderr is a terminal, so the progress bar says when reading has begun.
     master, slave = pty.openpty()
     args = ["detect", bad_inputs.get("good"), "--template", bad_inputs.get("template"), "--out", out,
-            "--project-id", "r", "--chunk-size", "64", "--overlap", "60", "--scales", "1.0", "--max-workers", "1"]
+            "--project-id", "r", "--chunk-size", "128", "--overlap", "120", "--scales", "1.0", "--max-workers", "1"]
     proc = subprocess.Popen([sys.executable, "-m", "gcp_plugin", *map(str, args)], cwd=PLUGIN_DIR,
                             stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave)
     os.close(slave)
