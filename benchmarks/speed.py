@@ -1,14 +1,25 @@
 """Speed and memory benchmark: the engine beside the read-and-decode floor and the guide's baseline.
 
-For each raster size, in one run on this machine: the time to only read and decode every tile
-(the floor: what any detector must pay), the engine with full yaw and scale invariance
-(0.6-1.6x), the engine axis-aligned at the guide's three scales, and the baseline
-(benchmarks/baseline.py). Each variant runs in its own subprocess so its peak resident memory
-(ru_maxrss) is its own. Times are printed as ratios to the floor. Run:
+For each orthophoto, in one run on this machine:
 
-    .venv/bin/python benchmarks/speed.py [--sizes 4096,8192] [--out build/bench]
+* floor: read and decode every tile of the engine's tiling (same tiles, same overlap) into the
+  grey image a detector works on, in one thread: what any detector must pay to see the pixels;
+* floor, N threads: the same with the engine's worker count (shown for comparison);
+* invariant: the engine with full yaw and scale invariance (any heading, scales 0.6-1.6);
+* axis-aligned: the engine at the guide's three scales (1.0, 0.75, 0.5), no rotation;
+* baseline: the pipeline the reference guide describes (benchmarks/baseline.py).
 
-Rendering the rasters is not timed; 32768 px takes several minutes to render.
+Each variant runs in its own subprocess, so its peak resident memory (VmHWM, which includes the
+Python interpreter and its libraries) and its CPU time are its own. Times are printed as
+ratios to the one-thread floor. No variant is timed inside the test suite. Run:
+
+    .venv/bin/python benchmarks/speed.py [--sizes 4096,16384,32768] [--out build/bench]
+    .venv/bin/python benchmarks/speed.py --raster ORTHO.tif [--raster ...] --template TARGET.png
+
+Rendered rasters (RGB, deflate, 256 px blocks, 2 cm GSD, one checkerboard every 640 px at any
+heading and 1.0-1.33x the template, as many distractors) are kept in --out and reused; rendering
+32768 px takes several minutes. ``--variants`` picks a subset (``baseline`` at 32768 px takes
+several minutes too).
 """
 
 import argparse
@@ -22,72 +33,141 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "build", "pkgroot"))
 
+VARIANTS = ("floor", "floor-threads", "invariant", "axis-aligned", "baseline")
+INVARIANT_SCALES = "0.6:1.6"
 
-def _variant(kind: str, raster: str, template: str) -> dict:
+
+def _engine_params(kind: str, workers: int):
+    from gcp_detect.gcp_plugin.pipeline import DetectParams, parse_scales
+
+    if kind == "axis-aligned":
+        return DetectParams(scales=(1.0, 0.75, 0.5), rotation=False, max_workers=workers)
+    return DetectParams(scales=parse_scales(INVARIANT_SCALES), max_workers=workers)
+
+
+def _variant(kind: str, raster: str, template: str, workers: int) -> dict:
     """Runs inside a subprocess: one measurement, printed as JSON."""
-    import resource
+    from concurrent.futures import ThreadPoolExecutor
 
     from gcp_detect.gcp_plugin.io import plan_tiles, raster_info, read_tile
-    from gcp_detect.gcp_plugin.pipeline import DetectParams, parse_scales, run_detection
+    from gcp_detect.gcp_plugin.match import build_plan
+    from gcp_detect.gcp_plugin.pipeline import run_detection, tiling
     from gcp_detect.gcp_plugin.targets import load_templates
 
-    t = time.perf_counter()
+    templates = load_templates(template)
+    t, cpu = time.perf_counter(), time.process_time()
     found = None
-    if kind == "floor":
+    if kind.startswith("floor"):
+        params = _engine_params("invariant", workers)
         info = raster_info(raster)
-        for tile in plan_tiles(info.width, info.height, 2048, 256):
-            read_tile(raster, tile)
+        tiles = plan_tiles(info.width, info.height, *tiling(params, build_plan(templates, params.scales)))
+        if kind == "floor":
+            for tile in tiles:
+                read_tile(raster, tile)
+        else:
+            with ThreadPoolExecutor(workers) as pool:
+                list(pool.map(lambda tile: read_tile(raster, tile) and None, tiles))
     elif kind == "baseline":
         sys.path.insert(0, HERE)
         import baseline
 
-        found = len(baseline.detect(raster, load_templates(template)[0].image))
+        found = len(baseline.detect(raster, templates[0].image))
     else:
-        params = DetectParams(scales=parse_scales("0.6:1.6")) if kind == "invariant" else \
-            DetectParams(scales=(1.0, 0.75, 0.5), rotation=False)
-        found = len(run_detection([raster], load_templates(template), params, hash_inputs=False).exported)
-    seconds = time.perf_counter() - t
-    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-    return {"seconds": seconds, "peak_mb": peak_mb, "found": found}
+        result = run_detection([raster], templates, _engine_params(kind, workers), hash_inputs=False)
+        found = len(result.exported)
+    seconds, cpu = time.perf_counter() - t, time.process_time() - cpu
+    return {"seconds": seconds, "cpu": cpu, "peak_mb": _peak_mb(), "found": found}
+
+
+def _peak_mb() -> float:
+    """Peak resident memory of this process since it started (VmHWM). Unlike ru_maxrss, which a
+    child inherits from the parent it was forked from, it belongs to the new program alone."""
+    with open("/proc/self/status") as fh:
+        for line in fh:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    raise RuntimeError("no VmHWM in /proc/self/status")
+
+
+def _measure(kind: str, raster: str, template: str, workers: int) -> dict:
+    proc = subprocess.run([sys.executable, __file__, "--variant", kind, raster, template, str(workers)],
+                          capture_output=True, text=True)
+    if proc.returncode != 0:
+        raise SystemExit(f"{kind} on {raster} failed:\n{proc.stderr.strip()}")
+    return json.loads(proc.stdout.strip().splitlines()[-1])
+
+
+def _render(out: str, size: int) -> tuple:
+    """A rendered orthophoto of ``size`` px and its number of targets (kept and reused)."""
+    import dataclasses
+
+    from gcp_detect.gcp_plugin import synthetic
+
+    raster = os.path.join(out, f"speed_{size}_mixed.tif")
+    n = max(8, (size // 640) ** 2)
+    targets, distractors = synthetic.layout(size, size, n // 2, n // 2, 64, seed=size, max_angle_deg=180)
+    # target sides between 1.0 and 1.33x the 48 px template (distractors 51-77 px)
+    targets = [dataclasses.replace(s, size=48.0 * (1.0 + 0.33 * ((i * 37) % 100) / 99.0)) for i, s in enumerate(targets)]
+    if not os.path.exists(raster):
+        print(f"rendering {raster} ...", file=sys.stderr)
+        tmp = raster + ".part.tif"
+        synthetic.render_orthophoto(tmp, size, size, targets + distractors, seed=size)
+        os.replace(tmp, raster)
+    return raster, len(targets)
 
 
 def main() -> int:
     if len(sys.argv) > 1 and sys.argv[1] == "--variant":
-        print(json.dumps(_variant(*sys.argv[2:5])))
+        kind, raster, template, workers = sys.argv[2:6]
+        print(json.dumps(_variant(kind, raster, template, int(workers))))
         return 0
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--sizes", default="4096,8192", help="raster sides, comma separated (default 4096,8192)")
+    ap.add_argument("--sizes", default="4096,16384,32768", help="sides of rendered rasters (default 4096,16384,32768)")
+    ap.add_argument("--raster", action="append", default=[], help="measure this orthophoto instead (repeatable)")
+    ap.add_argument("--template", help="template image for --raster (default: the rendered scenes' checkerboard)")
+    ap.add_argument("--variants", default=",".join(VARIANTS), help=f"subset of {','.join(VARIANTS)}")
+    ap.add_argument("--workers", type=int, default=4, help="max_workers of the engine (default 4, its default)")
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "bench"))
     args = ap.parse_args()
+    variants = [v.strip() for v in args.variants.split(",") if v.strip()]
+    unknown = sorted(set(variants) - set(VARIANTS))
+    if unknown or "floor" not in variants:
+        ap.error(f"--variants must include floor and be among {', '.join(VARIANTS)}")
     os.makedirs(args.out, exist_ok=True)
     from gcp_detect.gcp_plugin import synthetic
 
-    template = os.path.join(args.out, "speed_template.png")
-    synthetic.write_template(template, 48)
+    template = args.template or os.path.join(args.out, "speed_template.png")
+    if not args.template:
+        synthetic.write_template(template, 48)
+    rasters = [(path, None) for path in args.raster] or [_render(args.out, int(v)) for v in args.sizes.split(",")]
     rows = []
-    for size in (int(v) for v in args.sizes.split(",")):
-        raster = os.path.join(args.out, f"speed_{size}.tif")
-        n = max(8, (size // 640) ** 2)
-        targets, distractors = synthetic.layout(size, size, n // 2, n // 2, 48, seed=size, max_angle_deg=180)
-        if not os.path.exists(raster):
-            synthetic.render_orthophoto(raster, size, size, targets + distractors, seed=size)
+    for raster, n in rasters:
         result = {}
-        for kind in ("floor", "invariant", "axis-aligned", "baseline"):
-            proc = subprocess.run([sys.executable, __file__, "--variant", kind, raster, template],
-                                  capture_output=True, text=True, check=True)
-            result[kind] = json.loads(proc.stdout.strip().splitlines()[-1])
-            print(f"done: {size} {kind}", file=sys.stderr)
-        rows.append((size, len(targets), result))
-    print("| raster | targets | floor s | invariant (found) | axis-aligned (found) | baseline (found) | peak MB floor / invariant |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
-    for size, n, r in rows:
+        for kind in variants:
+            result[kind] = _measure(kind, raster, template, args.workers)
+            print(f"done: {os.path.basename(raster)} {kind}: {result[kind]}", file=sys.stderr)
+        rows.append((raster, n, result))
+
+    import rasterio
+
+    cols = [v for v in variants if v != "floor"]
+    print(f"| raster | targets | floor s (1 thread) | {' | '.join(c for c in cols)} | peak MB "
+          f"({' / '.join(variants)}) |")
+    print("| --- " * (4 + len(cols)) + "|")
+    for raster, n, r in rows:
         floor = r["floor"]["seconds"]
-
-        def cell(kind, r=r, floor=floor):
-            return f"{r[kind]['seconds'] / floor:.1f}x ({r[kind]['found']})"
-
-        print(f"| {size}² | {n} | {floor:.1f} | {cell('invariant')} | {cell('axis-aligned')} | {cell('baseline')} | "
-              f"{r['floor']['peak_mb']:.0f} / {r['invariant']['peak_mb']:.0f} |")
+        with rasterio.open(raster) as src:
+            shape = f"{src.width}×{src.height}"
+        cells = []
+        for kind in cols:
+            found = "" if r[kind]["found"] is None else f" ({r[kind]['found']})"
+            cells.append(f"{r[kind]['seconds'] / floor:.2f}x{found}")
+        peaks = " / ".join(f"{r[k]['peak_mb']:.0f}" for k in variants)
+        print(f"| {shape} | {n if n is not None else '?'} | {floor:.2f} | {' | '.join(cells)} | {peaks} |")
+    print(f"\nRatios are wall-clock time over the one-thread floor; (n) validated markers found. Engine with "
+          f"max_workers={args.workers} on {os.cpu_count()} cores. CPU seconds: "
+          + "; ".join(f"{os.path.basename(raster)}: " + ", ".join(f"{k} {r[k]['cpu']:.1f}" for k in variants)
+                      for raster, _, r in rows))
     return 0
 
 

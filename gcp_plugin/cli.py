@@ -1,4 +1,4 @@
-"""Command line: ``python -m gcp_plugin detect ...`` and ``python -m gcp_plugin verify ...``.
+"""Command line: ``python -m gcp_plugin detect ...``, ``... frames ...`` and ``... verify ...``.
 
 Exit codes: 0 success, 1 verification failed, 2 bad input (one line on stderr, no traceback).
 """
@@ -77,6 +77,36 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--report", action="store_true", help="with --gcps: write DIR/ID_accuracy_report.html")
     d.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
 
+    f = sub.add_parser("frames", help="find the surveyed GCPs in raw drone frames (pose from EXIF/XMP)")
+    f.add_argument("frames", nargs="+", metavar="FRAME", help="JPEG/TIFF frames, or folders of them")
+    f.add_argument("--gcps", required=True, metavar="FILE", help="surveyed GCPs (CSV: name, easting/northing or lon/lat, height)")
+    f.add_argument("--gcps-crs", metavar="EPSG:n", help="CRS of the survey's coordinates (lon/lat columns: EPSG:4326)")
+    f.add_argument("--heights", choices=("ellipsoidal", "orthometric"), help="what the survey's heights are")
+    f.add_argument("--template", action="append", default=[], metavar="T",
+                   help="template image, or a folder of them; may be repeated (wins over --target-type)")
+    f.add_argument("--target-type", choices=sorted(BUILTIN_TARGETS) + sorted(CODED_TYPES),
+                   help="a built-in or coded (ArUco/AprilTag) target instead of a template")
+    f.add_argument("--target-size", metavar="SIZE", help="side of the target in metres, e.g. 0.6m (needed)")
+    f.add_argument("--gcp-pattern", default="GCP{id}", help="GCP name of a coded marker (default GCP{id})")
+    f.add_argument("--id-mapping", metavar="CSV", help="CSV of coded marker id and GCP name (wins over the pattern)")
+    f.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
+    f.add_argument("--project-id", required=True, metavar="ID", help="prefix of the output file names")
+    f.add_argument("--export", metavar="FORMATS", default="", help="any of odm,metashape,pix4d (comma separated)")
+    f.add_argument("--altitude", choices=("auto", "relative", "absolute"), default="auto",
+                   help="camera height from DJI RelativeAltitude + take-off height (auto prefers it) or the absolute altitude")
+    f.add_argument("--takeoff-height", type=float, metavar="M",
+                   help="take-off ground height in the survey's heights (default: the survey's median height)")
+    f.add_argument("--horizontal-m", type=float, default=5.0, help="GNSS horizontal uncertainty (default 5 m)")
+    f.add_argument("--vertical-m", type=float, default=10.0, help="altitude uncertainty (default 10 m)")
+    f.add_argument("--yaw-deg", type=float, default=5.0, help="yaw uncertainty (default 5 deg)")
+    f.add_argument("--tilt-deg", type=float, default=3.0, help="pitch/roll uncertainty (default 3 deg)")
+    f.add_argument("--local-crs", metavar="EPSG:n", help="projected CRS to work in (default: the survey's, or its UTM zone)")
+    f.add_argument("--min-threshold", type=float, default=0.75, help="floor of the correlation cut-off (default 0.75)")
+    f.add_argument("--no-rotation", action="store_true", help="search axis-aligned targets only (faster)")
+    f.add_argument("--max-workers", type=int, default=2, help="frames processed at once (default 2)")
+    f.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler address: frames run on its workers")
+    f.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+
     v = sub.add_parser("verify", help="check an audit log; exit 1 when the run must not be trusted")
     v.add_argument("audit", metavar="JSON")
     v.add_argument("--max-residual-m", type=float, default=0.05, help="residual budget in metres (default 0.05)")
@@ -153,12 +183,70 @@ def _detect(args) -> int:
     return 2 if failed else 0
 
 
+def _frames(args) -> int:
+    from .camera import PoseUncertainty
+    from .frames import FramesParams, frame_output_paths, parse_frame_exports, run_frames, write_frame_outputs
+    from .survey import read_survey
+    from .targets import resolve_templates
+
+    coded = args.target_type in CODED_TYPES and not args.template
+    size_m = None
+    if args.target_size:
+        from .targets import parse_size
+
+        value, unit = parse_size(args.target_size)
+        if unit != "m":
+            raise GcpError(f"--target-size '{args.target_size}': raw frames need the target side in metres (e.g. 0.6m)")
+        size_m = value
+    params = FramesParams(
+        uncertainty=PoseUncertainty(horizontal_m=args.horizontal_m, vertical_m=args.vertical_m, yaw_deg=args.yaw_deg,
+                                    tilt_deg=args.tilt_deg),
+        altitude=args.altitude, takeoff_z=args.takeoff_height, target_size_m=size_m, min_threshold=args.min_threshold,
+        rotation=not args.no_rotation, max_workers=args.max_workers, scheduler=args.scheduler, local_crs=args.local_crs,
+    )
+    if coded:
+        from .coded import read_id_mapping
+
+        params.coded, params.gcp_pattern = args.target_type, args.gcp_pattern
+        params.id_mapping = read_id_mapping(args.id_mapping) if args.id_mapping else None
+    params.check()
+    paths = frame_output_paths(args.out, args.project_id)
+    formats = parse_frame_exports(args.export)
+    templates = [] if coded else resolve_templates(args.template, args.target_type, args.target_size)
+    survey = read_survey(args.gcps, args.gcps_crs, args.heights)
+    try:
+        os.makedirs(args.out, exist_ok=True)
+    except OSError as exc:
+        raise GcpError(f"{args.out}: output folder cannot be created ({exc.strerror})") from None
+    show = not args.quiet and sys.stderr.isatty()
+    warn = None if args.quiet else (lambda m: print(f"warning: {m}", file=sys.stderr))
+    result = run_frames(args.frames, templates, survey, params, progress=_Bar(sys.stderr) if show else None,
+                        on_warning=warn)
+    skipped = [fr for fr in result.frames if fr["status"] != "ok"]
+    if len(skipped) == len(result.frames):
+        for fr in skipped:
+            print(f"error: {fr['reason']}", file=sys.stderr)
+        return 2
+    write_frame_outputs(result, args.out, args.project_id, formats, on_warning=warn)
+    for fr in skipped:
+        print(f"error: {fr['reason']}", file=sys.stderr)
+    if not args.quiet:
+        gcps = sorted({d.gcp_name for d in result.exported})
+        print(f"{len(result.exported)} observations of {len(gcps)} GCPs validated, {len(result.review)} for review, in "
+              f"{len(result.frames) - len(skipped)} of {len(result.frames)} frames; local CRS {result.crs}")
+        for key in ("observations", "review", "missing", "audit"):
+            print(f"  {key:<13}{paths[key]}")
+    return 2 if skipped else 0
+
+
 def main(argv: Optional[List[str]] = None) -> int:
     args = _parser().parse_args(argv)
     logging.basicConfig(level=logging.ERROR, format="%(message)s")
     try:
         if args.command == "detect":
             return _detect(args)
+        if args.command == "frames":
+            return _frames(args)
         from .audit import verify_run
 
         print(verify_run(args.audit, args.max_residual_m))

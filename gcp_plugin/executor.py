@@ -24,5 +24,22 @@ def task_pool(max_workers: int, scheduler: Optional[str] = None, jobs: Optional[
             yield pool
         return
     n = max(1, min(int(max_workers), int(jobs) if jobs else int(max_workers)))
-    with ThreadPoolExecutor(max_workers=n) as pool:
+    with _opencv_threads(1 if n > 1 else None), ThreadPoolExecutor(max_workers=n) as pool:
         yield pool
+
+
+@contextmanager
+def _opencv_threads(n: Optional[int]):
+    """OpenCV's own thread count for the duration (restored after): the jobs are the parallelism,
+    and OpenCV splitting each call over the same cores again only adds overhead."""
+    if n is None:
+        yield
+        return
+    import cv2
+
+    before = cv2.getNumThreads()
+    cv2.setNumThreads(n)
+    try:
+        yield
+    finally:
+        cv2.setNumThreads(before)

@@ -81,6 +81,65 @@ def write_csv(records: Iterable[Detection], path: str, fields: Sequence[str] = C
     return n
 
 
+# Raw frames (gcp_plugin.frames): one row per observation of a GCP in a frame, engine pixel
+# convention on the frame's *stored* pixel grid (the EXIF Orientation tag is reported in its own
+# column, never applied). predicted_x/y: where the camera pose put the GCP, before any fit.
+FRAME_FIELDS = (
+    "image_path", "gcp_name", "pixel_x", "pixel_y", "predicted_x", "predicted_y", "offset_px", "confidence",
+    "sigma_px", "scale", "angle_deg", "template", "marker_id", "exif_orientation", "survey_x", "survey_y",
+    "survey_z", "status", "reason", "reasons", "chip",
+)
+FRAME_NUMERIC = frozenset(("pixel_x", "pixel_y", "predicted_x", "predicted_y", "offset_px", "confidence", "sigma_px",
+                           "scale", "angle_deg", "exif_orientation", "survey_x", "survey_y", "survey_z"))
+MISSING_FIELDS = ("gcp_name", "image_path", "predicted_x", "predicted_y", "reason")
+
+
+def frame_row(d: Detection, orientation=None, chip=None) -> dict:
+    pred = d.predicted or (None, None)
+    offset = None if d.predicted is None else ((d.pixel[0] - pred[0]) ** 2 + (d.pixel[1] - pred[1]) ** 2) ** 0.5
+    surveyed = d.surveyed or (None, None, None)
+    return {
+        "image_path": d.file, "gcp_name": d.gcp_name,
+        "pixel_x": _fmt(d.pixel[0], 3), "pixel_y": _fmt(d.pixel[1], 3),
+        "predicted_x": _fmt(pred[0], 3), "predicted_y": _fmt(pred[1], 3), "offset_px": _fmt(offset, 3),
+        "confidence": _fmt(d.score, 4), "sigma_px": _fmt(d.sigma_px, 4), "scale": _fmt(d.scale, 4),
+        "angle_deg": _fmt(d.angle_deg, 2), "template": d.template, "marker_id": d.marker_id,
+        "exif_orientation": "" if orientation is None else str(int(orientation)),
+        "survey_x": _fmt(surveyed[0], 4), "survey_y": _fmt(surveyed[1], 4), "survey_z": _fmt(surveyed[2], 4),
+        "status": d.status, "reason": d.reason, "reasons": ";".join(d.reasons), "chip": chip,
+    }
+
+
+def write_frame_csv(records: Iterable[Detection], path: str, orientations: Optional[Dict[str, Optional[int]]] = None,
+                    chips: Optional[Dict[int, str]] = None) -> int:
+    """Frame observations (or review rows) to ``path`` in the order given; ``chips`` maps id(record)
+    to the chip image's path (relative to the CSV's folder). Returns the number of rows."""
+    n = 0
+    with atomic_open(path, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(FRAME_FIELDS), lineterminator="\n")
+        writer.writeheader()
+        for d in records:
+            row = frame_row(d, (orientations or {}).get(d.file), (chips or {}).get(id(d)))
+            writer.writerow({k: row[k] if k in FRAME_NUMERIC else csv_safe(row[k]) for k in FRAME_FIELDS})
+            n += 1
+    return n
+
+
+def write_missing_csv(rows: Iterable[dict], path: str) -> int:
+    """GCPs predicted inside a frame but not observed there (and GCPs observed in no frame: no image)."""
+    n = 0
+    with atomic_open(path, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(MISSING_FIELDS), lineterminator="\n")
+        writer.writeheader()
+        for r in rows:
+            pred = r.get("predicted") or (None, None)
+            writer.writerow({"gcp_name": csv_safe(r["gcp_name"]), "image_path": csv_safe(r.get("image_path")),
+                             "predicted_x": _fmt(pred[0], 3), "predicted_y": _fmt(pred[1], 3),
+                             "reason": csv_safe(r.get("reason"))})
+            n += 1
+    return n
+
+
 # ---------------------------------------------------------------------------------------------
 # Control exports for photogrammetry software. Each takes the validated control of an
 # association (``Association.exportable``: ``associate.Match`` objects) and the CRS the survey
@@ -172,6 +231,10 @@ def write_odm_gcp_list(path: str, matches: Sequence, crs, image_name=os.path.bas
     ``(p + 0.5 - size/2) / max(w, h)`` (``features.normalized_image_coordinates``), so whole
     numbers are pixel centres: the centre of the top-left pixel is (0, 0). The engine's
     corner-origin coordinates are shifted by -0.5 px on both axes.
+
+    Several observations per GCP (raw frames: one line per frame that sees it) are simply
+    several lines with the same geo_x geo_y geo_z and gcp_name, as ODM expects; every line has
+    at least the six fields ODM's ``GCPFile`` needs, so none is reported as malformed.
 
     Image names are ``image_name(Detection.file)`` (default the file name): ODM and OpenSfM
     split lines on whitespace, so a name with a space is refused. Warnings: fewer than

@@ -7,7 +7,7 @@ that reads pixels opens its own dataset handle, so tiles can be read from severa
 import os
 import warnings
 from dataclasses import dataclass
-from typing import List, Optional, Tuple
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -66,6 +66,7 @@ class RasterInfo:
     transform: Tuple[float, float, float, float, float, float]
     georeferenced: bool
     why_not_georeferenced: Optional[str]
+    overviews: Tuple[int, ...] = ()  # decimation factors of the raster's overviews (GeoTIFF: internal or .ovr)
 
 
 def first_line(exc: BaseException, default: str = "") -> str:
@@ -150,6 +151,7 @@ def _raster_info(path: str) -> RasterInfo:
             transform=(t.a, t.b, t.c, t.d, t.e, t.f),
             georeferenced=why is None,
             why_not_georeferenced=why,
+            overviews=tuple(int(f) for f in src.overviews(1)),
         )
 
 
@@ -171,16 +173,35 @@ def _band_roles(src) -> Tuple[List[int], Optional[int]]:
 _LUMA = np.array([0.299, 0.587, 0.114], dtype=np.float32)
 
 
-def read_tile(path: str, tile: Tile) -> Tuple[np.ndarray, np.ndarray]:
+def read_tile(path: str, tile: Tile, factor: int = 1) -> Tuple[np.ndarray, np.ndarray]:
     """Read one tile as a float32 grey image (rows, cols) and a boolean valid-data mask.
 
     Colour is taken from the bands' colour interpretation (rasterio delivers RGB in
     band order, never BGR); a palette band is expanded through its colour table; nodata
     values, alpha and internal masks, and non-finite floats, are all marked invalid.
     Invalid pixels are filled with the mean of the valid ones so they add no edges.
+
+    With ``factor`` > 1 the tile is read decimated by that factor (rounded up), which GDAL takes
+    from the raster's overview of that factor when there is one (see :func:`overview_factor`).
     """
-    with _gdal_env():
-        data, valid = _read_bands(path, tile)
+    with _gdal_env(), _open(path) as src:
+        return _to_grey(*_read_bands(src, tile, factor))
+
+
+def read_windows(path: str, tiles: Sequence[Tile]) -> List[Tuple[np.ndarray, np.ndarray]]:
+    """Several full-resolution windows of one raster through one dataset handle (see read_tile)."""
+    with _gdal_env(), _open(path) as src:
+        return [_to_grey(*_read_bands(src, t, 1)) for t in tiles]
+
+
+def overview_factor(info: RasterInfo, finest_level: float) -> int:
+    """The largest overview factor of ``info`` (2, 4, ...) no coarser than ``finest_level``, the
+    decimation of the search's finest level; 1 when there is none (read full resolution)."""
+    usable = [f for f in info.overviews if 2 <= f <= finest_level]
+    return max(usable) if usable else 1
+
+
+def _to_grey(data: np.ndarray, valid: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
     if data.dtype.kind == "f":
         finite = np.all(np.isfinite(data), axis=0)
         valid &= finite
@@ -205,33 +226,37 @@ def _grey(data: np.ndarray) -> np.ndarray:
     return np.tensordot(_LUMA, data[:3].astype(np.float32), axes=1).astype(np.float32)
 
 
-def _read_bands(path: str, tile: Tile) -> Tuple[np.ndarray, np.ndarray]:
-    """The tile's colour bands (palette expanded) and the mask of pixels valid in every band and alpha."""
+def _read_bands(src, tile: Tile, factor: int = 1) -> Tuple[np.ndarray, np.ndarray]:
+    """The tile's colour bands (palette expanded) and the mask of pixels valid in every band and
+    alpha, decimated by ``factor`` (nearest: an overview of that factor is read as it is)."""
     from rasterio.enums import ColorInterp, MaskFlags
     from rasterio.windows import Window
 
-    with _open(path) as src:
-        window = Window(tile.col, tile.row, tile.width, tile.height)
-        bands, alpha = _band_roles(src)
-        data = src.read(bands, window=window)
-        if all(src.mask_flag_enums[b - 1] == [MaskFlags.all_valid] for b in bands):
-            valid = np.ones(data.shape[1:], dtype=bool)  # no nodata, mask or alpha: nothing to read
-        else:
-            valid = np.all(src.read_masks(bands, window=window) > 0, axis=0)
-        if alpha is not None:
-            valid &= src.read(alpha, window=window) > 0
-        if len(bands) == 1 and src.colorinterp[bands[0] - 1] == ColorInterp.palette:
-            try:
-                cmap = src.colormap(bands[0])
-            except ValueError:
-                cmap = None
-            if cmap:
-                lut = np.zeros((max(256, max(cmap) + 1), 3), dtype=np.float32)
-                for k, rgba in cmap.items():
-                    lut[k] = rgba[:3]
-                index = data[0].astype(np.int64)
-                valid &= (index >= 0) & (index < len(lut))  # a value past the table has no colour
-                data = np.moveaxis(lut[np.clip(index, 0, len(lut) - 1)], -1, 0)
+    window = Window(tile.col, tile.row, tile.width, tile.height)
+    shape = None
+    if factor > 1:
+        shape = (max(1, -(-tile.height // factor)), max(1, -(-tile.width // factor)))
+    bands, alpha = _band_roles(src)
+    data = src.read(bands, window=window, out_shape=None if shape is None else (len(bands),) + shape)
+    if all(src.mask_flag_enums[b - 1] == [MaskFlags.all_valid] for b in bands):
+        valid = np.ones(data.shape[1:], dtype=bool)  # no nodata, mask or alpha: nothing to read
+    else:
+        valid = np.all(src.read_masks(bands, window=window, out_shape=None if shape is None else
+                                      (len(bands),) + shape) > 0, axis=0)
+    if alpha is not None:
+        valid &= src.read(alpha, window=window, out_shape=shape) > 0
+    if len(bands) == 1 and src.colorinterp[bands[0] - 1] == ColorInterp.palette:
+        try:
+            cmap = src.colormap(bands[0])
+        except ValueError:
+            cmap = None
+        if cmap:
+            lut = np.zeros((max(256, max(cmap) + 1), 3), dtype=np.float32)
+            for k, rgba in cmap.items():
+                lut[k] = rgba[:3]
+            index = data[0].astype(np.int64)
+            valid &= (index >= 0) & (index < len(lut))  # a value past the table has no colour
+            data = np.moveaxis(lut[np.clip(index, 0, len(lut) - 1)], -1, 0)
     return data, valid
 
 

@@ -313,12 +313,19 @@ def coarse_candidates(
     k_sigma: float,
     max_candidates: int,
     cancelled: Optional[Callable[[], bool]] = None,
+    full_shape: Optional[Tuple[int, int]] = None,
 ) -> Tuple[List[Candidate], int]:
-    """Candidates of one (normalised) tile in tile coordinates after NMS (the strongest
-    ``max_candidates``), and how many distinct places there were before that cap."""
+    """Candidates of one tile in full-resolution tile coordinates after NMS (the strongest
+    ``max_candidates``), and how many distinct places passed the threshold before that cap.
+
+    ``grey`` is the tile at full resolution or, with ``full_shape`` (rows, cols at full
+    resolution), already decimated (read from an overview); every search level must then be at
+    least as coarse as ``grey``.
+    """
     import cv2
 
-    h, w = grey.shape
+    h, w = full_shape or grey.shape
+    gx, gy = w / grey.shape[1], h / grey.shape[0]  # full-resolution pixels per pixel of ``grey``
     integral = cv2.integral(valid.astype(np.uint8))
     floor = max(0.0, min_threshold - COARSE_MARGIN)
     found: List[Candidate] = []
@@ -330,7 +337,8 @@ def coarse_candidates(
         if search.full_size > min(h, w):
             continue
         if search.level not in levels:
-            levels[search.level] = _level(grey, search.level, octaves)
+            small, sx, sy = _level(grey, search.level / gx, octaves)
+            levels[search.level] = (small, sx * gx, sy * gy)
         small, sx, sy = levels[search.level]
         bank = plan.banks[(search.template, search.size)]
         if bank.size > min(small.shape):
@@ -348,9 +356,10 @@ def coarse_candidates(
         cx, cy = opencv_corner_to_centre(xs.astype(np.float64), ys.astype(np.float64), bank.size, bank.size)
         cx, cy = cx * sx, cy * sy
         half = search.full_size / 2.0
-        for i in range(len(xs)):
-            x0, y0 = int(max(0, math.floor(cx[i] - half))), int(max(0, math.floor(cy[i] - half)))
-            x1, y1 = int(min(w, math.ceil(cx[i] + half))), int(min(h, math.ceil(cy[i] + half)))
+        vh, vw = valid.shape
+        for i in range(len(xs)):  # the valid share under the footprint, on the mask's own grid
+            x0, y0 = int(max(0, math.floor((cx[i] - half) / gx))), int(max(0, math.floor((cy[i] - half) / gy)))
+            x1, y1 = int(min(vw, math.ceil((cx[i] + half) / gx))), int(min(vh, math.ceil((cy[i] + half) / gy)))
             area = max(1, (x1 - x0) * (y1 - y0))
             box = integral[y1, x1] - integral[y0, x1] - integral[y1, x0] + integral[y0, x0]
             found.append(Candidate(

@@ -18,7 +18,17 @@ import numpy as np
 from .errors import Cancelled, CrsError, GcpError, InputError
 from .gate import Aoi, apply_gate
 from .georef import Georef, TransformerCache, build_georef, crs_label, parse_crs
-from .io import RasterInfo, Tile, file_sha256, first_line, plan_tiles, raster_info, read_tile
+from .io import (
+    RasterInfo,
+    Tile,
+    file_sha256,
+    first_line,
+    overview_factor,
+    plan_tiles,
+    raster_info,
+    read_tile,
+    read_windows,
+)
 from .match import COARSE_KERNEL, Candidate, SearchPlan, build_plan, coarse_candidates, suppress
 from .projdata import ensure_proj_data
 from .records import VALIDATED, Detection
@@ -68,7 +78,7 @@ class DetectParams:
         return d
 
 
-SCALE_RATIO = 1.25  # steps of a scale range: the coarse search and the verification scan cover +-12 %
+SCALE_RATIO = 1.3  # steps of a scale range: the coarse search and the verification scan cover +-14 %
 
 
 def parse_scales(text: str) -> Tuple[float, ...]:
@@ -150,6 +160,7 @@ class _FileJob:
     report: dict = field(default_factory=dict)
     plan: Optional[SearchPlan] = None
     georef: Optional[Georef] = None
+    factor: int = 1  # overview factor of the coarse search (1: full-resolution reads)
 
 
 def coded_tile(grey, valid, params: DetectParams):
@@ -195,22 +206,56 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
     return suppress(hits), raw
 
 
-def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectParams, cancelled=None):
+def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectParams, cancelled=None,
+             factor: int = 1):
     """Read and search one tile: ("ok", (candidates, raw)), ("empty", None) or ("error", reason).
 
+    With ``factor`` > 1 (the raster has an overview that fine, see io.overview_factor) the coarse
+    search reads the tile from that overview and only windows around its candidates are read at
+    full resolution; otherwise the tile is read once at full resolution and decimated in memory.
     A plain function of plain inputs, so it runs in a local thread or on a Dask worker alike.
     """
     if cancelled is not None and cancelled():
         raise Cancelled("cancelled")
+    overview = factor > 1 and plan is not None and not params.coded
     try:
-        grey, valid = read_tile(path, tile)
+        grey, valid = read_tile(path, tile, factor if overview else 1)
     except GcpError:
         raise
     except Exception as exc:  # GDAL/rasterio read failure of one tile: logged, the run goes on
         return "error", first_line(exc)
     if not valid.any():
         return "empty", None
-    return "ok", search_tile(grey, valid, plan, params, cancelled)
+    if not overview:
+        return "ok", search_tile(grey, valid, plan, params, cancelled)
+    cands, raw = coarse_candidates(grey, valid, plan, params.min_threshold, params.k_sigma,
+                                   params.max_candidates_per_tile, cancelled, full_shape=(tile.height, tile.width))
+    del grey, valid
+    boxes = []
+    for c in cands:  # the full-resolution neighbourhood verify and refine use, clipped to the tile
+        reach = verify_reach(c.footprint, search_margin(c.footprint)) + 2
+        x0, y0 = max(0, int(math.floor(c.x - reach))), max(0, int(math.floor(c.y - reach)))
+        x1, y1 = min(tile.width, int(math.ceil(c.x + reach))), min(tile.height, int(math.ceil(c.y + reach)))
+        boxes.append(Tile(len(boxes), tile.col + x0, tile.row + y0, x1 - x0, y1 - y0))
+    try:
+        windows = read_windows(path, boxes)
+    except GcpError:
+        raise
+    except Exception as exc:
+        return "error", first_line(exc)
+    hits = []
+    for c, box, (g, _) in zip(cands, boxes, windows):
+        if cancelled is not None and cancelled():
+            raise Cancelled("cancelled")
+        dx, dy = box.col - tile.col, box.row - tile.row
+        c.x, c.y = c.x - dx, c.y - dy
+        hit = verify(g, plan, c, search_margin(c.footprint), params.min_threshold)
+        if hit is None or hit.score < params.min_threshold:
+            continue
+        refine(g, plan, hit)
+        hit.x, hit.y = hit.x + dx, hit.y + dy
+        hits.append(hit)
+    return "ok", (suppress(hits), raw)
 
 
 def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, cancelled, warn) -> List[Candidate]:
@@ -220,7 +265,7 @@ def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, ca
     results: Dict[int, tuple] = {}
     remote = bool(params.scheduler)  # a remote job cannot call back into this process
     with task_pool(params.max_workers, params.scheduler, len(job.tiles)) as pool:
-        futures = {pool.submit(tile_job, job.path, t, plan, params, None if remote else cancelled): t
+        futures = {pool.submit(tile_job, job.path, t, plan, params, None if remote else cancelled, job.factor): t
                    for t in job.tiles}
         try:
             for fut in as_completed(futures):
@@ -390,7 +435,9 @@ def run_detection(
             continue
         job.georef = georef
         job.tiles = plan_tiles(info.width, info.height, chunk, overlap)
-        report.update(tiles=len(job.tiles), chunk_size=chunk, overlap=overlap)
+        if job.plan is not None:
+            job.factor = overview_factor(info, min(s.level for s in job.plan.searches))
+        report.update(tiles=len(job.tiles), chunk_size=chunk, overlap=overlap, overview_factor=job.factor)
         if georef is None:
             warn(f"{path}: {info.why_not_georeferenced}; hits are reported in pixel space with status review "
                  f"(no_georeference)")

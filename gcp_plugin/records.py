@@ -24,6 +24,12 @@ REASONS = {
     "code_far_from_survey": "the coded target's ID names a surveyed point farther than match_radius_m away",
     "ambiguous_match": "another detection or surveyed point is almost as close: the identity is uncertain",
     "residual_exceeds_budget": "the horizontal residual to the surveyed point exceeds residual_budget_m",
+    # Raw frames (gcp_plugin.frames): association of detections with GCPs predicted from the camera pose.
+    "frame_fit_outlier": "the observation disagrees with the frame's other observations (robust fit of predicted "
+                         "vs detected positions), or no consistent fit of the frame claims it",
+    "inconsistent_across_frames": "the GCP's target looks different here than in its other frames (size or "
+                                  "orientation on the ground)",
+    "unassigned_detection": "a target found in a frame that matches no predicted GCP",
 }
 
 
@@ -57,13 +63,15 @@ class Detection:
     status: str = REVIEW
     reason: Optional[str] = None
     reasons: List[str] = field(default_factory=list)
+    # Raw frames: where the camera pose put the GCP (pixels, the stored grid), before any fit.
+    predicted: Optional[Tuple[float, float]] = None
 
     def sort_key(self):
         return (self.file, self.pixel[1], self.pixel[0], self.template)
 
     def to_dict(self) -> dict:
         d = asdict(self)
-        for key in ("pixel", "projected", "geographic", "surveyed"):
+        for key in ("pixel", "projected", "geographic", "surveyed", "predicted"):
             if d[key] is not None:
                 d[key] = [None if v is None else float(v) for v in d[key]]
         return d

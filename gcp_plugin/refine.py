@@ -170,7 +170,7 @@ def is_point_symmetric(template: np.ndarray, min_score: float = 0.9) -> bool:
     return denom > 0 and float((a * b).sum()) / denom >= min_score
 
 
-# The coarse search is off by up to half a scale step (pipeline.SCALE_RATIO 1.25: +-12 %), a few
+# The coarse search is off by up to half a scale step (pipeline.SCALE_RATIO 1.3: +-14 %), a few
 # degrees and about one coarse pixel. Verification first settles scale and angle on a patch
 # resampled so the target is MID_KERNEL px across (cheap, and sharp enough to tell a target from
 # a look-alike), then measures the score and position once at full resolution.
@@ -222,6 +222,26 @@ def _window(grey, x, y, reach):
     return x0, y0, x1, y1
 
 
+def _scale_scan(look, start: int, n: int, tie: float):
+    """Scores of a scale scan (-inf where not looked at): from ``start`` and its neighbours outwards,
+    only while the best score, or a score within ``tie`` of it at the larger end, sits at the edge
+    of what was looked at. None when a look leaves the image."""
+    vals = np.full(n, -np.inf)
+    todo = [k for k in (start - 1, start, start + 1) if 0 <= k < n]
+    while todo:
+        for k in todo:
+            c = look(k)
+            if c is None:
+                return None
+            vals[k] = c[0]
+        seen = np.nonzero(np.isfinite(vals))[0]
+        lo, hi = int(seen.min()), int(seen.max())
+        best = int(np.argmax(vals))
+        top = int(np.nonzero(vals >= vals[best] - tie)[0].max())
+        todo = ([lo - 1] if best == lo and lo > 0 else []) + ([hi + 1] if top == hi and hi < n - 1 else [])
+    return vals
+
+
 def verify_reach(footprint: float, search_px: float) -> float:
     """Half-side of the square :func:`verify` reads around a candidate of ``footprint`` px."""
     return 0.5 * footprint * VERIFY_FACTORS[-1] + search_px + max(1.0, footprint / MID_KERNEL) + 1.0
@@ -259,11 +279,8 @@ def verify(grey: np.ndarray, plan, cand, search_px: float, min_score: float = -1
     first = look(1.0)
     if first is None or first[0] < min_score - VERIFY_FIRST_MARGIN:
         return None
-    scan = [look(f) for f in VERIFY_FACTORS]
-    if any(c is None for c in scan):
-        return None
-    vals = np.array([c[0] for c in scan])
-    if vals.max() < min_score - VERIFY_REJECT_MARGIN:
+    vals = _scale_scan(lambda k: look(VERIFY_FACTORS[k]), VERIFY_FACTORS.index(1.0), len(VERIFY_FACTORS), SCALE_TIE)
+    if vals is None or vals.max() < min_score - VERIFY_REJECT_MARGIN:
         return None
     # Self-similar targets (a checkerboard) score alike at every scale inside their own extent:
     # the largest scale that is as good as the best is the real one.

@@ -29,7 +29,7 @@ REQUIREMENTS=requirements-qgis340.txt
 # relies on: a Debian pyproj inside a venv finds its data folder through the `proj` tool on PATH,
 # and without it warns on import (as a normal install with recommends, and Debian 12's, has it).
 APT_PACKAGES=(ca-certificates qgis python3-qgis qgis-providers python3-rasterio python3-pyproj python3-gdal
-              python3-scipy python3-venv python3-pip proj-bin)
+              python3-scipy python3-venv python3-pip proj-bin python3-pil)
 # Everything the root file system is made from: a change here rebuilds it.
 RECIPE="recipe=1 suite=$SUITE mirror=$MIRROR variant=minbase no-recommends packages=${APT_PACKAGES[*]}"
 MARKER=.gcp-detect-rootfs

@@ -231,7 +231,8 @@ def test_parameters_out_of_range(tmp_path, kw, pattern):
 
 def test_reason_codes_follow_the_gate_codes_in_one_list():
     order = list(REASONS)
-    assert order[-len(NEW_REASONS):] == list(NEW_REASONS)
+    start = order.index(NEW_REASONS[0])
+    assert order[start:start + len(NEW_REASONS)] == list(NEW_REASONS)
     assert order.index("ambiguous") < order.index("duplicate")
     d = _det(0, 0, status=REVIEW, reasons=["nodata"])
     for code in reversed(NEW_REASONS):

@@ -1,0 +1,132 @@
+"""Raw-frame speed: frames per second on 20 MPix JPEGs, with and without pose predictions.
+
+In one run on this machine, each variant in its own subprocess (its own peak memory):
+
+- ``floor``: decode every frame in full (colour, as any reader must) and nothing else;
+- ``poses``: ``frames.run_frames`` with the poses in the tags (default uncertainties: 5 m, 10 m,
+  5 deg, 3 deg), i.e. windows around the predictions only;
+- ``no-poses``: the orthophoto engine over the whole frame (``pipeline.run_detection``, the frame
+  as an ungeoreferenced raster, scales around the expected target size): what searching without
+  predictions costs.
+
+Times are printed as frames per second and as ratios to the floor. Run:
+
+    .venv/bin/python benchmarks/frames.py [--frames 6] [--workers 2] [--out build/bench]
+
+Rendering the frames is not timed (about 15 s per 20 MPix frame, cached in --out).
+"""
+
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "build", "pkgroot"))
+
+WIDTH, HEIGHT, FOCAL_PX, HEIGHT_M, TARGET_M = 5472, 3648, 3650.0, 80.0, 0.6
+CRS, CENTRE = "EPSG:32633", (650000.0, 5000000.0)
+
+
+def _variant(kind: str, folder: str, workers: int) -> dict:
+    import resource
+
+    import cv2
+    import numpy as np
+
+    frames = sorted(os.path.join(folder, n) for n in os.listdir(folder) if n.endswith(".JPG"))
+    t = time.perf_counter()
+    found = None
+    if kind == "floor":
+        for p in frames:
+            cv2.imdecode(np.fromfile(p, dtype=np.uint8), cv2.IMREAD_COLOR | cv2.IMREAD_IGNORE_ORIENTATION)
+    elif kind == "floor-grey":
+        for p in frames:
+            cv2.imdecode(np.fromfile(p, dtype=np.uint8), cv2.IMREAD_GRAYSCALE | cv2.IMREAD_IGNORE_ORIENTATION)
+    elif kind == "poses":
+        from gcp_detect.gcp_plugin.frames import FramesParams, run_frames
+        from gcp_detect.gcp_plugin.survey import read_survey
+        from gcp_detect.gcp_plugin.targets import resolve_templates
+
+        survey = read_survey(os.path.join(folder, "gcps.csv"), CRS)
+        result = run_frames(frames, resolve_templates([], "checkerboard", f"{TARGET_M}m"), survey,
+                            FramesParams(max_workers=workers))
+        found = len(result.exported)
+        truth = json.load(open(os.path.join(folder, "truth.json")))
+        errors = []
+        for o in result.exported:
+            uv = truth.get(os.path.basename(o.file), {}).get(o.gcp_name)
+            errors.append(math.hypot(o.pixel[0] - uv[0], o.pixel[1] - uv[1]) if uv else float("inf"))
+        expected = sum(len(v) for v in truth.values())
+        found = f"{found}/{expected}, max err {max(errors):.3f} px" if errors else f"0/{expected}"
+    else:
+        from gcp_detect.gcp_plugin.pipeline import DetectParams, parse_scales, run_detection
+        from gcp_detect.gcp_plugin.targets import Template, render_target
+
+        px = TARGET_M * FOCAL_PX / HEIGHT_M / 64.0  # the template is drawn at 64 px
+        params = DetectParams(scales=parse_scales(f"{px * 0.85:.4f}:{px * 1.2:.4f}"), max_workers=workers)
+        template = Template("checkerboard", render_target("checkerboard", 64))
+        result = run_detection(frames, [template], params, hash_inputs=False)
+        found = len(result.records)
+    seconds = time.perf_counter() - t
+    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    return {"seconds": seconds, "fps": len(frames) / seconds, "peak_mb": peak_mb, "found": found, "frames": len(frames)}
+
+
+def _render(folder: str, n: int) -> None:
+    from gcp_detect.gcp_plugin import synthetic_frames as sf
+
+    scene = sf.make_scene(CRS, CENTRE, n_gcps=9, spacing_m=40.0, size_m=TARGET_M, n_decoys=2, n_distractors=40,
+                          extent_m=160.0, seed=5)
+    sf.write_survey(os.path.join(folder, "gcps.csv"), scene)
+    cols = max(1, int(math.ceil(math.sqrt(n))))
+    poses = sf.flight(scene, CENTRE, HEIGHT_M, FOCAL_PX, WIDTH, HEIGHT, rows=int(math.ceil(n / cols)), cols=cols,
+                      step_m=(30.0, 25.0), pitches=(-90.0, -80.0), seed=5)[:n]
+    truth = {}
+    for k, pose in enumerate(poses):
+        path = os.path.join(folder, f"DJI_{k:04d}.JPG")
+        a = 2 * math.pi * k / max(1, n)
+        err = sf.PoseError(3.0 * math.cos(a), 3.0 * math.sin(a), 2.0, 1.5, 0.5, -0.5)
+        fr = sf.write_frame(path, scene, pose, err, supersample=1, target_supersample=6)
+        truth[os.path.basename(path)] = fr.truth
+        print(f"rendered {path}: {len(fr.truth)} GCPs", file=sys.stderr)
+    with open(os.path.join(folder, "truth.json"), "w") as fh:
+        json.dump(truth, fh)
+
+
+def main() -> int:
+    if len(sys.argv) > 1 and sys.argv[1] == "--variant":
+        print(json.dumps(_variant(sys.argv[2], sys.argv[3], int(sys.argv[4]))))
+        return 0
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--frames", type=int, default=6)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--out", default=os.path.join(ROOT, "build", "bench"))
+    ap.add_argument("--variants", default="floor,floor-grey,poses,no-poses")
+    args = ap.parse_args()
+    folder = os.path.join(args.out, f"frames_{args.frames}")
+    os.makedirs(folder, exist_ok=True)
+    if not os.path.exists(os.path.join(folder, "truth.json")):
+        _render(folder, args.frames)
+    rows = {}
+    for kind in args.variants.split(","):
+        proc = subprocess.run([sys.executable, __file__, "--variant", kind, folder, str(args.workers)],
+                              capture_output=True, text=True, check=True)
+        rows[kind] = json.loads(proc.stdout.strip().splitlines()[-1])
+        print(f"done: {kind} {rows[kind]}", file=sys.stderr)
+    floor = rows.get("floor", {}).get("seconds")
+    print(f"{args.frames} frames of {WIDTH}x{HEIGHT} px, {args.workers} workers")
+    print("| variant | s | frames/s | x floor | peak MB | found |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for kind, r in rows.items():
+        ratio = f"{r['seconds'] / floor:.1f}x" if floor else ""
+        print(f"| {kind} | {r['seconds']:.1f} | {r['fps']:.2f} | {ratio} | {r['peak_mb']:.0f} | {r['found']} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
