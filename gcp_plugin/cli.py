@@ -57,7 +57,7 @@ def _parser() -> argparse.ArgumentParser:
     d.add_argument("--aoi", metavar="FILE", help="polygon file (GeoJSON, GeoPackage, shapefile): markers outside go to review")
     d.add_argument("--chunk-size", type=int, default=2048, help="tile size in px (default 2048)")
     d.add_argument("--overlap", type=int, default=None,
-                   help="tile overlap in px; default 256, raised automatically to the largest template footprint")
+                   help="tile overlap in px; default: what the largest template needs (at least 64; 256 for coded targets)")
     d.add_argument("--max-workers", type=int, default=4, help="tiles read and matched at once (default 4)")
     d.add_argument("--scheduler", metavar="ADDRESS",
                    help="a Dask scheduler (tcp://host:8786): tiles run on its workers, which need the engine and "

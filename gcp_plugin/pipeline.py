@@ -43,7 +43,7 @@ Progress = Callable[..., None]
 @dataclass
 class DetectParams:
     chunk_size: int = 2048
-    overlap: Optional[int] = None  # None: 256 px, raised to what the largest template needs
+    overlap: Optional[int] = None  # None: what the largest template needs (needed_overlap), at least 64 px
     max_workers: int = 4
     min_threshold: float = 0.75
     k_sigma: float = 1.5
@@ -112,7 +112,8 @@ def needed_overlap(footprint: float) -> int:
     return int(math.ceil(2 * verify_reach(footprint, search_margin(footprint)) + 2))
 
 
-DEFAULT_OVERLAP = 256
+DEFAULT_OVERLAP = 256  # coded targets (their size is not known before decoding)
+MIN_OVERLAP = 64  # the automatic overlap of template searches: what the largest template needs, at least this
 
 
 def tiling(params: DetectParams, plan: SearchPlan) -> Tuple[int, int]:
@@ -121,7 +122,7 @@ def tiling(params: DetectParams, plan: SearchPlan) -> Tuple[int, int]:
     big = max(plan.searches, key=lambda s: (s.full_size, s.scale))
     need = needed_overlap(big.full_size)
     if params.overlap is None:
-        overlap = max(DEFAULT_OVERLAP, need)
+        overlap = max(MIN_OVERLAP, need)
         return max(params.chunk_size, 2 * overlap), overlap
     if need > params.overlap:
         name = plan.templates[big.template].name

@@ -213,289 +213,289 @@
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="144" />
-            <source>Overlap between neighbouring tiles, so no target is cut at a seam. Empty: 256 px, raised automatically to the largest template footprint. A value that is too small is refused.</source>
+            <source>Overlap between neighbouring tiles, so no target is cut at a seam. Empty: what the largest template footprint needs with its verification window (at least 64 px; 256 px for coded targets). A value that is too small is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="148" />
+            <location filename="../processing/detect_targets.py" line="149" />
             <source>Parallel tiles</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="150" />
+            <location filename="../processing/detect_targets.py" line="151" />
             <source>Tiles read and matched at once; each has its own dataset handle. Results do not depend on it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="154" />
+            <location filename="../processing/detect_targets.py" line="155" />
             <source>Dask scheduler</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="155" />
+            <location filename="../processing/detect_targets.py" line="156" />
             <source>Address of a Dask scheduler (tcp://host:8786): the tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="160" />
+            <location filename="../processing/detect_targets.py" line="161" />
             <source>Minimum correlation</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="162" />
+            <location filename="../processing/detect_targets.py" line="163" />
             <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="166" />
+            <location filename="../processing/detect_targets.py" line="167" />
             <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="168" />
+            <location filename="../processing/detect_targets.py" line="169" />
             <source>Cut-off = max(minimum correlation, mean + k x std of the correlation surface). Raise to 2-2.5 when a tile floods with candidates.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="172" />
+            <location filename="../processing/detect_targets.py" line="173" />
             <source>Template scales</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="174" />
+            <location filename="../processing/detect_targets.py" line="175" />
             <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 12 %.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="178" />
+            <location filename="../processing/detect_targets.py" line="179" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="179" />
+            <location filename="../processing/detect_targets.py" line="180" />
             <source>Project identifier written into the audit log.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="182" />
+            <location filename="../processing/detect_targets.py" line="183" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="183" />
+            <location filename="../processing/detect_targets.py" line="184" />
             <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="187" />
+            <location filename="../processing/detect_targets.py" line="188" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="188" />
+            <location filename="../processing/detect_targets.py" line="189" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="191" />
+            <location filename="../processing/detect_targets.py" line="192" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="192" />
+            <location filename="../processing/detect_targets.py" line="193" />
             <source>ellipsoidal</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="192" />
+            <location filename="../processing/detect_targets.py" line="193" />
             <source>not declared</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="192" />
+            <location filename="../processing/detect_targets.py" line="193" />
             <source>orthometric</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="193" />
+            <location filename="../processing/detect_targets.py" line="194" />
             <source>Carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="196" />
+            <location filename="../processing/detect_targets.py" line="197" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="198" />
+            <location filename="../processing/detect_targets.py" line="199" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="201" />
+            <location filename="../processing/detect_targets.py" line="202" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="203" />
+            <location filename="../processing/detect_targets.py" line="204" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="206" />
+            <location filename="../processing/detect_targets.py" line="207" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="208" />
+            <location filename="../processing/detect_targets.py" line="209" />
             <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="212" />
+            <location filename="../processing/detect_targets.py" line="213" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="214" />
+            <location filename="../processing/detect_targets.py" line="215" />
             <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="218" />
+            <location filename="../processing/detect_targets.py" line="219" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="220" />
+            <location filename="../processing/detect_targets.py" line="221" />
             <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="224" />
-            <location filename="../processing/detect_targets.py" line="244" />
+            <location filename="../processing/detect_targets.py" line="225" />
+            <location filename="../processing/detect_targets.py" line="245" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="225" />
+            <location filename="../processing/detect_targets.py" line="226" />
             <source>Markers that passed every check, in the target CRS.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="228" />
-            <location filename="../processing/detect_targets.py" line="245" />
+            <location filename="../processing/detect_targets.py" line="229" />
+            <location filename="../processing/detect_targets.py" line="246" />
             <source>Markers for review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="229" />
+            <location filename="../processing/detect_targets.py" line="230" />
             <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="232" />
+            <location filename="../processing/detect_targets.py" line="233" />
             <source>Surveyed GCPs not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="234" />
+            <location filename="../processing/detect_targets.py" line="235" />
             <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="237" />
+            <location filename="../processing/detect_targets.py" line="238" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="237" />
+            <location filename="../processing/detect_targets.py" line="238" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="238" />
+            <location filename="../processing/detect_targets.py" line="239" />
             <source>Audit JSON: summary, parameters, inputs with SHA-256, versions, every detection.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="241" />
+            <location filename="../processing/detect_targets.py" line="242" />
             <source>CSV files (*.csv)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="241" />
+            <location filename="../processing/detect_targets.py" line="242" />
             <source>Export CSV</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="242" />
+            <location filename="../processing/detect_targets.py" line="243" />
             <source>Validated markers as CSV (image_path, pixel_x, pixel_y, projected_x, projected_y, confidence, ...).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="246" />
+            <location filename="../processing/detect_targets.py" line="247" />
             <source>Target CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="256" />
-            <location filename="../processing/detect_targets.py" line="284" />
+            <location filename="../processing/detect_targets.py" line="257" />
+            <location filename="../processing/detect_targets.py" line="285" />
             <source>no input raster given</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="258" />
+            <location filename="../processing/detect_targets.py" line="259" />
             <source>Incorrect parameter value for {name}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="277" />
+            <location filename="../processing/detect_targets.py" line="278" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="331" />
+            <location filename="../processing/detect_targets.py" line="332" />
             <source>the AOI layer holds no polygon</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="350" />
+            <location filename="../processing/detect_targets.py" line="351" />
             <source>no input could be processed: </source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="354" />
+            <location filename="../processing/detect_targets.py" line="355" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="370" />
+            <location filename="../processing/detect_targets.py" line="371" />
             <source>could not write a marker to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="383" />
+            <location filename="../processing/detect_targets.py" line="384" />
             <source>{v} validated, {r} for review; target CRS {crs}; audit {audit}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="398" />
+            <location filename="../processing/detect_targets.py" line="399" />
             <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="412" />
+            <location filename="../processing/detect_targets.py" line="413" />
             <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="416" />
+            <location filename="../processing/detect_targets.py" line="417" />
             <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="420" />
+            <location filename="../processing/detect_targets.py" line="421" />
             <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>

@@ -141,8 +141,9 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
         self.add(
             QgsProcessingParameterNumber("OVERLAP", self.tr("Tile overlap (px)"), NUMBER_INTEGER,
                                          optional=True, minValue=0),
-            "Overlap between neighbouring tiles, so no target is cut at a seam. Empty: 256 px, raised "
-            "automatically to the largest template footprint. A value that is too small is refused.", True,
+            "Overlap between neighbouring tiles, so no target is cut at a seam. Empty: what the largest "
+            "template footprint needs with its verification window (at least 64 px; 256 px for coded "
+            "targets). A value that is too small is refused.", True,
         )
         self.add(
             QgsProcessingParameterNumber("MAX_WORKERS", self.tr("Parallel tiles"), NUMBER_INTEGER,

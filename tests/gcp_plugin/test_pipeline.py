@@ -288,3 +288,31 @@ def test_large_rotated_foreshortened_targets_in_a_jpeg_frame(scenes, make_params
     assert m.errors.max() < 0.25
     assert {r.reason for r in result.records} == {"no_georeference"}
     assert all(r.angle_deg is not None and 0 <= r.angle_deg < 90 for r in result.records)
+
+
+def test_coarse_search_reads_the_overview_and_finds_what_the_full_read_finds(scenes, templates, make_params,
+                                                                             match_truth, sizes, tmp_path):
+    import shutil
+
+    import rasterio
+    from rasterio.enums import Resampling
+
+    targets, distractors = synthetic.layout(2048, 2048, 14, 10, sizes.target * 1.2, seed=21, max_angle_deg=180)
+    scene = scenes(2048, 2048, targets, distractors, seed=21)
+    with_ovr = str(tmp_path / "with_overviews.tif")
+    shutil.copy(scene.path, with_ovr)
+    with rasterio.open(with_ovr, "r+") as dst:
+        dst.build_overviews([2, 4], Resampling.average)
+    params = dict(scales=parse_scales("0.8:1.6"), chunk_size=512, overlap=None)
+    plain = run_detection([scene.path], templates, make_params(**params))
+    fast = run_detection([with_ovr], templates, make_params(**params))
+    # the finest search level is 0.8 x 44 px / 10 px = 3.5: the factor-2 overview is the one used
+    assert (plain.inputs[0]["overview_factor"], fast.inputs[0]["overview_factor"]) == (1, 2)
+    m_plain, m_fast = match_truth(plain.exported, scene.truth), match_truth(fast.exported, scene.truth)
+    assert not m_fast.missed and not m_fast.unmatched and len(fast.review) == len(plain.review) == 0
+    assert len(m_plain.pairs) == len(m_fast.pairs) == len(targets)
+    # verification and refinement see the same full-resolution pixels: the same centres
+    a = sorted(r.pixel for r in plain.exported)
+    b = sorted(r.pixel for r in fast.exported)
+    np.testing.assert_allclose(np.array(a), np.array(b), atol=1e-3)
+    assert m_fast.errors.max() < 0.1
