@@ -62,6 +62,18 @@ def scenes(size: int, out: str, reuse: bool = False):
     ortho("any yaw, blur, noise, JPEG 70, shadows", 48, 48, 180.0, 4, blur_sigma=1.5, noise_sigma=6.0,
           jpeg_quality=70, shadows=((size * 0.3, 0.0, 60.0), (size * 0.8, size, -110.0)))
 
+    # any yaw and sizes spread over 0.62-1.55x the template, searched with SCALES 0.6:1.6
+    import dataclasses
+
+    targets, distractors = synthetic.layout(size, size, n_t, n_d, 72, seed=6, max_angle_deg=180.0)
+    rng = np.random.default_rng(6)
+    targets = [dataclasses.replace(t, size=48.0 * float(rng.uniform(0.62, 1.55))) for t in targets]
+    path = os.path.join(out, "any yaw, 0.62-1.55x the template.tif")
+    if not (reuse and os.path.exists(path)):
+        synthetic.render_orthophoto(path, size, size, targets + distractors, seed=6)
+    made.append(("any yaw, 0.62-1.55x the template (scales 0.6:1.6)", path, render_target("checkerboard", 48),
+                 np.array([(t.x, t.y) for t in targets]), parse_scales("0.6:1.6"), True))
+
     # a raw frame: black squares with a white cross, 100-250 px, any heading, mildly oblique
     rng = np.random.default_rng(5)
     w, h = size, size * 3 // 4

@@ -9,7 +9,10 @@ In one run on this machine, each variant in its own subprocess (its own peak mem
   as an ungeoreferenced raster, scales around the expected target size): what searching without
   predictions costs.
 
-Times are printed as frames per second and as ratios to the floor. Run:
+Times are printed as frames per second, as ratios to the floor and as CPU seconds per frame (all
+threads; contention from other processes on the machine does not inflate it as it does the wall
+time); peak memory is VmHWM of the variant's own process. ``poses`` also checks every exported
+observation against the renderer's truth (found, missed, wrong GCP name, worst pixel error). Run:
 
     .venv/bin/python benchmarks/frames.py [--frames 6] [--workers 2] [--out build/bench]
 
@@ -32,14 +35,23 @@ WIDTH, HEIGHT, FOCAL_PX, HEIGHT_M, TARGET_M = 5472, 3648, 3650.0, 80.0, 0.6
 CRS, CENTRE = "EPSG:32633", (650000.0, 5000000.0)
 
 
-def _variant(kind: str, folder: str, workers: int) -> dict:
-    import resource
+def _peak_mb() -> float:
+    """Peak resident memory of this process (VmHWM); ru_maxrss would be the rendering parent's."""
+    with open("/proc/self/status") as fh:
+        for line in fh:
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0
+    raise RuntimeError("no VmHWM in /proc/self/status")
 
+
+def _variant(kind: str, folder: str, workers: int) -> dict:
     import cv2
     import numpy as np
 
     frames = sorted(os.path.join(folder, n) for n in os.listdir(folder) if n.endswith(".JPG"))
-    t = time.perf_counter()
+    if kind.startswith("poses"):  # imports are not per-frame work (the floor variants import cv2 alone)
+        import gcp_detect.gcp_plugin.frames  # noqa: F401
+    t, cpu = time.perf_counter(), time.process_time()
     found = None
     if kind == "floor":
         for p in frames:
@@ -55,14 +67,19 @@ def _variant(kind: str, folder: str, workers: int) -> dict:
         survey = read_survey(os.path.join(folder, "gcps.csv"), CRS)
         result = run_frames(frames, resolve_templates([], "checkerboard", f"{TARGET_M}m"), survey,
                             FramesParams(max_workers=workers))
-        found = len(result.exported)
         truth = json.load(open(os.path.join(folder, "truth.json")))
-        errors = []
+        errors, wrong = [], 0
         for o in result.exported:
             uv = truth.get(os.path.basename(o.file), {}).get(o.gcp_name)
-            errors.append(math.hypot(o.pixel[0] - uv[0], o.pixel[1] - uv[1]) if uv else float("inf"))
+            if uv is None:
+                wrong += 1  # a GCP name the truth does not have in this frame
+            else:
+                errors.append(math.hypot(o.pixel[0] - uv[0], o.pixel[1] - uv[1]))
         expected = sum(len(v) for v in truth.values())
-        found = f"{found}/{expected}, max err {max(errors):.3f} px" if errors else f"0/{expected}"
+        seen = {(os.path.basename(o.file), o.gcp_name) for o in result.exported}
+        missed = sum((f, n) not in seen for f, v in truth.items() for n in v)
+        found = (f"{len(errors)}/{expected} (missed {missed}, wrong name {wrong}, review {len(result.review)}), "
+                 f"max err {max(errors):.3f} px" if errors else f"0/{expected}")
     else:
         from gcp_detect.gcp_plugin.pipeline import DetectParams, parse_scales, run_detection
         from gcp_detect.gcp_plugin.targets import Template, render_target
@@ -72,9 +89,9 @@ def _variant(kind: str, folder: str, workers: int) -> dict:
         template = Template("checkerboard", render_target("checkerboard", 64))
         result = run_detection(frames, [template], params, hash_inputs=False)
         found = len(result.records)
-    seconds = time.perf_counter() - t
-    peak_mb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-    return {"seconds": seconds, "fps": len(frames) / seconds, "peak_mb": peak_mb, "found": found, "frames": len(frames)}
+    seconds, cpu = time.perf_counter() - t, time.process_time() - cpu
+    return {"seconds": seconds, "fps": len(frames) / seconds, "cpu_per_frame": cpu / len(frames), "peak_mb": _peak_mb(),
+            "found": found, "frames": len(frames)}
 
 
 def _render(folder: str, n: int) -> None:
@@ -120,11 +137,12 @@ def main() -> int:
         print(f"done: {kind} {rows[kind]}", file=sys.stderr)
     floor = rows.get("floor", {}).get("seconds")
     print(f"{args.frames} frames of {WIDTH}x{HEIGHT} px, {args.workers} workers")
-    print("| variant | s | frames/s | x floor | peak MB | found |")
-    print("| --- | --- | --- | --- | --- | --- |")
+    print("| variant | s | frames/s | x floor | CPU s/frame | peak MB | found |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     for kind, r in rows.items():
         ratio = f"{r['seconds'] / floor:.1f}x" if floor else ""
-        print(f"| {kind} | {r['seconds']:.1f} | {r['fps']:.2f} | {ratio} | {r['peak_mb']:.0f} | {r['found']} |")
+        print(f"| {kind} | {r['seconds']:.1f} | {r['fps']:.2f} | {ratio} | {r['cpu_per_frame']:.2f} | {r['peak_mb']:.0f} "
+              f"| {r['found']} |")
     return 0
 
 

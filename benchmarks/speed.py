@@ -11,7 +11,8 @@ For each orthophoto, in one run on this machine:
 
 Each variant runs in its own subprocess, so its peak resident memory (VmHWM, which includes the
 Python interpreter and its libraries) and its CPU time are its own. Times are printed as
-ratios to the one-thread floor. No variant is timed inside the test suite. Run:
+ratios to the one-thread floor; library imports are done before the clock starts. No variant
+is timed inside the test suite. Run:
 
     .venv/bin/python benchmarks/speed.py [--sizes 4096,16384,32768] [--out build/bench]
     .venv/bin/python benchmarks/speed.py --raster ORTHO.tif [--raster ...] --template TARGET.png
@@ -55,6 +56,14 @@ def _variant(kind: str, raster: str, template: str, workers: int) -> dict:
     from gcp_detect.gcp_plugin.targets import load_templates
 
     templates = load_templates(template)
+    # The libraries are imported before the clock starts, in every variant alike: the benchmark
+    # times reading and searching pixels, not Python's start-up.
+    import cv2  # noqa: F401
+    import pyproj  # noqa: F401
+    import rasterio  # noqa: F401
+    import scipy.ndimage  # noqa: F401
+    import scipy.optimize  # noqa: F401
+
     t, cpu = time.perf_counter(), time.process_time()
     found = None
     if kind.startswith("floor"):

@@ -69,7 +69,7 @@ def build_audit(result, project_id: str, exports: List[dict], extra_versions=Non
         counts[r.status] = counts.get(r.status, 0) + 1
         if r.reason:
             reasons[r.reason] = reasons.get(r.reason, 0) + 1
-    scores = [r.score for r in records]
+    scores = [r.score for r in records if r.score is not None]
     residuals = [r.residual_m for r in records if r.residual_m is not None]
     detections = []
     for r in records:

@@ -261,24 +261,92 @@ def place_pose(pose: FramePose, to_local, ground_z: float, altitude: str = "auto
 
 # --------------------------------------------------------------------------- uncertainty windows
 
+ERROR_ROWS = ("east_m", "north_m", "up_m", "yaw_deg", "pitch_deg", "roll_deg", "focal")
+
+
+def perturbed_camera(placed: PlacedPose, unc: PoseUncertainty, delta: Sequence[float]) -> Camera:
+    """The camera of ``placed`` with the pose errors ``delta`` added, in units of their bounds.
+
+    ``delta`` has one value per row of :data:`ERROR_ROWS` (east, north, up by ``horizontal_m``,
+    ``horizontal_m``, ``vertical_m``; yaw by ``yaw_deg``; pitch and roll by ``tilt_deg``; the
+    focal length by ``focal_pct``): ``delta = e_k`` is the pose of row ``k`` of
+    :func:`perturbation_shifts`.
+    """
+    d = [float(v) for v in delta]
+    cam = placed.camera
+    x, y, z = cam.centre
+    h = unc.horizontal_m
+    return make_camera(x + d[0] * h, y + d[1] * h, z + d[2] * unc.vertical_m, placed.yaw_grid_deg + d[3] * unc.yaw_deg,
+                       placed.pitch_deg + d[4] * unc.tilt_deg, placed.roll_deg + d[5] * unc.tilt_deg,
+                       cam.focal_px * (1.0 + d[6] * unc.focal_pct / 100.0), cam.width, cam.height)
+
+
 def perturbation_shifts(placed: PlacedPose, points: np.ndarray, unc: PoseUncertainty) -> np.ndarray:
     """Pixel shift of each point (n, 3) under each pose error at its bound: (7, n, 2).
 
-    Rows: east and north by ``horizontal_m``, up by ``vertical_m``, yaw by ``yaw_deg``, pitch
-    and roll by ``tilt_deg``, the focal length by ``focal_pct``. Computed by projecting with the perturbed poses (exact, not linearised).
+    Rows (:data:`ERROR_ROWS`): east and north by ``horizontal_m``, up by ``vertical_m``, yaw by
+    ``yaw_deg``, pitch and roll by ``tilt_deg``, the focal length by ``focal_pct``. Computed by
+    projecting with the perturbed poses (:func:`perturbed_camera`; exact, not linearised).
     """
-    cam = placed.camera
-    base, _ = cam.project(points)
-    x, y, z = cam.centre
+    base, _ = placed.camera.project(points)
+    eye = np.eye(len(ERROR_ROWS))
+    return np.stack([perturbed_camera(placed, unc, eye[k]).project(points)[0] - base for k in range(len(ERROR_ROWS))])
 
-    def shifted(dx=0.0, dy=0.0, dz=0.0, dyaw=0.0, dpitch=0.0, droll=0.0, df=0.0):
-        c = make_camera(x + dx, y + dy, z + dz, placed.yaw_grid_deg + dyaw, placed.pitch_deg + dpitch,
-                        placed.roll_deg + droll, cam.focal_px * (1.0 + df), cam.width, cam.height)
-        return c.project(points)[0] - base
 
-    h = unc.horizontal_m
-    return np.stack([shifted(dx=h), shifted(dy=h), shifted(dz=unc.vertical_m), shifted(dyaw=unc.yaw_deg),
-                     shifted(dpitch=unc.tilt_deg), shifted(droll=unc.tilt_deg), shifted(df=unc.focal_pct / 100.0)])
+def _jacobian(placed: PlacedPose, unc: PoseUncertainty, delta: np.ndarray, points: np.ndarray, step: float = 1e-3):
+    """Pixels of ``points`` under ``delta`` (n, 2) and their derivatives by each error (7, n, 2)."""
+    base = perturbed_camera(placed, unc, delta).project(points)[0]
+    eye = np.eye(len(ERROR_ROWS)) * step
+    return base, np.stack([(perturbed_camera(placed, unc, delta + eye[k]).project(points)[0] - base) / step
+                           for k in range(len(ERROR_ROWS))])
+
+
+@dataclass(frozen=True)
+class PosePosterior:
+    """The pose errors once some points are observed: ``delta`` (units of the bounds), the
+    predicted pixels of every point and, per point, ``spread_px``: the root of the trace of its
+    predicted 2 x 2 pixel covariance (the analogue of :func:`window_radii`, which it equals
+    with no observation for a point whose horizontal shifts are one-dimensional)."""
+
+    delta: np.ndarray
+    predicted: np.ndarray
+    spread_px: np.ndarray
+    residual_px: np.ndarray  # observed minus predicted, per observation
+
+
+def pose_posterior(placed: PlacedPose, unc: PoseUncertainty, observed_xyz: np.ndarray, observed_uv: np.ndarray,
+                   points: np.ndarray, sigma_px: float = 2.0, iterations: int = 6) -> PosePosterior:
+    """The most probable pose errors given points ``observed_xyz`` (m, 3) seen at ``observed_uv``
+    (m, 2), and what they predict for ``points`` (n, 3).
+
+    Every error is a priori normal with its bound as standard deviation (``delta ~ N(0, I)``),
+    each observed pixel normal with ``sigma_px`` (detection error plus what the pinhole model
+    leaves out: lens distortion, relief between the surveyed heights). Gauss-Newton on the exact
+    projection (not the linearised shifts), so large pose errors are fitted as well as small ones.
+    With fewer observations than errors the prior keeps the solution unique: an unobserved
+    direction keeps its prior spread.
+    """
+    obs_xyz = np.asarray(observed_xyz, dtype=np.float64).reshape(-1, 3)
+    obs_uv = np.asarray(observed_uv, dtype=np.float64).reshape(-1, 2)
+    pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    m, n_err = len(obs_xyz), len(ERROR_ROWS)
+    both = np.vstack([obs_xyz, pts])
+    delta = np.zeros(n_err)
+    w = 1.0 / float(sigma_px) ** 2
+    done = 0
+    while True:
+        uv, jac = _jacobian(placed, unc, delta, both)  # one pass for the observed and the predicted points
+        j = jac[:, :m].transpose(1, 2, 0).reshape(-1, n_err)  # (2m, 7)
+        a = w * j.T @ j + np.eye(n_err)
+        if done >= iterations:
+            break
+        step = np.linalg.solve(a, w * j.T @ (obs_uv - uv[:m]).reshape(-1) - delta)
+        delta = delta + step
+        done = iterations if float(np.abs(step).max()) < 1e-4 else done + 1  # converged: one last pass
+    cov = np.linalg.inv(a)
+    jp = np.nan_to_num(jac[:, m:], nan=1e6)
+    spread = np.sqrt(np.einsum("kna,kl,lna->n", jp, cov, jp))  # trace of J cov J^T per point
+    return PosePosterior(delta, uv[m:], spread, obs_uv - uv[:m])
 
 
 def window_radii(shifts: np.ndarray) -> np.ndarray:

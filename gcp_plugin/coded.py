@@ -94,15 +94,24 @@ def detect_markers(grey: np.ndarray, kind: str) -> List[Marker]:
     the centre between the two, a measured (if rough) spread of the sub-pixel estimate.
     """
     img = _to_uint8(grey)
-    found = {}
+    groups: List[Tuple[int, List[np.ndarray]]] = []  # one per physical marker: (id, estimates)
     for window in (3, 7):
         corners, ids, _ = _detector(kind, window)(img)
         if ids is None:
             continue
         for c, i in zip(corners, ids.ravel()):
-            found.setdefault(int(i), []).append(np.asarray(c, dtype=np.float64).reshape(4, 2) + 0.5)
+            quad = np.asarray(c, dtype=np.float64).reshape(4, 2) + 0.5
+            centre = quad.mean(axis=0)
+            side = float(np.mean(np.linalg.norm(quad - np.roll(quad, -1, axis=0), axis=1)))
+            # the same ID twice in one image is two markers (a duplicate code); each keeps its own estimates
+            same = next((g for g in groups if g[0] == int(i) and
+                         np.hypot(*(g[1][0].mean(axis=0) - centre)) < 0.5 * side), None)
+            if same is None:
+                groups.append((int(i), [quad]))
+            else:
+                same[1].append(quad)
     markers = []
-    for marker_id, estimates in sorted(found.items()):
+    for marker_id, estimates in groups:
         corners = estimates[-1]
         x, y = diagonal_centre(corners)
         sigma = None
@@ -111,6 +120,7 @@ def detect_markers(grey: np.ndarray, kind: str) -> List[Marker]:
             sigma = max(0.01, float(np.hypot(x - x0, y - y0)) / np.sqrt(2.0))
         side = float(np.mean(np.linalg.norm(corners - np.roll(corners, -1, axis=0), axis=1)))
         markers.append(Marker(marker_id, corners, x, y, sigma, side))
+    markers.sort(key=lambda m: (m.marker_id, m.y, m.x))
     return markers
 
 

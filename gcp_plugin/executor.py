@@ -9,6 +9,7 @@ workers. Callers collect results by job key, never in completion order, so the o
 depend on where or in which order the jobs ran.
 """
 
+import os
 from concurrent.futures import Executor, ThreadPoolExecutor
 from contextlib import contextmanager
 from typing import Iterator, Optional
@@ -16,14 +17,16 @@ from typing import Iterator, Optional
 
 @contextmanager
 def task_pool(max_workers: int, scheduler: Optional[str] = None, jobs: Optional[int] = None) -> Iterator[Executor]:
-    """An executor for ``jobs`` jobs (threads are capped at the job count)."""
+    """An executor for ``jobs`` jobs (threads are capped at the job count and the core count)."""
     if scheduler:
         from .scheduler import dask_executor  # the Dask backend (optional dependency)
 
         with dask_executor(scheduler) as pool:
             yield pool
         return
-    n = max(1, min(int(max_workers), int(jobs) if jobs else int(max_workers)))
+    # The jobs are CPU-bound (decoding, correlation): threads beyond the machine's cores only
+    # compete for them, so the pool is capped at the core count as well as at the job count.
+    n = max(1, min(int(max_workers), int(jobs) if jobs else int(max_workers), os.cpu_count() or 1))
     with _opencv_threads(1 if n > 1 else None), ThreadPoolExecutor(max_workers=n) as pool:
         yield pool
 

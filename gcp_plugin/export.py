@@ -224,8 +224,9 @@ def write_odm_gcp_list(path: str, matches: Sequence, crs, image_name=os.path.bas
         geo_x geo_y geo_z im_x im_y image_name gcp_name
 
     separated by single spaces, geo_x = easting, geo_y = northing, geo_z the surveyed height
-    as surveyed. A point without a height gets ``NaN``, which OpenSfM (ODM's SfM engine)
-    reads as "no altitude" (``io._read_gcp_list_lines``); a warning names such points.
+    as surveyed. A point without a height is refused (OutputError naming the points): OpenSfM
+    would read ``NaN`` as "no altitude", but ODM's own ``GCPFile`` reader replaces ``NaN`` by 0
+    before that, which would tie the point to a height of 0 m.
 
     Pixel convention: OpenSfM turns ``im_x, im_y`` into normalised coordinates with
     ``(p + 0.5 - size/2) / max(w, h)`` (``features.normalized_image_coordinates``), so whole
@@ -242,6 +243,10 @@ def write_odm_gcp_list(path: str, matches: Sequence, crs, image_name=os.path.bas
     """
     fmt = "OpenDroneMap gcp_list"
     rows = _control(matches, fmt)
+    no_height = [p.name for p in _points(rows) if p.z is None]
+    if no_height:
+        raise OutputError(f"{fmt}: no surveyed height for {', '.join(no_height)}; OpenDroneMap reads a missing "
+                          f"height as 0 m, so give the survey's heights (or export for Metashape)")
     c = _crs(crs)
     header = odm_crs_header(c)
     geographic = bool(c.is_geographic)
@@ -252,7 +257,7 @@ def write_odm_gcp_list(path: str, matches: Sequence, crs, image_name=os.path.bas
         if any(ch.isspace() for ch in name) or not name:
             raise OutputError(f"{fmt}: image name '{name}' has a space; ODM splits lines on whitespace, rename the image")
         _check_text(m.point.name, "GCP name", fmt, "\t\r\n")
-        z = "NaN" if m.point.z is None else f"{m.point.z:.4f}"
+        z = f"{m.point.z:.4f}"
         px, py = m.detection.pixel
         lines.append(" ".join((
             _coord(m.point.x, geographic), _coord(m.point.y, geographic), z,
@@ -267,12 +272,6 @@ def write_odm_gcp_list(path: str, matches: Sequence, crs, image_name=os.path.bas
             warnings.append(
                 f"{path}: GCP {name} is marked in {len(seen)} image(s); OpenDroneMap asks for at least {ODM_MIN_IMAGES_PER_GCP}"
             )
-    no_height = [p.name for p in _points(rows) if p.z is None]
-    if no_height:
-        warnings.append(
-            f"{path}: no surveyed height for {', '.join(no_height)}: geo_z written as NaN, which OpenSfM reads as "
-            f"'no altitude'; ODM reprojects GCPs that are not in a WGS 84 UTM zone, so supply heights if you can"
-        )
     if header.startswith("+"):
         warnings.append(f"{path}: CRS written as a PROJ string ({header}); check its datum in ODM's log")
     with atomic_open(path, "w", newline="\n") as fh:

@@ -10,15 +10,21 @@ writes its result. Per frame (one job each, through :func:`executor.task_pool`):
    root-sum-square of the pixel shifts the pose uncertainties cause there
    (:func:`camera.perturbation_shifts`), so it grows with yaw and height errors away from the
    image centre. GCPs whose window does not reach the image are not searched, and a frame that
-   sees none is never decoded. The expected target size (target side x focal / depth) and the
-   height uncertainty give the template scales, in pixels, per window.
-3. **Windows.** The frame is decoded once (grey, no EXIF rotation: the stored pixel grid) and
-   only windows are searched, with the orthophoto engine (:func:`pipeline.search_tile`). The GCP
-   with the smallest window goes first; when its window holds exactly one target that only it
-   can claim, the frame's common error (a GNSS offset moves all predictions alike) is known, and
-   the other windows shrink to what the differential errors allow (:func:`camera.relative_radii`),
-   with scales from the measured target size. A GCP not found in its small window is searched in
-   its full window again, so the shortcut never loses a target.
+   sees none is never decoded. The expected target size (target side x the square root of the
+   ground-to-image area scale there, :func:`ground_scale`: f / depth when nadir, smaller where an
+   oblique view compresses the target) and the height uncertainty give the template scales, in
+   pixels, per window. A frame whose file name repeats an earlier one's is skipped
+   (:func:`repeated_names`): the exports name images by file name.
+3. **Windows.** The frame is decoded once (grey, uint8, no EXIF rotation: the stored pixel
+   grid; each window is converted to float32 when searched) and only windows are searched, with
+   the orthophoto engine (:func:`pipeline.search_tile`). The GCP with the smallest window goes
+   first; when its window holds exactly one strong target that only it can claim, the pose
+   errors are fitted to the GCPs found so far (:func:`camera.pose_posterior`: Gauss-Newton on the
+   exact projection, the bounds as prior) and the GCP the fit predicts best is searched next, in
+   a window of ``FIT_K`` x the spread the fit leaves (a few tens of px once two or three are
+   found), with scales from the measured target size. A GCP not found there is searched in its
+   full window again, so the shortcut never loses a target; it decides where to look, never who
+   is who. Coded targets are tied by their decoded ID first (:func:`associate_coded`).
 4. **Association** (:func:`associate_frame`): one-to-one, by a robust fit of the predicted to the
    detected positions: translations from every plausible (GCP, detection) pair and similarities
    from every two pairs are scored by how many GCPs they explain within their tolerances; the
@@ -27,14 +33,15 @@ writes its result. Per frame (one job each, through :func:`executor.task_pool`):
    assignment makes the observations it changes ``ambiguous_match``. Detections no GCP claims
    are ``unassigned_detection``.
 5. **Across frames** (:func:`cross_frame_check`): a GCP's target must have the same size and
-   orientation on the ground in all its frames; an observation that does not is
-   ``inconsistent_across_frames``.
+   orientation on the ground in all its frames; an observation outside the majority that agrees
+   is ``inconsistent_across_frames``, and without a majority (two that disagree) all are.
 
 Pixel positions are in the engine's convention on the stored pixel grid (EXIF Orientation is
 reported per frame, never applied). Results are collected by frame index: the outputs do not
 depend on the number of workers.
 """
 
+import contextlib
 import logging
 import math
 import os
@@ -45,8 +52,18 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .camera import ALTITUDE_MODES, PoseUncertainty, list_frames, perturbation_shifts, place_pose, read_pose, relative_radii, window_radii
-from .errors import Cancelled, InputError, TemplateError
+from .camera import (
+    ALTITUDE_MODES,
+    PoseUncertainty,
+    list_frames,
+    perturbation_shifts,
+    place_pose,
+    pose_posterior,
+    read_pose,
+    relative_radii,
+    window_radii,
+)
+from .errors import Cancelled, InputError, OutputError, TemplateError
 from .records import REASONS, REVIEW, VALIDATED, Detection
 
 log = logging.getLogger("gcp_plugin")
@@ -157,13 +174,19 @@ def _to_local(crs_wkt: str):
     return cache[crs_wkt]
 
 
+def _size_keys(lo_px: float, hi_px: float) -> Tuple[int, int]:
+    """The 2 % steps (powers of SIZE_STEP) that hold target sides lo_px to hi_px."""
+    lo_k = int(math.floor(math.log(max(lo_px, 1.0)) / math.log(SIZE_STEP)))
+    hi_k = int(math.ceil(math.log(max(hi_px, lo_px, 1.0)) / math.log(SIZE_STEP)))
+    return lo_k, hi_k
+
+
 def _plan(templates, lo_px: float, hi_px: float, rotation: bool):
     """The search plan for targets between lo_px and hi_px (sides in pixels), cached by 2 % steps."""
     from .match import build_plan
     from .pipeline import parse_scales
 
-    lo_k = int(math.floor(math.log(max(lo_px, 1.0)) / math.log(SIZE_STEP)))
-    hi_k = int(math.ceil(math.log(max(hi_px, lo_px, 1.0)) / math.log(SIZE_STEP)))
+    lo_k, hi_k = _size_keys(lo_px, hi_px)
     key = (tuple(t.name for t in templates), lo_k, hi_k, rotation)
     with _PLANS_LOCK:
         plan = _PLANS.get(key)
@@ -180,7 +203,8 @@ def _plan(templates, lo_px: float, hi_px: float, rotation: bool):
 
 
 def decode_grey(path: str, width: int, height: int) -> np.ndarray:
-    """The frame's stored pixel grid as float32 grey (EXIF orientation not applied); InputError if unreadable."""
+    """The frame's stored pixel grid as grey (EXIF orientation not applied): uint8 for 8-bit frames,
+    float32 on the 0-255 scale for 16-bit ones; InputError if unreadable."""
     import cv2
 
     from .targets import _cv_log_level, _damaged
@@ -206,7 +230,7 @@ def decode_grey(path: str, width: int, height: int) -> np.ndarray:
         raise InputError(f"{path}: decoded size {img.shape[1]}x{img.shape[0]} differs from the tags' {width}x{height}")
     if img.dtype == np.uint16:
         return (img.astype(np.float32) / 257.0)
-    return img.astype(np.float32)
+    return img  # uint8: windows are converted to float32 when searched (a whole-frame copy costs more)
 
 
 def _rect(cx: float, cy: float, half: float, w: int, h: int) -> Optional[Tuple[int, int, int, int]]:
@@ -244,27 +268,39 @@ def merge_rects(items: List[Tuple[Tuple[int, int, int, int], float, float]]):
 
 
 class _Searcher:
-    """Searches windows of one decoded frame, never the same rectangle twice; candidates in frame pixels."""
+    """Searches windows of one decoded frame; candidates in frame pixels.
+
+    A window is skipped only when an earlier search covered both its rectangle and its target
+    sizes (the same 2 % steps or a wider range): a GCP whose window lies inside another's but
+    whose target is smaller or larger (an oblique frame: near and far) is searched at its own sizes.
+    """
 
     def __init__(self, grey, ctx: FrameContext, detect_params):
         self.grey, self.ctx, self.dp = grey, ctx, detect_params
-        self.done: List[Tuple[int, int, int, int]] = []
+        self.done: List[Tuple[Tuple[int, int, int, int], Optional[Tuple[int, int]]]] = []  # (rect, size steps)
         self.cands: list = []
         self.pixels = 0
         self.flooded = False
 
+    def covered(self, rect, keys: Optional[Tuple[int, int]]) -> bool:
+        return any(_contains(r, rect) and (k is None or (k[0] <= keys[0] and k[1] >= keys[1]))
+                   for r, k in self.done)
+
     def run(self, rect, lo_px: float, hi_px: float) -> None:
-        if rect is None or any(_contains(r, rect) for r in self.done):
+        if rect is None:
+            return
+        coded = bool(self.ctx.params.coded)
+        keys = None if coded else _size_keys(lo_px, hi_px)  # coded markers are found at any size
+        if self.covered(rect, keys):
             return
         from .pipeline import search_tile
 
         x0, y0, x1, y1 = rect
-        sub = self.grey[y0:y1, x0:x1]
+        plan = None if coded else _plan(self.ctx.templates, lo_px, hi_px, self.ctx.params.rotation)
+        if plan is not None and min(y1 - y0, x1 - x0) < plan.largest_footprint + 4:
+            return  # too small for these sizes (not recorded: smaller sizes may fit)
+        sub = np.ascontiguousarray(self.grey[y0:y1, x0:x1], dtype=np.float32)
         valid = np.ones(sub.shape, dtype=bool)
-        plan = None if self.ctx.params.coded else _plan(self.ctx.templates, lo_px, hi_px, self.ctx.params.rotation)
-        if plan is not None and min(sub.shape) < plan.largest_footprint + 4:
-            self.done.append(rect)
-            return
         cands, raw = search_tile(sub, valid, plan, self.dp)
         if raw > self.dp.max_candidates_per_tile:
             self.flooded = True
@@ -274,7 +310,7 @@ class _Searcher:
             c.flooded = raw > self.dp.max_candidates_per_tile
             c.plan = plan
             self.cands.append(c)
-        self.done.append(rect)
+        self.done.append((rect, keys))
         self.pixels += _area(rect)
 
 
@@ -319,9 +355,10 @@ def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
         & (uv[ahead, 1] > -radii[ahead]) & (uv[ahead, 1] < cam.height + radii[ahead]))
     idx = np.nonzero(seen)[0]
     sizes = {}
+    size_m = _target_size(ctx)
+    px_per_m = ground_scale(cam, xyz)
     for i in idx:
-        size_m = _target_size(ctx)
-        exp = size_m * cam.focal_px / depth[i] if size_m else None
+        exp = size_m * px_per_m[i] if size_m and np.isfinite(px_per_m[i]) else None
         sizes[i] = exp
         out.predictions.append({"gcp_name": ctx.names[i], "predicted": [float(uv[i, 0]), float(uv[i, 1])],
                                 "radius_px": float(radii[i]), "expected_px": exp,
@@ -345,29 +382,7 @@ def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
     order = sorted(idx, key=lambda i: (radii[i], i))
     shortcut = False
     if params.progressive and len(order) > 1:
-        a = order[0]
-        searcher.run(full(a), *ranges[a])
-        near = [c for c in searcher.cands if math.hypot(c.x - uv[a, 0], c.y - uv[a, 1]) <= radii[a]]
-        claim = [j for j in idx if near and math.hypot(near[0].x - uv[j, 0], near[0].y - uv[j, 1]) <= radii[j]]
-        if len(near) == 1 and claim == [a]:
-            shortcut = True
-            c = near[0]
-            t = (c.x - uv[a, 0], c.y - uv[a, 1])
-            measured = c.footprint if c.marker_id is None else None
-            ratio = measured / sizes[a] if (measured and sizes[a]) else None
-            rel = relative_radii(shifts, a)
-            for j in sorted(order[1:], key=lambda j: (rel[j], j)):
-                cx, cy, r = uv[j, 0] + t[0], uv[j, 1] + t[1], rel[j] + tol0[j]
-                if cx < -r or cy < -r or cx > w + r or cy > h + r:
-                    continue
-                lo, hi = ranges[j]
-                if ratio is not None:
-                    lo, hi = max(lo, sizes[j] * ratio / 1.08), min(hi, sizes[j] * ratio * 1.08)
-                    if lo > hi:
-                        lo, hi = ranges[j]
-                searcher.run(_rect(cx, cy, r + pad[j], w, h), lo, hi)
-                if not any(math.hypot(k.x - cx, k.y - cy) <= r for k in searcher.cands):
-                    searcher.run(full(j), *ranges[j])  # not where the others say: look in its full window
+        shortcut = _progressive(searcher, placed, unc, xyz, uv, radii, order, ranges, sizes, tol0, full, pad, w, h)
     if not shortcut:
         for rect, lo, hi in merge_rects([(full(i), *ranges[i]) for i in order if full(i) is not None]):
             searcher.run(rect, lo, hi)
@@ -375,11 +390,137 @@ def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
 
     cands = suppress(searcher.cands)
     out.searched_px = searcher.pixels
-    weak = [bool(_gate_reasons(c, params.min_threshold)) for c in cands]
-    assign, reasons, fit = associate_frame(uv[idx], radii[idx], shifts[:, idx, :], [tol0[i] for i in idx], cands, weak)
+    named = None
+    if params.coded:  # by decoded ID first, the position as a check
+        assign, reasons, fit, named = associate_coded(ctx.names, idx, uv, radii, shifts[:, idx, :],
+                                                      [tol0[i] for i in idx], cands, params.gcp_pattern,
+                                                      params.id_mapping)
+    else:
+        weak = [bool(_gate_reasons(c, params.min_threshold)) for c in cands]
+        assign, reasons, fit = associate_frame(uv[idx], radii[idx], shifts[:, idx, :], [tol0[i] for i in idx], cands,
+                                               weak)
     out.fit = fit
-    _records(out, ctx, cam, idx, uv, sizes, cands, assign, reasons, grey)
+    _records(out, ctx, cam, idx, uv, sizes, cands, assign, reasons, grey, named)
     return out
+
+
+FIT_SIGMA_PX = 2.0  # a detection's error plus what the pinhole model leaves out (distortion, relief), px
+FIT_K = 1.5  # window radius: this many times the predicted spread, plus the GCP's base tolerance
+FIT_MIN_RADIUS_PX = 8.0
+
+
+def _progressive(searcher: "_Searcher", placed, unc, xyz, uv, radii, order, ranges, sizes, tol0, full, pad, w, h) -> bool:
+    """Search the best-predicted GCP in its full window; once it is found unambiguously, the pose
+    errors are fitted to every GCP found so far (:func:`camera.pose_posterior`) and the next GCP
+    (the one the fit predicts best) is searched in a window of what the fit leaves uncertain.
+
+    A GCP not found where the fit puts it is searched in its full window (the shortcut never
+    loses a target); after two such misses that outnumber the confirmations, the anchor is
+    suspect and the remaining GCPs get their full windows. A GCP the fit puts outside the frame
+    is not searched once a second GCP was found where the fit said (the fit is confirmed);
+    otherwise it gets its full window too. Returns whether the shortcut ran (else
+    the caller searches every full window). The candidates found are associated afterwards with
+    the full windows as if all had been searched in full: the shortcut decides where to look,
+    never who is who.
+    """
+    min_threshold = searcher.ctx.params.min_threshold
+
+    def near(cx, cy, r):
+        return [c for c in searcher.cands if math.hypot(c.x - cx, c.y - cy) <= r]
+
+    a = order[0]
+    searcher.run(full(a), *ranges[a])
+    # The anchor: the one strong candidate of the window (weak ones, which the gate doubts, are
+    # left to the association); with two strong ones (a decoy target beside it) nothing is assumed.
+    first = [c for c in near(uv[a, 0], uv[a, 1], radii[a]) if not _gate_reasons(c, min_threshold)]
+    if len(first) != 1:
+        return False
+    c = first[0]
+    if [j for j in order if math.hypot(c.x - uv[j, 0], c.y - uv[j, 1]) <= radii[j]] != [a]:
+        return False
+    anchors = {a: c}
+    rest = list(order[1:])
+    misses = 0
+    outside: List[int] = []
+    post, fitted = None, None
+    while rest:
+        keys = list(anchors)
+        if fitted != keys:  # the fit of the anchors, predicting every GCP of the frame
+            post = pose_posterior(placed, unc, xyz[keys], [(anchors[k].x, anchors[k].y) for k in keys], xyz[order],
+                                  sigma_px=FIT_SIGMA_PX)
+            fitted = keys
+        at = {g: q for q, g in enumerate(order)}
+        n = min(range(len(rest)), key=lambda q: (post.spread_px[at[rest[q]]], rest[q]))
+        j = rest.pop(n)
+        cx, cy = (float(v) for v in post.predicted[at[j]])
+        spread = float(post.spread_px[at[j]])
+        r = max(FIT_K * spread, FIT_MIN_RADIUS_PX) + tol0[j]
+        if not (math.isfinite(cx) and math.isfinite(cy) and math.isfinite(r)):
+            searcher.run(full(j), *ranges[j])
+            continue
+        if cx < -r or cy < -r or cx > w + r or cy > h + r:
+            outside.append(j)  # the fit puts it outside the frame: trusted once a second GCP confirms the fit
+            continue
+        lo, hi = ranges[j]
+        ratios = [k.footprint / sizes[g] for g, k in anchors.items() if k.marker_id is None and sizes.get(g)]
+        if ratios and sizes.get(j):
+            ratio = float(np.median(ratios))
+            lo, hi = max(lo, sizes[j] * ratio / 1.08), min(hi, sizes[j] * ratio * 1.08)
+            if lo > hi:
+                lo, hi = ranges[j]
+        searcher.run(_rect(cx, cy, r + pad[j], w, h), lo, hi)
+        found = near(cx, cy, r)
+        strong = [k for k in found if not _gate_reasons(k, min_threshold)]
+        if not found:
+            misses += 1
+            searcher.run(full(j), *ranges[j])  # not where the others say: look in its full window
+            if misses >= 2 and misses >= len(anchors):
+                for g in rest + outside:  # the anchors are suspect: full windows for the rest
+                    searcher.run(full(g), *ranges[g])
+                return True
+        elif len(strong) == 1 and all(strong[0] is not k for k in anchors.values()):
+            anchors[j] = strong[0]
+    if len(anchors) < 2:  # the fit rests on the first GCP alone: what it puts outside gets its full window
+        for g in outside:
+            searcher.run(full(g), *ranges[g])
+    return True
+
+
+def ground_jacobian(cam, xyz: np.ndarray, step_m: float = 0.05) -> np.ndarray:
+    """Per point, the 2 x 2 Jacobian (px per metre) of the mapping from the horizontal ground
+    there (x east, y north) to the image; NaN behind the camera."""
+    pts = np.asarray(xyz, dtype=np.float64).reshape(-1, 3)
+    uv0, d0 = cam.project(pts)
+    uvx, dx = cam.project(pts + [step_m, 0.0, 0.0])
+    uvy, dy = cam.project(pts + [0.0, step_m, 0.0])
+    jac = np.stack([(uvx - uv0) / step_m, (uvy - uv0) / step_m], axis=2)  # columns: d/dx, d/dy
+    ok = (d0 > 0) & (dx > 0) & (dy > 0) & np.isfinite(jac).all(axis=(1, 2))
+    jac[~ok] = np.nan
+    return jac
+
+
+def ground_scale(cam, xyz: np.ndarray) -> np.ndarray:
+    """Per point, pixels per metre of a flat (horizontal) target there: the square root of the
+    area scale of the ground-to-image mapping (a target seen obliquely is compressed along the
+    view, not across it; the matched side is about the geometric mean of the two). f / depth
+    for a nadir camera; smaller towards the far edge of an oblique frame. NaN behind the camera."""
+    jac = ground_jacobian(cam, xyz)
+    det = np.abs(jac[:, 0, 0] * jac[:, 1, 1] - jac[:, 0, 1] * jac[:, 1, 0])
+    return np.sqrt(det)
+
+
+def oblique_slack(cam, xyz) -> Tuple[float, float]:
+    """How far an oblique view may bias one target's measured size and angle: an isotropic
+    template matched to a target compressed by c (the ratio of the Jacobian's singular values)
+    fits a side between the two axes' (|log| up to half of log 1/c from their geometric mean)
+    and an angle between the two axes' images, whose right angle is skewed by up to
+    90 - 2 atan(c) degrees (half of it). (size slack, angle slack in degrees); (0, 0) for a nadir view."""
+    jac = ground_jacobian(cam, xyz)[0]
+    if not np.isfinite(jac).all():
+        return 0.0, 0.0
+    sv = np.linalg.svd(jac, compute_uv=False)
+    c = min(max(float(sv[1] / sv[0]) if sv[0] > 0 else 1.0, 1e-3), 1.0)
+    return 0.5 * math.log(1.0 / c), 45.0 - math.degrees(math.atan(c))
 
 
 def _target_size(ctx: FrameContext) -> Optional[float]:
@@ -442,6 +583,91 @@ def _assign(pred: np.ndarray, tol: np.ndarray, cxy: np.ndarray, allowed: np.ndar
 MAX_PAIRS = 40
 
 
+def _leave_one_out(assign: Dict[int, int], uv: np.ndarray, cxy: np.ndarray, sim_tol: np.ndarray, reason: str,
+                   reasons: Dict[int, List[str]]) -> None:
+    """While some tied GCP is not where a similarity fit of the others puts it (farther than twice
+    its tolerance), the worst such one leaves ``assign`` (in place) with ``reason``; the test
+    runs again on the rest. Needs three ties."""
+    while len(assign) >= 3:
+        keys = sorted(assign)
+        src = np.array([uv[i] for i in keys])
+        dst = np.array([cxy[assign[i]] for i in keys])
+        misses = []
+        for n in range(len(keys)):
+            others = [q for q in range(len(keys)) if q != n]
+            loo = fit_similarity(src[others], dst[others])
+            misses.append(float(np.hypot(*(dst[n] - _apply(loo, src[n:n + 1])[0]))) / (2.0 * sim_tol[keys[n]]))
+        worst = int(np.argmax(misses))
+        if misses[worst] <= 1.0:
+            break
+        reasons.setdefault(assign.pop(keys[worst]), []).append(reason)
+
+
+def _fit_summary(assign: Dict[int, int], uv: np.ndarray, cxy: np.ndarray, fit: dict) -> np.ndarray:
+    """The similarity of the tied predictions to their detections (the fit summary, in place)."""
+    keys = sorted(assign)
+    src = np.array([uv[i] for i in keys])
+    dst = np.array([cxy[assign[i]] for i in keys])
+    model = fit_similarity(src, dst)
+    res = np.hypot(*(dst - _apply(model, src)).T)
+    fit.update(model="similarity" if len(assign) >= 2 else "translation", inliers=len(assign),
+               rms_px=float(np.sqrt((res ** 2).mean())), scale=float(math.hypot(model[0, 0], model[1, 0])),
+               rotation_deg=float(math.degrees(math.atan2(model[1, 0], model[0, 0]))),
+               shift_px=[float(v) for v in (dst - src).mean(axis=0)])
+    return model
+
+
+def associate_coded(names: Sequence[str], idx: np.ndarray, uv: np.ndarray, radii: np.ndarray, shifts: np.ndarray,
+                    tol0: Sequence[float], cands: list, gcp_pattern: str = "GCP{id}",
+                    id_mapping: Optional[Dict[int, str]] = None):
+    """Tie coded candidates to GCPs by their decoded ID first (``coded.gcp_name`` with the
+    pattern and mapping), then check the position.
+
+    ``names`` every GCP's name; ``uv``, ``radii`` every GCP's prediction and full search radius
+    (global arrays); ``idx`` the GCPs searched in this frame, with ``shifts`` (7, len(idx), 2)
+    and ``tol0`` for them. A code that names no surveyed GCP is ``unmatched_detection``; one
+    whose GCP is not predicted here, or lies outside its GCP's window, or that a similarity fit
+    of the frame's other coded observations does not put where it is, is ``code_far_from_survey``
+    (tied to the GCP it names, for review); a code found twice in its GCP's window is
+    ``ambiguous_match`` both times. Returns ({position in idx: candidate}, {candidate: [reasons]},
+    fit summary, {candidate: GCP index its code names}).
+    """
+    from .coded import gcp_name
+
+    fit = {"model": None, "inliers": 0, "rms_px": None, "scale": None, "rotation_deg": None, "shift_px": None}
+    local = {int(g): q for q, g in enumerate(idx)}
+    lookup = {n: g for g, n in enumerate(names)}
+    reasons: Dict[int, List[str]] = {}
+    named: Dict[int, int] = {}
+    per: Dict[int, List[int]] = {}
+    for j, c in enumerate(cands):
+        g = lookup.get(gcp_name(c.marker_id, gcp_pattern, id_mapping)) if c.marker_id is not None else None
+        if g is None:
+            reasons[j] = ["unmatched_detection"]
+            continue
+        named[j] = g
+        d = math.hypot(c.x - uv[g, 0], c.y - uv[g, 1])
+        if g not in local or not d <= radii[g]:  # NaN (behind the camera) is far too
+            reasons[j] = ["code_far_from_survey"]
+            continue
+        per.setdefault(g, []).append(j)
+    assign: Dict[int, int] = {}
+    for g, js in per.items():
+        if len(js) > 1:
+            for j in js:
+                reasons[j] = ["ambiguous_match"]
+        else:
+            assign[local[g]] = js[0]
+    if not assign:
+        return assign, reasons, fit, named
+    cxy = np.array([(c.x, c.y) for c in cands])
+    sub = uv[np.asarray(idx, dtype=int)]
+    sim_tol = np.asarray(tol0, dtype=float) + similarity_bound(sub, shifts) + 2.0
+    _leave_one_out(assign, sub, cxy, sim_tol, "code_far_from_survey", reasons)
+    _fit_summary(assign, sub, cxy, fit)
+    return assign, reasons, fit, named
+
+
 def associate_frame(uv: np.ndarray, radii: np.ndarray, shifts: np.ndarray, tol0: Sequence[float], cands: list,
                     weak: Optional[Sequence[bool]] = None):
     """Tie the candidates of one frame to its predicted GCPs; see the module docstring.
@@ -493,30 +719,8 @@ def associate_frame(uv: np.ndarray, radii: np.ndarray, shifts: np.ndarray, tol0:
     models.sort(key=lambda t: (-t[0], -t[1], t[2]))
     best = models[0]
     assign = dict(best[4])
-    # Leave one out: while some inlier is not where a fit of the others puts it, the worst such
-    # one leaves the fit (frame_fit_outlier) and the test runs again on the rest.
-    while len(assign) >= 3:
-        keys = sorted(assign)
-        src = np.array([uv[i] for i in keys])
-        dst = np.array([cxy[assign[i]] for i in keys])
-        misses = []
-        for n in range(len(keys)):
-            others = [q for q in range(len(keys)) if q != n]
-            loo = fit_similarity(src[others], dst[others])
-            misses.append(float(np.hypot(*(dst[n] - _apply(loo, src[n:n + 1])[0]))) / (2.0 * sim_tol[keys[n]]))
-        worst = int(np.argmax(misses))
-        if misses[worst] <= 1.0:
-            break
-        reasons.setdefault(assign.pop(keys[worst]), []).append("frame_fit_outlier")
-    keys = sorted(assign)
-    src = np.array([uv[i] for i in keys])
-    dst = np.array([cxy[assign[i]] for i in keys])
-    model = fit_similarity(src, dst)
-    res = np.hypot(*(dst - _apply(model, src)).T)
-    fit.update(model="similarity" if len(assign) >= 2 else "translation", inliers=len(assign),
-               rms_px=float(np.sqrt((res ** 2).mean())), scale=float(math.hypot(model[0, 0], model[1, 0])),
-               rotation_deg=float(math.degrees(math.atan2(model[1, 0], model[0, 0]))),
-               shift_px=[float(v) for v in (dst - src).mean(axis=0)])
+    _leave_one_out(assign, uv, cxy, sim_tol, "frame_fit_outlier", reasons)
+    model = _fit_summary(assign, uv, cxy, fit)
     # A second fit explaining as many GCPs in another way makes the changed observations ambiguous.
     for other in models[1:]:
         if other[0] < best[0]:
@@ -552,9 +756,12 @@ def _chip(grey: np.ndarray, x: float, y: float, size: int) -> bytes:
     import cv2
 
     half = size // 2
-    xi, yi = int(math.floor(x)), int(math.floor(y))
-    padded = cv2.copyMakeBorder(np.clip(grey, 0, 255).astype(np.uint8), half, half, half, half, cv2.BORDER_CONSTANT, value=0)
-    patch = padded[yi:yi + size, xi:xi + size]
+    xi, yi = int(math.floor(x)) - half, int(math.floor(y)) - half  # top-left of the chip in the frame
+    patch = np.zeros((size, size), dtype=np.uint8)  # outside the frame: black
+    h, w = grey.shape[:2]
+    x0, y0, x1, y1 = max(0, xi), max(0, yi), min(w, xi + size), min(h, yi + size)
+    if x1 > x0 and y1 > y0:
+        patch[y0 - yi:y1 - yi, x0 - xi:x1 - xi] = np.clip(grey[y0:y1, x0:x1], 0, 255).astype(np.uint8)
     ok, buf = cv2.imencode(".png", patch)
     return buf.tobytes() if ok else b""
 
@@ -582,7 +789,8 @@ def _set_reasons(d: Detection, codes: Sequence[str]) -> None:
     d.status = REVIEW if d.reasons else VALIDATED
 
 
-def _records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, cands, assign, reasons, grey) -> None:
+def _records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, cands, assign, reasons, grey,
+             named: Optional[Dict[int, int]] = None) -> None:
     from .coded import gcp_name
     from .georef import crs_label, parse_crs
 
@@ -610,11 +818,15 @@ def _records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, cands, a
         codes = _gate_reasons(c, params.min_threshold) + list(reasons.get(j, []))
         name_from_code = gcp_name(c.marker_id, params.gcp_pattern, params.id_mapping) if coded else None
         doubtful = "frame_fit_outlier" in codes or "ambiguous_match" in codes
-        tied = g if g is not None else (nearest[j] if doubtful else None)  # review: the GCP it may be
+        if coded and named is not None:
+            tied = g if g is not None else named.get(j)  # review: the GCP its code names
+        else:
+            tied = g if g is not None else (nearest[j] if doubtful else None)  # review: the GCP it may be
         if tied is not None:
             det.gcp_name = ctx.names[tied]
             det.surveyed = tuple(ctx.xyz[tied])
-            det.predicted = (float(uv[tied, 0]), float(uv[tied, 1]))
+            if np.isfinite(uv[tied]).all():
+                det.predicted = (float(uv[tied, 0]), float(uv[tied, 1]))
             ground = cam.ground(np.array([det.pixel]), ctx.xyz[tied][2])[0]
             if np.isfinite(ground).all():
                 det.projected = (float(ground[0]), float(ground[1]))
@@ -646,50 +858,81 @@ def _ground_angle(cam, det: Detection, z: float) -> Optional[float]:
 
 def cross_frame_check(outcomes: Sequence[FrameOutcome], orders: Dict[str, int], yaw_tol_deg: float,
                       size_tol: float = 0.15) -> None:
-    """Mark observations whose target differs in ground orientation or ground size from the
-    median of the GCP's other observations (needs 3 observations), in place."""
-    per: Dict[str, List[Tuple[Detection, Optional[float], Optional[float]]]] = {}
+    """Mark observations whose target differs in ground orientation or ground size from what the
+    GCP's other observations agree on, in place (``inconsistent_across_frames``).
+
+    Per GCP and per quantity, the reference is the observations nothing else casts doubt on
+    (no reason from their frame). Their consensus is the largest group that agrees with one of
+    them; it counts only when it is a strict majority of them, and every observation that does
+    not agree with its centre is then marked. Without a majority (two that disagree, two
+    against two...) every reference observation is marked: observations that contradict each
+    other cannot all be trusted, and nothing says which one is right (precision beats recall).
+    Every mark is decided on the state before the check and applied afterwards, so no mark
+    depends on the order of the frames. A GCP with fewer than two reference observations is not
+    checked. Two observations agree within the tolerance plus what their oblique views may bias
+    each (:func:`oblique_slack`).
+    """
+    per: Dict[str, list] = {}
     for o in outcomes:
         if o.status != "ok" or o.camera is None:
             continue
         for d in o.observations:
             z = d.surveyed[2] if d.surveyed else None
             angle = _ground_angle(o.camera, d, z) if z is not None else None
-            # The engine may fold angles of point-symmetric targets further than their order says:
-            # at most a quarter turn is compared, which holds either way.
+            # The engine reports angles modulo the template's symmetry period (match.symmetry_order:
+            # checkerboard 2 -> [0, 180), cross 4 -> [0, 90)); a target without one (a ring) has no angle.
             order = orders.get(d.template, 0)
-            period = min(90.0, 360.0 / order) if order > 0 else None
+            period = 360.0 / order if order > 0 else None
             if angle is not None and period is not None:
                 angle = angle % period
             else:
                 angle = None
             size = d.scale  # measured / expected side: the frame's height error scales all its targets alike
-            per.setdefault(d.gcp_name, []).append((d, angle, size, period))
+            slack = oblique_slack(o.camera, [d.surveyed]) if d.surveyed is not None else (0.0, 0.0)
+            per.setdefault(d.gcp_name, []).append((d, angle, size, period, slack))
+    size_limit = math.log(1.0 + size_tol) + 0.15
+    flagged: List[Detection] = []
     for obs in per.values():
-        for n, (d, angle, size, period) in enumerate(obs):
-            # The reference: the GCP's other observations that nothing casts doubt on.
-            rest = [o for q, o in enumerate(obs) if q != n and not o[0].reasons]
-            bad = False
-            angles = [o[1] for o in rest if o[1] is not None]
-            if angle is not None and len(angles) >= 2:
-                ref = _circular_median(angles, period)
-                diff = abs((angle - ref + period / 2) % period - period / 2)
-                bad |= diff > yaw_tol_deg
-            sizes = [o[2] for o in rest if o[2] is not None]
-            if size is not None and len(sizes) >= 2:
-                bad |= abs(math.log(size / float(np.median(sizes)))) > math.log(1.0 + size_tol) + 0.15
-            if bad:
-                _set_reasons(d, list(d.reasons) + ["inconsistent_across_frames"])
+        clean = [not o[0].reasons for o in obs]
+        bad = [False] * len(obs)
+        for period in sorted({o[3] for o in obs if o[1] is not None}):  # one period per template
+
+            def turn(u, v, p=period):
+                return abs((u - v + p / 2) % p - p / 2)
+
+            angles = [(n, o[1], o[4][1]) for n, o in enumerate(obs) if o[1] is not None and o[3] == period]
+            for n in _disagreeing(angles, clean, turn, yaw_tol_deg):
+                bad[n] = True
+        sizes = [(n, math.log(o[2]), o[4][0]) for n, o in enumerate(obs) if o[2] is not None and o[2] > 0]
+        for n in _disagreeing(sizes, clean, lambda u, v: abs(u - v), size_limit):
+            bad[n] = True
+        flagged.extend(o[0] for o, b in zip(obs, bad) if b)
+    for d in flagged:
+        _set_reasons(d, list(d.reasons) + ["inconsistent_across_frames"])
 
 
-def _circular_median(values: Sequence[float], period: float) -> float:
-    """The value minimising the summed circular distance to the others (a robust circular centre)."""
-    best, cost = values[0], float("inf")
-    for v in values:
-        c = sum(abs((u - v + period / 2) % period - period / 2) for u in values)
-        if c < cost:
-            best, cost = v, c
-    return best
+def _disagreeing(values: Sequence[Tuple[int, float, float]], clean: Sequence[bool], dist, tol: float) -> List[int]:
+    """Indices of ``values`` ([(index, value, slack)]) that do not agree with the consensus of the
+    clean ones (see :func:`cross_frame_check`); two agree when ``dist`` of their values is at most
+    ``tol`` plus their slacks. None when fewer than two are clean. Of two groups of the same
+    size, the tighter one is the consensus (then the lower index: deterministic)."""
+    ref = [v for v in values if clean[v[0]]]
+    if len(ref) < 2:
+        return []
+
+    def excess(a, b):
+        return dist(a[1], b[1]) - (tol + a[2] + b[2])
+
+    best = None
+    for c in ref:
+        near = [(m[0], excess(m, c)) for m in ref if excess(m, c) <= 0]
+        key = (-len(near), sum(e for _, e in near), c[0])
+        if best is None or key < best[0]:
+            best = (key, c, {m for m, _ in near})
+    _, centre, members = best
+    if 2 * len(members) <= len(ref):  # no strict majority: the clean ones contradict each other
+        return [v[0] for v in ref]
+    return [v[0] for v in values if excess(v, centre) > 0]  # the clean members are those that agree
 
 
 # -------------------------------------------------------------------------------------- the run
@@ -764,6 +1007,24 @@ def local_crs_for(survey, wanted: Optional[str] = None):
     return utm_crs_for(lon, lat, src.geodetic_crs)
 
 
+def repeated_names(paths: Sequence[str]) -> Dict[int, str]:
+    """{index: reason} of the frames whose file name repeats an earlier one's (case ignored).
+
+    The exports name images by their file name only (ODM, Metashape and Pix4D look the image up
+    by name) and chips are named after it, so two frames of one name would be mixed up: the
+    first in the run's order is used, the others are skipped with the reason."""
+    first: Dict[str, str] = {}
+    out = {}
+    for i, p in enumerate(paths):
+        key = os.path.basename(p).casefold()
+        if key in first:
+            out[i] = (f"{p}: file name {os.path.basename(p)} repeats {first[key]}; the exports name images by file "
+                      f"name, so this frame is skipped (rename it, or run each folder on its own)")
+        else:
+            first[key] = p
+    return out
+
+
 def run_frames(
     frames: Sequence[str],
     templates: Sequence,
@@ -798,7 +1059,7 @@ def run_frames(
 
         dictionary(params.coded)
     elif not (params.target_size_m or any(t.size_m for t in templates)):
-        raise InputError("raw frames need the target size in metres (e.g. --target-size 0.6m): the camera "
+        raise InputError("raw frames need the target size in metres (e.g. 0.6 m): the camera "
                          "height and focal length turn it into pixels")
     if not survey.points:
         raise InputError(f"{survey.path}: the survey holds no point")
@@ -823,8 +1084,11 @@ def run_frames(
         tuple((p.x, p.y, p.z if p.z is not None else ground_z) for p in moved.points),
         ground_z, tuple(templates), params)
     outcomes: Dict[int, FrameOutcome] = {}
-    with task_pool(params.max_workers, params.scheduler, len(paths)) as pool:
-        futures = {pool.submit(frame_job, i, p, ctx): i for i, p in enumerate(paths)}
+    for i, reason in repeated_names(paths).items():
+        outcomes[i] = FrameOutcome(i, paths[i], "skipped", reason)
+    todo = [i for i in range(len(paths)) if i not in outcomes]
+    with task_pool(params.max_workers, params.scheduler, max(1, len(todo))) as pool:
+        futures = {pool.submit(frame_job, i, paths[i], ctx): i for i in todo}
         try:
             for fut in as_completed(futures):
                 if cancelled is not None and cancelled():
@@ -866,6 +1130,12 @@ def run_frames(
         if p.name not in found:
             missing.append({"gcp_name": p.name, "image_path": None, "predicted": None,
                             "reason": "not_found_in_any_frame" if p.name in predicted_anywhere else "in_no_frame"})
+    # The prediction needed a height for every GCP (ground_z where the survey has none); the record
+    # says what was surveyed: an unknown height stays unknown.
+    surveyed_z = {p.name: p.z for p in moved.points}
+    for d in observations + unassigned:
+        if d.surveyed is not None and surveyed_z.get(d.gcp_name, 0.0) is None:
+            d.surveyed = (d.surveyed[0], d.surveyed[1], None)
     order = {n: i for i, n in enumerate(ctx.names)}
     observations.sort(key=lambda d: (order.get(d.gcp_name, len(order)), d.file, d.pixel[1], d.pixel[0]))
     unassigned.sort(key=Detection.sort_key)
@@ -905,45 +1175,146 @@ def parse_frame_exports(text: Optional[str]) -> Tuple[str, ...]:
 
 
 def chip_name(d: Detection) -> str:
-    stem = os.path.splitext(os.path.basename(d.file))[0]
+    """The chip's file name: the frame's file name (extension included, so DJI_0001.JPG and
+    DJI_0001.TIF differ), the GCP (or 'unassigned') and the rounded pixel."""
     who = d.gcp_name or "unassigned"
-    safe = "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in f"{stem}_{who}")
+    safe = "".join(ch if ch.isalnum() or ch in "-_." else "_" for ch in f"{os.path.basename(d.file)}_{who}")
     return f"{safe}_{int(round(d.pixel[0]))}_{int(round(d.pixel[1]))}.png"
+
+
+def export_refusal(result: FramesResult, project_id: str, fmt: str) -> Optional[str]:
+    """Why the data of ``result`` cannot be written as ``fmt`` (None when it can).
+
+    Found by writing the export once into a temporary folder with the real writers, so the
+    reasons are theirs (nothing validated, Pix4D without surveyed heights, an image name the
+    format refuses...). A failure of the temporary folder itself is no reason of the data: None
+    (the real write then decides)."""
+    import tempfile
+
+    from .pipeline import export_paths, write_control_exports
+
+    association = result.association()
+    if not association.exportable:
+        return "no observation is validated: nothing to write; review the run, then export the markers"
+    try:
+        with tempfile.TemporaryDirectory(prefix="gcp_frames_check_") as tmp:
+            try:
+                write_control_exports(association, fmt, export_paths(tmp, project_id, fmt), result.survey.height_kind)
+            except (InputError, OutputError) as exc:
+                if _from_os(exc):
+                    return None
+                return str(exc).replace(tmp + os.sep, "")
+    except OSError:
+        return None
+    return None
+
+
+def _from_os(exc: BaseException) -> bool:
+    """Whether an engine error was raised for an OSError (the file system, not the data)."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, OSError):
+            return True
+        seen.add(id(exc))
+        exc = exc.__cause__ or exc.__context__
+    return False
 
 
 def write_frame_outputs(result: FramesResult, out_dir: str, project_id: str, formats: Sequence[str] = (),
                         extra_versions: Optional[dict] = None, on_warning: Optional[Callable[[str], None]] = None) -> dict:
     """Write observations, review (with chips), missing, the exports and the audit, all or nothing.
 
-    Returns the audit document; its ``outputs`` names every file written.
+    An export that the data cannot fill (:func:`export_refusal`: nothing validated, Pix4D
+    without heights...) is not written: a warning says why and the audit lists it under
+    ``exports_skipped``; the CSVs, chips and audit are written all the same, since the operator
+    needs them to review the run. The chips are written into a new folder, which replaces the
+    project's chips folder (a previous run's chips are removed) as the last step, once every
+    other output is written; when anything fails, the outputs and the chips folder are left as
+    they were. Returns the audit document; its ``exports`` names every file written.
     """
+    import shutil
+    import tempfile
+
     from .atomic import atomic_group
-
-    with atomic_group():
-        return _write_frame_outputs(result, out_dir, project_id, formats, extra_versions, on_warning)
-
-
-def _write_frame_outputs(result, out_dir, project_id, formats, extra_versions, on_warning) -> dict:
-    from .atomic import atomic_open
-    from .audit import build_audit, control_section, export_entry, write_audit
-    from .export import write_frame_csv, write_missing_csv
-    from .pipeline import export_paths, write_control_exports
 
     formats = parse_frame_exports(",".join(formats))
     paths = frame_output_paths(out_dir, project_id)
     if not os.path.isdir(out_dir):
         raise InputError(f"{out_dir}: output folder does not exist")
+    refused = {}
+    for fmt in formats:
+        reason = export_refusal(result, project_id, fmt)
+        if reason is not None:
+            refused[fmt] = reason
+    try:
+        staging = tempfile.mkdtemp(prefix=f".{project_id}_chips.", suffix=".part", dir=out_dir)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(staging, 0o777 & ~umask)  # mkdtemp makes 0700; the chips folder gets the usual permissions
+    except OSError as exc:
+        raise OutputError(f"{out_dir}: cannot write in the output folder ({exc.strerror})") from None
+    old = None
+    try:
+        with atomic_group():
+            doc = _write_frame_outputs(result, out_dir, project_id, formats, refused, staging, extra_versions,
+                                       on_warning)
+            old = _swap_chips(staging, paths["chips"], bool(os.listdir(staging)))
+    except BaseException:
+        shutil.rmtree(staging, ignore_errors=True)
+        raise
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+    return doc
+
+
+def _swap_chips(staging: str, final: str, keep: bool) -> Optional[str]:
+    """Put the new chips folder ``staging`` in place of ``final`` (none when ``keep`` is False);
+    returns where the previous folder was moved (to be removed once the outputs are committed)."""
+    import secrets
+    import shutil
+
+    old = None
+    if os.path.lexists(final):
+        old = os.path.join(os.path.dirname(final), f".{os.path.basename(final)}.{secrets.token_hex(6)}.old")
+        try:
+            os.rename(final, old)
+        except OSError as exc:
+            raise OutputError(f"{final}: the previous chips cannot be replaced ({exc.strerror})") from None
+    if not keep:
+        shutil.rmtree(staging, ignore_errors=True)
+        return old
+    try:
+        os.rename(staging, final)
+    except OSError as exc:
+        if old is not None:
+            with contextlib.suppress(OSError):
+                os.rename(old, final)
+        raise OutputError(f"{final}: the chips folder cannot be written ({exc.strerror})") from None
+    return old
+
+
+def _write_frame_outputs(result, out_dir, project_id, formats, refused, staging, extra_versions, on_warning) -> dict:
+    from .atomic import atomic_open
+    from .audit import build_audit, control_section, export_entry, write_audit
+    from .export import write_frame_csv, write_missing_csv
+    from .pipeline import export_paths, write_control_exports
+
+    paths = frame_output_paths(out_dir, project_id)
+
+    def warn(message: str) -> None:
+        result.warnings.append(message)
+        if on_warning is not None:
+            on_warning(message)
+
     review = result.review
     chip_paths = {}
-    if review:
-        os.makedirs(paths["chips"], exist_ok=True)
-        for d in review:
-            png = result.chips.get(id(d))
-            if png:
-                p = os.path.join(paths["chips"], chip_name(d))
-                with atomic_open(p, "wb") as fh:
-                    fh.write(png)
-                chip_paths[id(d)] = os.path.relpath(p, out_dir)
+    for d in review:
+        png = result.chips.get(id(d))
+        if png:
+            name = chip_name(d)
+            with atomic_open(os.path.join(staging, name), "wb") as fh:
+                fh.write(png)
+            chip_paths[id(d)] = os.path.relpath(os.path.join(paths["chips"], name), out_dir)
     exports = []
     n = write_frame_csv(result.exported, paths["observations"], result.orientations)
     exports.append(export_entry("frames_observations", paths["observations"], n, paths["audit"]))
@@ -953,21 +1324,26 @@ def _write_frame_outputs(result, out_dir, project_id, formats, extra_versions, o
     exports.append(export_entry("frames_missing", paths["missing"], n, paths["audit"]))
     association = result.association()
     height_kind = result.survey.height_kind
+    skipped = []
     for fmt in formats:
+        if fmt in refused:
+            skipped.append({"format": fmt, "reason": refused[fmt]})
+            warn(f"{fmt} export not written: {refused[fmt]}")
+            continue
         for kind, written in write_control_exports(association, fmt, export_paths(out_dir, project_id, fmt), height_kind):
             exports.append(export_entry(kind, written.path, written.rows, paths["audit"]))
             for message in written.warnings:
-                result.warnings.append(message)
-                if on_warning is not None:
-                    on_warning(message)
+                warn(message)
     doc = build_audit(result, project_id, exports, extra_versions)
     doc["kind"] = "frames"
     doc["frames"] = result.frames
     doc["missing"] = result.missing
+    doc["exports_skipped"] = skipped
+    doc["chips"] = {"folder": os.path.relpath(paths["chips"], out_dir) if chip_paths else None, "count": len(chip_paths)}
     doc["control"] = control_section(result.survey, association)
     write_audit(doc, paths["audit"])
     return doc
 
 
 __all__ = ["FramesParams", "FramesResult", "run_frames", "write_frame_outputs", "frame_output_paths",
-           "parse_frame_exports", "frame_job", "associate_frame"]
+           "parse_frame_exports", "export_refusal", "repeated_names", "frame_job", "associate_frame", "associate_coded"]

@@ -208,25 +208,38 @@ def local_norm(img: np.ndarray, disc: np.ndarray) -> np.ndarray:
     kern = disc.astype(np.float32)
     n = float(kern.sum())
     s1 = cv2.matchTemplate(img, kern, cv2.TM_CCORR)
-    s2 = cv2.matchTemplate(img * img, kern, cv2.TM_CCORR)
-    return np.sqrt(np.maximum(s2 - s1 * s1 / n, 0.0))
+    s2 = cv2.matchTemplate(cv2.multiply(img, img), kern, cv2.TM_CCORR)
+    s1 *= s1
+    s1 *= 1.0 / n
+    s2 -= s1
+    np.maximum(s2, 0.0, out=s2)
+    return np.sqrt(s2, out=s2)
 
 
 def bank_response(img: np.ndarray, bank: Bank):
-    """(bound on the NCC over all angles, basis correlations, local norm) at every placement."""
+    """(bound on the NCC over all angles, basis correlations, local norm) at every placement.
+
+    The basis correlations are a list of arrays (one per basis kernel), all the same shape.
+    """
     import cv2
 
-    corr = np.stack([cv2.matchTemplate(img, b, cv2.TM_CCORR) for b in bank.basis])
+    corr = [cv2.matchTemplate(img, b, cv2.TM_CCORR) for b in bank.basis]
+    energy = cv2.multiply(corr[0], corr[0])
+    for c in corr[1:]:
+        cv2.accumulateSquare(c, energy)
     norm = local_norm(img, bank.disc)
     floor = max(1e-6, 1e-3 * float(norm.max())) if norm.size else 1e-6
-    bound = np.sqrt((corr * corr).sum(axis=0)) / np.maximum(norm, floor)
-    bound[norm <= floor] = 0.0
-    return bound, corr, np.maximum(norm, floor)
+    flat = norm <= floor
+    np.maximum(norm, floor, out=norm)
+    bound = np.sqrt(energy, out=energy)
+    bound /= norm
+    bound[flat] = 0.0
+    return bound, corr, norm
 
 
 def best_angles(corr: np.ndarray, norm: np.ndarray, bank: Bank, ys: np.ndarray, xs: np.ndarray):
     """Best NCC over the angle grid at the given placements, and its angle refined by a parabola."""
-    vals = bank.coeffs @ corr[:, ys, xs]  # (n_angles, n)
+    vals = bank.coeffs @ np.array([c[ys, xs] for c in corr])  # (n_angles, n)
     idx = np.arange(len(xs))
     best = vals.argmax(axis=0)
     centre = vals[best, idx]
@@ -244,10 +257,18 @@ def best_angles(corr: np.ndarray, norm: np.ndarray, bank: Bank, ys: np.ndarray, 
 
 def adaptive_threshold(resp: np.ndarray, min_threshold: float, k_sigma: float) -> float:
     """tau = max(min_threshold, mean(R) + k * std(R)), over the finite part of the response."""
-    finite = resp[np.isfinite(resp)]
-    if finite.size == 0:
+    import cv2
+
+    if resp.size == 0:
         return float("inf")
-    return max(float(min_threshold), float(finite.mean()) + float(k_sigma) * float(finite.std()))
+    if resp.dtype == np.float32 and np.isfinite(resp.max()) and np.isfinite(resp.min()):
+        mean, std = (float(v[0][0]) for v in cv2.meanStdDev(resp))  # one pass
+    else:
+        finite = resp[np.isfinite(resp)]
+        if finite.size == 0:
+            return float("inf")
+        mean, std = float(finite.mean()), float(finite.std())
+    return max(float(min_threshold), mean + float(k_sigma) * std)
 
 
 @dataclass
@@ -300,7 +321,8 @@ def _level(grey: np.ndarray, level: float, octaves: Dict[int, np.ndarray]):
     # area average (which lets more look-alikes through the coarse cut-off)
     small = src if (sw, sh) == (src.shape[1], src.shape[0]) else \
         cv2.resize(src, (sw, sh), interpolation=cv2.INTER_LINEAR)
-    sx, sy = src.shape[1] * k / small.shape[1], src.shape[0] * k / small.shape[0]
+    # every resize maps the whole extent onto the whole extent (also when a side is odd)
+    sx, sy = w / small.shape[1], h / small.shape[0]
     std = float(small.std()) or 1.0
     return ((small - float(small.mean())) / std).astype(np.float32), sx, sy
 

@@ -203,8 +203,20 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
         if hit is None or hit.score < params.min_threshold:
             continue
         refine(norm, plan, hit)
+        hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)
         hits.append(hit)
     return suppress(hits), raw
+
+
+def _valid_share(valid: np.ndarray, x: float, y: float, footprint: float) -> float:
+    """Share of valid pixels in the square of side ``footprint`` centred on (x, y)."""
+    h, w = valid.shape
+    half = footprint / 2.0
+    x0, y0 = max(0, int(math.floor(x - half))), max(0, int(math.floor(y - half)))
+    x1, y1 = min(w, int(math.ceil(x + half))), min(h, int(math.ceil(y + half)))
+    if x1 <= x0 or y1 <= y0:
+        return 0.0
+    return float(valid[y0:y1, x0:x1].mean())
 
 
 def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectParams, cancelled=None,
@@ -245,7 +257,7 @@ def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectPa
     except Exception as exc:
         return "error", first_line(exc)
     hits = []
-    for c, box, (g, _) in zip(cands, boxes, windows):
+    for c, box, (g, v) in zip(cands, boxes, windows):
         if cancelled is not None and cancelled():
             raise Cancelled("cancelled")
         dx, dy = box.col - tile.col, box.row - tile.row
@@ -254,6 +266,7 @@ def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectPa
         if hit is None or hit.score < params.min_threshold:
             continue
         refine(g, plan, hit)
+        hit.valid_fraction = _valid_share(v, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
         hit.x, hit.y = hit.x + dx, hit.y + dy
         hits.append(hit)
     return "ok", (suppress(hits), raw)

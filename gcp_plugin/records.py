@@ -39,7 +39,7 @@ class Detection:
 
     file: str
     pixel: Tuple[float, float]
-    score: float
+    score: Optional[float]  # None only for a marker an operator added without one
     scale: float
     template: str
     angle_deg: Optional[float] = None

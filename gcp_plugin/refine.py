@@ -179,8 +179,8 @@ VERIFY_FACTORS = (0.87, 0.93, 1.0, 1.07, 1.15)
 VERIFY_ANGLE_STEP = 3.0  # degrees either side of the coarse angle
 # A candidate whose best score over the scale scan stays this far below the acceptance threshold is
 # dropped before the angle refinement: no refinement gains that much.
-VERIFY_REJECT_MARGIN = 0.1
-VERIFY_FIRST_MARGIN = 0.2  # the same, for the first look at the coarse scale alone
+VERIFY_REJECT_MARGIN = 0.08
+VERIFY_FIRST_MARGIN = 0.15  # the same, for the first look at the coarse scale alone
 
 
 class _Level:

@@ -91,8 +91,13 @@ class Frame:
 
 def make_scene(crs: str = "EPSG:32633", centre: Tuple[float, float] = (650000.0, 5000000.0), ground_z: float = 210.0,
                n_gcps: int = 6, spacing_m: float = 18.0, size_m: float = 0.6, n_decoys: int = 1,
-               n_distractors: int = 20, extent_m: float = 60.0, seed: int = 0, kind: str = "checker") -> Scene:
-    """GCPs on a jittered grid around ``centre``, plus unsurveyed decoy targets and distractors."""
+               n_distractors: int = 20, extent_m: float = 60.0, seed: int = 0, kind: str = "checker",
+               coded: Optional[str] = None) -> Scene:
+    """GCPs on a jittered grid around ``centre``, plus unsurveyed decoy targets and distractors.
+
+    With ``coded`` (a dictionary such as ``aruco_4x4_50``) the targets are coded markers: GCP
+    ``k`` (named ``GCPk``) carries ID ``k``, and the decoys IDs no GCP has (``n_gcps + 10`` on).
+    """
     rng = np.random.default_rng(seed)
     cx, cy = centre
     shapes = []
@@ -101,7 +106,8 @@ def make_scene(crs: str = "EPSG:32633", centre: Tuple[float, float] = (650000.0,
         i, j = k % cols, k // cols
         x = cx + (i - (cols - 1) / 2.0) * spacing_m + rng.uniform(-2, 2)
         y = cy + (j - (math.ceil(n_gcps / cols) - 1) / 2.0) * spacing_m + rng.uniform(-2, 2)
-        shapes.append(GroundShape(kind, float(x), float(y), size_m, float(rng.uniform(0, 90)), f"GCP{k + 1}"))
+        shapes.append(GroundShape(f"{coded}:{k + 1}" if coded else kind, float(x), float(y), size_m,
+                                  float(rng.uniform(0, 90)), f"GCP{k + 1}"))
     occupied = [(s.x, s.y) for s in shapes]
 
     def free_spot():
@@ -112,10 +118,11 @@ def make_scene(crs: str = "EPSG:32633", centre: Tuple[float, float] = (650000.0,
                 return float(x), float(y)
         return None
 
-    for _ in range(n_decoys):
+    for k in range(n_decoys):
         spot = free_spot()
         if spot:
-            shapes.append(GroundShape(kind, spot[0], spot[1], size_m, float(rng.uniform(0, 90))))
+            shapes.append(GroundShape(f"{coded}:{n_gcps + 10 + k}" if coded else kind, spot[0], spot[1], size_m,
+                                      float(rng.uniform(0, 90))))
     for k in range(n_distractors):
         spot = free_spot()
         if spot:
@@ -401,7 +408,8 @@ def write_frame(path: str, scene: Scene, pose: TruePose, error: PoseError = Pose
         with open(path, "wb") as fh:
             fh.write(data)
     yaw = grid_yaw(scene.crs, pose.x, pose.y, pose.yaw_deg)
-    decoys = [s for s in scene.shapes if s.name is None and s.kind == scene.gcps[0].kind] if scene.gcps else []
+    family = scene.gcps[0].kind.split(":")[0] if scene.gcps else None  # a coded marker's dictionary
+    decoys = [s for s in scene.shapes if s.name is None and s.kind.split(":")[0] == family]
     dec_uv = project(pose, yaw, np.array([[s.x, s.y, scene.ground_z] for s in decoys]).reshape(-1, 3))
     inside = [tuple(map(float, p)) for p in dec_uv
               if np.isfinite(p).all() and 0 <= p[0] <= pose.width and 0 <= p[1] <= pose.height]

@@ -70,433 +70,889 @@
         </message>
     </context>
     <context>
-        <name>DetectTargetsAlgorithm</name>
+        <name>DetectFramesAlgorithm</name>
         <message>
-            <location filename="../processing/base.py" line="112" />
+            <location filename="../processing/base.py" line="116" />
             <source>Detection</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="74" />
-            <source>Detect GCP targets</source>
+            <location filename="../processing/detect_frames.py" line="67" />
+            <source>OpenDroneMap gcp_list.txt (one line per observation)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="75" />
-            <source>Finds ground control point targets in georeferenced orthophotos by normalised cross-correlation with a template image, tile by tile (memory stays bounded), and ties every hit to map coordinates in one projected target CRS.&lt;br&gt;&lt;br&gt;&lt;b&gt;VALIDATED&lt;/b&gt; holds markers that passed every check; &lt;b&gt;REVIEW&lt;/b&gt; holds every doubtful hit with a reason (no_georeference, nodata, candidate_flood, out_of_crs_area, outside_aoi). The audit JSON records parameters, input hashes, library versions and every detection; the CSV lists the validated markers.&lt;br&gt;&lt;br&gt;Pixel coordinates are continuous, (0, 0) at the top-left corner of the top-left pixel.</source>
+            <location filename="../processing/detect_frames.py" line="68" />
+            <source>Agisoft Metashape (reference + marker projections)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="88" />
-            <source>Input rasters</source>
+            <location filename="../processing/detect_frames.py" line="68" />
+            <source>Pix4D (GCPs + image marks)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="89" />
-            <source>One or more orthophotos (GeoTIFF or any GDAL raster file). A raster without CRS is still searched; its hits go to REVIEW with reason no_georeference.</source>
+            <location filename="../processing/detect_frames.py" line="69" />
+            <source>auto: relative altitude + take-off height, else absolute</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="93" />
-            <source>Target template (image or folder)</source>
+            <location filename="../processing/detect_frames.py" line="70" />
+            <source>absolute: XMP AbsoluteAltitude or EXIF GPSAltitude</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="95" />
-            <source>An image of one target, cut so that the target centre is the image centre; or a folder of such images (each is matched). When given it wins over the built-in target type.</source>
+            <location filename="../processing/detect_frames.py" line="70" />
+            <source>relative: XMP RelativeAltitude + take-off height</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="99" />
-            <source>Built-in target type</source>
+            <location filename="../processing/detect_frames.py" line="89" />
+            <source>Detect GCPs in raw frames</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="101" />
-            <source>A built-in target searched when no template is given (no crop needed); the coded types (ArUco, AprilTag 36h11) read each marker's ID and name the GCP after it.</source>
+            <location filename="../processing/detect_frames.py" line="90" />
+            <source>Finds every surveyed GCP in every raw drone frame (JPEG, TIFF) that sees it, without an orthophoto: each frame's camera pose is read from its EXIF GPS and DJI XMP tags, every GCP is projected into it and searched only in the window the pose uncertainties allow; a robust fit per frame ties detections to GCPs.&lt;br&gt;&lt;br&gt;&lt;b&gt;OBSERVATIONS&lt;/b&gt;: validated observations, one row per GCP per frame. &lt;b&gt;REVIEW&lt;/b&gt;: doubtful ones, with the predicted position, the reason and a chip image. &lt;b&gt;MISSING&lt;/b&gt;: surveyed GCPs with no validated observation in any frame. Pixel positions refer to the stored pixel grid, (0, 0) the top-left corner of the top-left pixel (the EXIF orientation is reported, never applied). The point geometry is where the raw pose puts the observation on the ground: for display only, off by the frame's GNSS error; the pixel attributes are the measurement.&lt;br&gt;&lt;br&gt;The audit JSON, the CSVs, the chips and the exports (OpenDroneMap gcp_list.txt with several observations per GCP, Metashape, Pix4D) are written together into the output folder, named after the project id. A frame that cannot be used (no GPS, no focal length, damaged) is reported and listed in the audit; the other frames go on. In REVIEW, correct pixel_x / pixel_y where needed and tick accept, then run Export markers with OBSERVATIONS and REVIEW.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="105" />
-            <source>Built-in target size</source>
+            <location filename="../processing/detect_frames.py" line="110" />
+            <source>Raw frames (JPEG, TIFF)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="107" />
-            <source>Side of the built-in target, in the unit below: metres use each raster's ground sample distance.</source>
+            <location filename="../processing/detect_frames.py" line="112" />
+            <source>The frame files. Give these, a folder below, or both (a frame listed twice is searched once). A frame that cannot be used is reported and the others go on.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="110" />
-            <source>Target size unit</source>
+            <location filename="../processing/detect_frames.py" line="116" />
+            <source>Folder of raw frames</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="110" />
-            <source>metres</source>
+            <location filename="../processing/detect_frames.py" line="118" />
+            <source>A folder whose JPEG and TIFF files (one level, not sub-folders) are all searched, with the files above.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="110" />
-            <source>pixels</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="112" />
-            <source>Unit of the built-in target size.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="115" />
-            <source>GCP name of a coded marker</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="116" />
-            <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="119" />
-            <source>Coded marker id to GCP name (CSV)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="121" />
-            <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="124" />
-            <source>Search any yaw</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="125" />
-            <source>Find targets at any heading (the matched angle is reported); off searches axis-aligned targets only.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="128" />
-            <source>Target CRS</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="129" />
-            <source>Projected CRS of the markers. Default: the raster's CRS when it is projected, else the UTM zone at the raster's centre. Geographic CRSs are refused.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="133" />
-            <source>Area of interest</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="134" />
-            <source>Optional polygons; markers outside them go to REVIEW with reason outside_aoi.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="137" />
-            <source>Tile size (px)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="139" />
-            <source>Side of the square tiles read at once. Peak memory grows with its square.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="142" />
-            <source>Tile overlap (px)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="144" />
-            <source>Overlap between neighbouring tiles, so no target is cut at a seam. Empty: what the largest template footprint needs with its verification window (at least 64 px; 256 px for coded targets). A value that is too small is refused.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="149" />
-            <source>Parallel tiles</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="151" />
-            <source>Tiles read and matched at once; each has its own dataset handle. Results do not depend on it.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="155" />
-            <source>Dask scheduler</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="156" />
-            <source>Address of a Dask scheduler (tcp://host:8786): the tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="161" />
-            <source>Minimum correlation</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="163" />
-            <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="167" />
-            <source>Adaptive cut-off k (sigma)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="169" />
-            <source>Cut-off = max(minimum correlation, mean + k x std of the correlation surface). Raise to 2-2.5 when a tile floods with candidates.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="173" />
-            <source>Template scales</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="175" />
-            <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 12 %.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="179" />
-            <source>Project id</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="180" />
-            <source>Project identifier written into the audit log.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="183" />
+            <location filename="../processing/detect_frames.py" line="121" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="184" />
-            <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
+            <location filename="../processing/detect_frames.py" line="122" />
+            <source>CSV of surveyed points: name, easting/northing (or lon/lat), height. Needed (or the point layer below): the GCPs are what is searched for.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="188" />
+            <location filename="../processing/detect_frames.py" line="126" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="189" />
+            <location filename="../processing/detect_frames.py" line="127" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="192" />
+            <location filename="../processing/detect_frames.py" line="130" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="193" />
+            <location filename="../processing/detect_frames.py" line="131" />
             <source>ellipsoidal</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="193" />
+            <location filename="../processing/detect_frames.py" line="131" />
             <source>not declared</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="193" />
+            <location filename="../processing/detect_frames.py" line="131" />
             <source>orthometric</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="194" />
+            <location filename="../processing/detect_frames.py" line="133" />
             <source>Carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="197" />
-            <source>Match radius (m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="199" />
-            <source>Largest distance between a marker and the surveyed point it is tied to.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="202" />
-            <source>Residual budget (m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="204" />
-            <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="207" />
+            <location filename="../processing/detect_frames.py" line="136" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="209" />
-            <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
+            <location filename="../processing/detect_frames.py" line="138" />
+            <source>Surveyed points as a point layer, instead of the CSV (give one of the two); its own CRS is the survey's.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="213" />
+            <location filename="../processing/detect_frames.py" line="141" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="215" />
-            <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
+            <location filename="../processing/detect_frames.py" line="143" />
+            <source>Field of the GCP layer holding the point names. Default 'name'; else a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="219" />
+            <location filename="../processing/detect_frames.py" line="147" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="221" />
-            <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
+            <location filename="../processing/detect_frames.py" line="149" />
+            <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="225" />
-            <location filename="../processing/detect_targets.py" line="245" />
-            <source>Validated markers</source>
+            <location filename="../processing/detect_frames.py" line="152" />
+            <source>Target template (image or folder)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="226" />
-            <source>Markers that passed every check, in the target CRS.</source>
+            <location filename="../processing/detect_frames.py" line="154" />
+            <source>An image of one target, centred; or a folder of such images. Wins over the built-in target type; the target size below is still needed.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="229" />
-            <location filename="../processing/detect_targets.py" line="246" />
-            <source>Markers for review</source>
+            <location filename="../processing/detect_frames.py" line="158" />
+            <source>Built-in target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="230" />
-            <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
+            <location filename="../processing/detect_frames.py" line="160" />
+            <source>The built-in target searched when no template is given; the coded types (ArUco, AprilTag) read each marker's ID as the GCP name.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="233" />
-            <source>Surveyed GCPs not found</source>
+            <location filename="../processing/detect_frames.py" line="164" />
+            <source>Target size (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="235" />
-            <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
+            <location filename="../processing/detect_frames.py" line="166" />
+            <source>Side of the target on the ground, in metres: the camera height and focal length turn it into pixels per frame. Needed except for coded targets.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="238" />
+            <location filename="../processing/detect_frames.py" line="170" />
+            <source>GCP name of a coded marker</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="171" />
+            <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="174" />
+            <source>Coded marker id to GCP name (CSV)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="176" />
+            <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="179" />
+            <source>Search any yaw</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="180" />
+            <source>Find targets at any heading in the image; off searches axis-aligned targets only.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="183" />
+            <source>Camera height from</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="185" />
+            <source>auto prefers DJI's RelativeAltitude plus the take-off height (absolute altitudes are often in another vertical datum than the survey); absolute uses XMP AbsoluteAltitude, else EXIF GPSAltitude.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="189" />
+            <source>Take-off height (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="191" />
+            <source>Ground height of the take-off point, in the survey's heights, for relative altitudes. Empty: the survey's median height.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="195" />
+            <source>Local CRS</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="196" />
+            <source>Projected CRS to work in and of the output layers. Default: the survey's CRS when projected, else its UTM zone.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="200" />
+            <source>GNSS horizontal uncertainty (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="202" />
+            <source>How far the camera position in the tags may be off horizontally; it widens every search window.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="205" />
+            <source>Altitude uncertainty (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="207" />
+            <source>How far the camera height may be off; it widens the windows and the range of target sizes.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="210" />
+            <source>Yaw uncertainty (deg)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="212" />
+            <source>How far the heading may be off (gimbal yaw). Frames with a heading only (no gimbal angles) use at least 15 deg.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="216" />
+            <source>Pitch/roll uncertainty (deg)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="218" />
+            <source>How far the gimbal pitch and roll may be off. Frames without gimbal angles use at least 10 deg.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="221" />
+            <source>Minimum correlation</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="223" />
+            <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="226" />
+            <source>Adaptive cut-off k (sigma)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="228" />
+            <source>Cut-off = max(minimum correlation, mean + k x std of the correlation surface) per window.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="231" />
+            <source>Parallel frames</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="233" />
+            <source>Frames processed at once (each is decoded once, in full: memory grows with it). Results do not depend on it.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="237" />
+            <source>Dask scheduler</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="238" />
+            <source>Address of a Dask scheduler (tcp://host:8786): the frames run on its workers, which need the engine and the frames under the same paths. Empty: run here.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="242" />
+            <source>Project id</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="243" />
+            <source>Prefix of every file written into the output folder, and written into the audit log.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="246" />
+            <source>Exports</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="248" />
+            <source>Control files written with the run, from the validated observations. Skipped, with a warning, when no observation is validated (review the run and use Export markers).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="252" />
+            <source>Observations</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="253" />
+            <source>Validated observations, one row per GCP per frame: pixel_x/pixel_y in the frame, the tied GCP, score, sigma_px. The point is the raw pose's ground position: display only.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="257" />
+            <location filename="../processing/detect_frames.py" line="278" />
+            <source>Observations for review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="258" />
+            <source>Doubtful observations and unassigned detections: predicted_x/predicted_y, reason, chip (a PNG around the detection). Correct pixel_x/pixel_y where needed and tick accept, then run Export markers.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="262" />
+            <location filename="../processing/detect_frames.py" line="279" />
+            <source>Surveyed GCPs not observed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="264" />
+            <source>Surveyed GCPs without a validated observation in any frame, at their surveyed position.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="267" />
+            <source>Output folder</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="268" />
+            <source>Receives PROJECT_ID_frames_audit.json, the observation, review and missing CSVs, the chips folder and the exports; a failed or cancelled run leaves earlier files as they were.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="271" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="238" />
-            <source>JSON files (*.json)</source>
+            <location filename="../processing/detect_frames.py" line="272" />
+            <source>OpenDroneMap gcp_list.txt</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="239" />
-            <source>Audit JSON: summary, parameters, inputs with SHA-256, versions, every detection.</source>
+            <location filename="../processing/detect_frames.py" line="273" />
+            <source>Metashape reference</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="242" />
-            <source>CSV files (*.csv)</source>
+            <location filename="../processing/detect_frames.py" line="274" />
+            <source>Metashape marker projections</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="242" />
-            <source>Export CSV</source>
+            <location filename="../processing/detect_frames.py" line="275" />
+            <source>Pix4D GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="243" />
-            <source>Validated markers as CSV (image_path, pixel_x, pixel_y, projected_x, projected_y, confidence, ...).</source>
+            <location filename="../processing/detect_frames.py" line="276" />
+            <source>Pix4D image marks</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="247" />
-            <source>Target CRS used</source>
+            <location filename="../processing/detect_frames.py" line="277" />
+            <source>Validated observations</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="257" />
-            <location filename="../processing/detect_targets.py" line="285" />
-            <source>no input raster given</source>
+            <location filename="../processing/detect_frames.py" line="280" />
+            <source>Frames that could not be used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="259" />
+            <location filename="../processing/detect_frames.py" line="281" />
+            <source>Local CRS used</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="286" />
+            <location filename="../processing/detect_frames.py" line="306" />
+            <source>no frame given: give FRAMES (files) or FRAMES_FOLDER</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="290" />
             <source>Incorrect parameter value for {name}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="278" />
-            <source>an input raster layer could not be loaded</source>
+            <location filename="../processing/detect_frames.py" line="303" />
+            <source>{folder}: frames folder not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="332" />
-            <source>the AOI layer holds no polygon</source>
+            <location filename="../processing/detect_frames.py" line="347" />
+            <source>raw frames need the target side in metres (TARGET_SIZE): the camera height and focal length turn it into pixels per frame</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="351" />
-            <source>no input could be processed: </source>
+            <location filename="../processing/detect_frames.py" line="361" />
+            <source>raw frames need the surveyed GCPs: give GCPS (a CSV) or GCPS_LAYER (a point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="355" />
+            <location filename="../processing/detect_frames.py" line="383" />
+            <source>none of the {n} frames could be used; first reason: {reason}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="387" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="371" />
+            <location filename="../processing/detect_frames.py" line="389" />
+            <source>no observation is validated: exports not written; review the run, then use Export markers</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="399" />
+            <source>{folder}: output folder cannot be created ({error})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="407" />
+            <source>{v} observations of {g} GCPs validated, {r} for review, {m} GCPs not observed, in {ok} of {n} frames; local CRS {crs}; audit {audit}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="431" />
+            <source>could not write a row to {key}: {error}</source>
+            <translation type="unfinished" />
+        </message>
+    </context>
+    <context>
+        <name>DetectTargetsAlgorithm</name>
+        <message>
+            <location filename="../processing/base.py" line="116" />
+            <source>Detection</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="76" />
+            <source>Detect GCP targets</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="77" />
+            <source>Finds ground control point targets in georeferenced orthophotos by normalised cross-correlation with a template image, tile by tile (memory stays bounded), and ties every hit to map coordinates in one projected target CRS.&lt;br&gt;&lt;br&gt;&lt;b&gt;VALIDATED&lt;/b&gt; holds markers that passed every check; &lt;b&gt;REVIEW&lt;/b&gt; holds every doubtful hit with a reason (no_georeference, nodata, candidate_flood, out_of_crs_area, outside_aoi). The audit JSON records parameters, input hashes, library versions and every detection; the CSV lists the validated markers.&lt;br&gt;&lt;br&gt;Pixel coordinates are continuous, (0, 0) at the top-left corner of the top-left pixel.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="90" />
+            <source>Input rasters</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="91" />
+            <source>One or more orthophotos (GeoTIFF or any GDAL raster file). A raster without CRS is still searched; its hits go to REVIEW with reason no_georeference.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="95" />
+            <source>Target template (image or folder)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="97" />
+            <source>An image of one target, cut so that the target centre is the image centre; or a folder of such images (each is matched). When given it wins over the built-in target type.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="101" />
+            <source>Built-in target type</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="103" />
+            <source>A built-in target searched when no template is given (no crop needed); the coded types (ArUco, AprilTag 36h11) read each marker's ID and name the GCP after it.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="107" />
+            <source>Built-in target size</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="109" />
+            <source>Side of the built-in target, in the unit below: metres use each raster's ground sample distance.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="112" />
+            <source>Target size unit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="112" />
+            <source>metres</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="112" />
+            <source>pixels</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="114" />
+            <source>Unit of the built-in target size.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="117" />
+            <source>GCP name of a coded marker</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="118" />
+            <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="121" />
+            <source>Coded marker id to GCP name (CSV)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="123" />
+            <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="126" />
+            <source>Search any yaw</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="127" />
+            <source>Find targets at any heading (the matched angle is reported); off searches axis-aligned targets only.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="130" />
+            <source>Target CRS</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="131" />
+            <source>Projected CRS of the markers. Default: the raster's CRS when it is projected, else the UTM zone at the raster's centre. Geographic CRSs are refused.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="135" />
+            <source>Area of interest</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="136" />
+            <source>Optional polygons; markers outside them go to REVIEW with reason outside_aoi.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="139" />
+            <source>Tile size (px)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="141" />
+            <source>Side of the square tiles read at once. Peak memory grows with its square.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="144" />
+            <source>Tile overlap (px)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="146" />
+            <source>Overlap between neighbouring tiles, so no target is cut at a seam. Empty: what the largest template footprint needs with its verification window (at least 64 px; 256 px for coded targets). A value that is too small is refused.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="151" />
+            <source>Parallel tiles</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="153" />
+            <source>Tiles read and matched at once; each has its own dataset handle. Results do not depend on it.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="157" />
+            <source>Dask scheduler</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="158" />
+            <source>Address of a Dask scheduler (tcp://host:8786): the tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="163" />
+            <source>Minimum correlation</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="165" />
+            <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="169" />
+            <source>Adaptive cut-off k (sigma)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="171" />
+            <source>Cut-off = max(minimum correlation, mean + k x std of the correlation surface). Raise to 2-2.5 when a tile floods with candidates.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="175" />
+            <source>Template scales</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="177" />
+            <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 1.3x.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="181" />
+            <source>Project id</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="182" />
+            <source>Project identifier written into the audit log.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="185" />
+            <source>Surveyed GCPs (CSV)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="186" />
+            <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="190" />
+            <source>CRS of the surveyed GCPs</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="191" />
+            <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="194" />
+            <source>Survey heights are</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="195" />
+            <source>ellipsoidal</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="195" />
+            <source>not declared</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="195" />
+            <source>orthometric</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="196" />
+            <source>Carried, unchanged in value and labelled, into every export.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="199" />
+            <source>Match radius (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="201" />
+            <source>Largest distance between a marker and the surveyed point it is tied to.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="204" />
+            <source>Residual budget (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="206" />
+            <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="209" />
+            <source>Surveyed GCPs (point layer)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="211" />
+            <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="215" />
+            <source>GCP name field</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="217" />
+            <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="221" />
+            <source>GCP height field</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="223" />
+            <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="227" />
+            <location filename="../processing/detect_targets.py" line="247" />
+            <source>Validated markers</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="228" />
+            <source>Markers that passed every check, in the target CRS.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="231" />
+            <location filename="../processing/detect_targets.py" line="248" />
+            <source>Markers for review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="232" />
+            <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="235" />
+            <source>Surveyed GCPs not found</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="237" />
+            <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="240" />
+            <source>Audit log</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="240" />
+            <source>JSON files (*.json)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="241" />
+            <source>Audit JSON: summary, parameters, inputs with SHA-256, versions, every detection.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="244" />
+            <source>CSV files (*.csv)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="244" />
+            <source>Export CSV</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="245" />
+            <source>Validated markers as CSV (image_path, pixel_x, pixel_y, projected_x, projected_y, confidence, ...).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="249" />
+            <source>Target CRS used</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="259" />
+            <location filename="../processing/detect_targets.py" line="287" />
+            <source>no input raster given</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="261" />
+            <source>Incorrect parameter value for {name}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="280" />
+            <source>an input raster layer could not be loaded</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="334" />
+            <source>the AOI layer holds no polygon</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="353" />
+            <source>no input could be processed: </source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="357" />
+            <source>cancelled</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="373" />
             <source>could not write a marker to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="384" />
+            <location filename="../processing/detect_targets.py" line="386" />
             <source>{v} validated, {r} for review; target CRS {crs}; audit {audit}</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="399" />
-            <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="413" />
-            <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="417" />
-            <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="421" />
-            <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -534,81 +990,86 @@
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="27" />
-            <source>Writes the control for the photogrammetry engine from VALIDATED and the operator's edited REVIEW layer: review markers ticked &lt;b&gt;accept&lt;/b&gt; are included, moved points are turned back into pixel coordinates through the raster's inverse geotransform and their residuals re-measured. Every operator decision (accept, note, move, who, when) goes into the audit log written beside it. For an orthophoto run the image coordinates refer to the orthophoto.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="36" />
-            <source>Validated markers</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="37" />
-            <source>The VALIDATED layer of Detect GCP targets.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="38" />
-            <source>Reviewed markers</source>
+            <source>Writes the control for the photogrammetry engine from VALIDATED and the operator's edited REVIEW layer: review markers ticked &lt;b&gt;accept&lt;/b&gt; are included, moved points are turned back into pixel coordinates through the raster's inverse geotransform and their residuals re-measured. Every operator decision (accept, note, move, who, when) goes into the audit log written beside it. For an orthophoto run the image coordinates refer to the orthophoto.&lt;br&gt;&lt;br&gt;&lt;b&gt;Raw frames&lt;/b&gt; (the OBSERVATIONS and REVIEW layers of Detect GCPs in raw frames): the pixel_x / pixel_y attributes are authoritative and the geometry is never read. Every observation is exported; a review row only when accept is ticked (with its pixel_x / pixel_y as the operator left them). One GCP twice in one frame is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="40" />
-            <source>The REVIEW layer after the operator's edits: ticked 'accept' markers are exported.</source>
+            <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="41" />
-            <source>Format</source>
+            <source>The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="43" />
-            <source>The photogrammetry engine to write for.</source>
+            <location filename="../processing/export_markers.py" line="42" />
+            <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="44" />
-            <source>Project id</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="45" />
-            <source>Prefix of the file names when OUTPUT is a folder.</source>
+            <source>The REVIEW layer after the operator's edits: markers ticked 'accept' are exported (for raw frames with their pixel_x / pixel_y as corrected).</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="46" />
-            <source>Output file, or folder for two-file formats</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="47" />
-            <source>The file to write (ODM, .points); Metashape and Pix4D write two files into this folder.</source>
+            <source>Format</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="48" />
-            <source>Export audit log</source>
+            <source>The photogrammetry engine to write for.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="49" />
-            <source>JSON files (*.json)</source>
+            <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="50" />
+            <source>Prefix of the file names when OUTPUT is a folder.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/export_markers.py" line="51" />
+            <source>Output file, or folder for two-file formats</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/export_markers.py" line="52" />
+            <source>The file to write (ODM, .points); Metashape and Pix4D write two files into this folder.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/export_markers.py" line="53" />
+            <source>Export audit log</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/export_markers.py" line="54" />
+            <source>JSON files (*.json)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/export_markers.py" line="55" />
             <source>What was exported, from which decisions, with the files' SHA-256.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="84" />
+            <location filename="../processing/export_markers.py" line="70" />
+            <source>VALIDATED and REVIEW come from different runs: one is a raw-frames layer, the other an orthophoto layer; give the two layers of one run</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/export_markers.py" line="99" />
             <source>no marker to export</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="85" />
+            <location filename="../processing/export_markers.py" line="100" />
             <source>{n} markers written as {fmt}</source>
             <translation type="unfinished" />
         </message>
@@ -616,27 +1077,47 @@
     <context>
         <name>GcpDetect</name>
         <message>
-            <location filename="../processing/base.py" line="58" />
+            <location filename="../processing/base.py" line="62" />
             <source>GCP Detect needs OpenCV in QGIS's Python. Debian/Ubuntu: apt install python3-opencv; Windows (OSGeo4W shell) or macOS: python -m pip install opencv-python-headless</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="94" />
+            <location filename="../processing/base.py" line="98" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="97" />
+            <location filename="../processing/base.py" line="101" />
             <source>{name}: not a file-based raster (provider {provider}); save it as GeoTIFF first</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="103" />
+            <location filename="../processing/base.py" line="107" />
             <source>{path}: raster file not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/provider.py" line="28" />
+            <location filename="../processing/base.py" line="167" />
+            <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/base.py" line="181" />
+            <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/base.py" line="185" />
+            <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/base.py" line="189" />
+            <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/provider.py" line="29" />
             <source>GCP Detect</source>
             <translation type="unfinished" />
         </message>

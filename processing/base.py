@@ -26,19 +26,23 @@ if hasattr(Qgis, "ProcessingSourceType"):  # QGIS >= 3.36
     SOURCE_RASTER = Qgis.ProcessingSourceType.Raster
     SOURCE_POLYGON = Qgis.ProcessingSourceType.VectorPolygon
     SOURCE_POINT = Qgis.ProcessingSourceType.VectorPoint
+    SOURCE_FILE = Qgis.ProcessingSourceType.File
     NUMBER_INTEGER = Qgis.ProcessingNumberParameterType.Integer
     NUMBER_DOUBLE = Qgis.ProcessingNumberParameterType.Double
     FLAG_ADVANCED = Qgis.ProcessingParameterFlag.Advanced
     FILE_BEHAVIOR_FILE = Qgis.ProcessingFileParameterBehavior.File
+    FILE_BEHAVIOR_FOLDER = Qgis.ProcessingFileParameterBehavior.Folder
     WKB_POINT = Qgis.WkbType.Point
 else:  # QGIS 3.22 - 3.34
     SOURCE_RASTER = QgsProcessing.SourceType.TypeRaster
     SOURCE_POLYGON = QgsProcessing.SourceType.TypeVectorPolygon
     SOURCE_POINT = QgsProcessing.SourceType.TypeVectorPoint
+    SOURCE_FILE = QgsProcessing.SourceType.TypeFile
     NUMBER_INTEGER = QgsProcessingParameterNumber.Type.Integer
     NUMBER_DOUBLE = QgsProcessingParameterNumber.Type.Double
     FLAG_ADVANCED = QgsProcessingParameterDefinition.Flag.FlagAdvanced
     FILE_BEHAVIOR_FILE = QgsProcessingParameterFile.Behavior.File
+    FILE_BEHAVIOR_FOLDER = QgsProcessingParameterFile.Behavior.Folder
     WKB_POINT = QgsWkbTypes.Type.Point
 FAST_INSERT = QgsFeatureSink.Flag.FastInsert
 
@@ -144,3 +148,44 @@ class GcpAlgorithm(QgsProcessingAlgorithm):
             advanced(param)
         self.addParameter(param)
         return param
+
+
+def crs_text(crs) -> str:
+    """A QgsCoordinateReferenceSystem as the engine takes it: its EPSG code, else its WKT."""
+    return crs.authid() if crs.authid().upper().startswith("EPSG:") else crs.toWkt()
+
+
+def survey_layer(alg, parameters, context, feedback, gcps, heights):
+    """The engine survey from the point layer GCPS_LAYER with GCPS_NAME_FIELD and GCPS_HEIGHT_FIELD
+    (None when the layer is not given); the CSV ``gcps`` and the layer exclude each other."""
+    from .features import guess_name_field, survey_from_source
+
+    key = "GCPS_LAYER"
+    if parameters.get(key) in (None, ""):
+        return None
+    if gcps:
+        raise QgsProcessingException(tr(
+            "surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two"))
+    source = alg.parameterAsSource(parameters, key, context)
+    if source is None:
+        raise QgsProcessingException(alg.invalidSourceError(parameters, key))
+    layer = alg.parameterAsVectorLayer(parameters, key, context)
+    if layer is not None and layer.providerType() != "memory":
+        label = layer.source()  # a file layer: the audit hashes the file
+    else:
+        label = (layer.name() if layer is not None else "") or source.sourceName() or "GCP layer"
+    wanted = alg.parameterAsString(parameters, "GCPS_NAME_FIELD", context)
+    name_field = guess_name_field(source.fields(), wanted or "name")
+    if name_field is None or (wanted and wanted != "name" and name_field.lower() != wanted.lower()):
+        listing = ", ".join(source.fields().names()) or "none"
+        raise QgsProcessingException(tr(
+            "{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD").format(
+            label=label, wanted=wanted or "name", listing=listing))
+    if parameters.get("GCPS_CRS") not in (None, "") and alg.parameterAsCrs(parameters, "GCPS_CRS", context).isValid():
+        feedback.pushWarning(tr("GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's"))
+    height_field = alg.parameterAsString(parameters, "GCPS_HEIGHT_FIELD", context) or None
+    with engine_errors():
+        survey = survey_from_source(source, name_field, height_field, heights, label)
+    feedback.pushInfo(tr("{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})").format(
+        n=len(survey.points), label=label, field=name_field, crs=survey.crs))
+    return survey

@@ -39,12 +39,14 @@ from .base import (
     SOURCE_RASTER,
     WKB_POINT,
     GcpAlgorithm,
+    crs_text,
     engine_errors,
     progress_for,
     raster_path,
     require_opencv,
+    survey_layer,
 )
-from .features import FIELD_TYPES, aoi_from_source, detection_fields, guess_name_field, survey_from_source, to_feature
+from .features import FIELD_TYPES, aoi_from_source, detection_fields, to_feature
 from .styles import StylePostProcessor
 
 _DEFAULTS = DetectParams()
@@ -173,7 +175,7 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             QgsProcessingParameterString("SCALES", self.tr("Template scales"),
                                          ",".join(str(s) for s in _DEFAULTS.scales)),
             "Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) "
-            "searched in steps of about 12 %.", True,
+            "searched in steps of about 1.3x.", True,
         )
         self.add(
             QgsProcessingParameterString("PROJECT_ID", self.tr("Project id"), "gcp"),
@@ -288,7 +290,7 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
         target_crs = None
         raw_crs = parameters.get("TARGET_CRS")
         if crs.isValid():
-            target_crs = crs.authid() if crs.authid().upper().startswith("EPSG:") else crs.toWkt()
+            target_crs = crs_text(crs)
         elif isinstance(raw_crs, str) and raw_crs.strip() and raw_crs.strip().lower() != "projectcrs":
             target_crs = raw_crs.strip()  # QGIS does not know it: the engine refuses it, by name
         audit_path = self.parameterAsFileOutput(parameters, "AUDIT_JSON", context)
@@ -296,7 +298,7 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
         project_id = self.parameterAsString(parameters, "PROJECT_ID", context) or "gcp"
         gcps = self.parameterAsFile(parameters, "GCPS", context)
         heights = HEIGHT_KINDS[self.parameterAsEnum(parameters, "HEIGHTS", context)]
-        survey = self._survey_layer(parameters, context, feedback, gcps, heights)
+        survey = survey_layer(self, parameters, context, feedback, gcps, heights)
 
         with engine_errors():
             params = DetectParams(
@@ -390,37 +392,6 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             REVIEW_COUNT=len(result.review), TARGET_CRS_USED=result.target_crs or "",
         )
         return outputs
-
-    def _survey_layer(self, parameters, context, feedback, gcps, heights):
-        """The engine survey from GCPS_LAYER (None when it is not given); GCPS and GCPS_LAYER exclude each other."""
-        if parameters.get("GCPS_LAYER") in (None, ""):
-            return None
-        if gcps:
-            raise QgsProcessingException(self.tr(
-                "surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two"))
-        source = self.parameterAsSource(parameters, "GCPS_LAYER", context)
-        if source is None:
-            raise QgsProcessingException(self.invalidSourceError(parameters, "GCPS_LAYER"))
-        layer = self.parameterAsVectorLayer(parameters, "GCPS_LAYER", context)
-        if layer is not None and layer.providerType() != "memory":
-            label = layer.source()  # a file layer: the audit hashes the file
-        else:
-            label = (layer.name() if layer is not None else "") or source.sourceName() or "GCP layer"
-        wanted = self.parameterAsString(parameters, "GCPS_NAME_FIELD", context)
-        name_field = guess_name_field(source.fields(), wanted or "name")
-        if name_field is None or (wanted and wanted != "name" and name_field.lower() != wanted.lower()):
-            listing = ", ".join(source.fields().names()) or "none"
-            raise QgsProcessingException(self.tr(
-                "{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD").format(
-                label=label, wanted=wanted or "name", listing=listing))
-        if parameters.get("GCPS_CRS") not in (None, "") and self.parameterAsCrs(parameters, "GCPS_CRS", context).isValid():
-            feedback.pushWarning(self.tr("GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's"))
-        height_field = self.parameterAsString(parameters, "GCPS_HEIGHT_FIELD", context) or None
-        with engine_errors():
-            survey = survey_from_source(source, name_field, height_field, heights, label)
-        feedback.pushInfo(self.tr("{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})").format(
-            n=len(survey.points), label=label, field=name_field, crs=survey.crs))
-        return survey
 
     def _missing(self, parameters, context, result, crs):
         """The MISSING layer: surveyed points found in no raster, at their surveyed position."""

@@ -13,7 +13,7 @@ from qgis.core import (
 
 from ..gcp_plugin.pipeline import EXPORT_FORMATS, export_paths, write_control_exports
 from .base import SOURCE_POINT, GcpAlgorithm, engine_errors
-from .features import control_from_layers, operator_control
+from .features import control_from_layers, frame_control_from_layers, is_frame_layer, operator_control
 
 FORMAT_LABELS = ["OpenDroneMap gcp_list.txt", "Agisoft Metashape (reference + marker projections)",
                  "Pix4D (GCPs + image marks)", "QGIS Georeferencer .points"]  # frozen order = EXPORT_FORMATS
@@ -29,15 +29,20 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
         "layer: review markers ticked <b>accept</b> are included, moved points are turned back into pixel "
         "coordinates through the raster's inverse geotransform and their residuals re-measured. Every "
         "operator decision (accept, note, move, who, when) goes into the audit log written beside it. "
-        "For an orthophoto run the image coordinates refer to the orthophoto."
+        "For an orthophoto run the image coordinates refer to the orthophoto.<br><br>"
+        "<b>Raw frames</b> (the OBSERVATIONS and REVIEW layers of Detect GCPs in raw frames): the pixel_x / "
+        "pixel_y attributes are authoritative and the geometry is never read. Every observation is exported; a "
+        "review row only when accept is ticked (with its pixel_x / pixel_y as the operator left them). One GCP "
+        "twice in one frame is refused."
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS's name)
         self.add(QgsProcessingParameterFeatureSource("VALIDATED", self.tr("Validated markers"), [SOURCE_POINT]),
-                 "The VALIDATED layer of Detect GCP targets.")
+                 "The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames.")
         self.add(QgsProcessingParameterFeatureSource("REVIEW", self.tr("Reviewed markers"), [SOURCE_POINT],
                                                      optional=True),
-                 "The REVIEW layer after the operator's edits: ticked 'accept' markers are exported.")
+                 "The REVIEW layer after the operator's edits: markers ticked 'accept' are exported (for raw frames "
+                 "with their pixel_x / pixel_y as corrected).")
         self.add(QgsProcessingParameterEnum("FORMAT", self.tr("Format"), [self.tr(f) for f in FORMAT_LABELS],
                                             defaultValue=0),
                  "The photogrammetry engine to write for.")
@@ -58,8 +63,17 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
         audit_path = self.parameterAsFileOutput(parameters, "AUDIT_JSON", context)
         project = self.parameterAsString(parameters, "PROJECT_ID", context) or "gcp"
+        if validated is None:
+            raise QgsProcessingException(self.invalidSourceError(parameters, "VALIDATED"))
+        frames = is_frame_layer(validated)
+        if review is not None and is_frame_layer(review) != frames:
+            raise QgsProcessingException(self.tr(
+                "VALIDATED and REVIEW come from different runs: one is a raw-frames layer, the other an orthophoto "
+                "layer; give the two layers of one run"))
+        # Raw frames: the pixel attributes are the control; orthophotos: moved points go back through the geotransform.
+        read_control = frame_control_from_layers if frames else control_from_layers
         with engine_errors():
-            matches, decisions, crs = control_from_layers(validated, review, feedback)
+            matches, decisions, crs = read_control(validated, review, feedback)
             if fmt in ("metashape", "pix4d"):
                 os.makedirs(out, exist_ok=True)
                 paths = export_paths(out, project, fmt)
@@ -76,6 +90,7 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
                             "accepted_from_review": sum(1 for d in decisions if d["was"] != "validated")},
                 "versions": library_versions(),
                 "decisions": decisions,
+                **({"layers": "frames"} if frames else {}),
                 "detections": [dict(m.detection.to_dict(), exported=True) for m in matches],
                 "exports": entries,
             }

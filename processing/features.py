@@ -4,18 +4,26 @@ Geometry: the marker's projected position in the target CRS. A hit on a raster w
 georeference has no map position; in a run with a target CRS its geometry is null (the pixel
 fields still hold it), in a run without any it is placed at (pixel_x, -pixel_y), where QGIS
 draws an ungeoreferenced raster.
+
+Raw frames (gcp:detectframes) have layers of their own (:data:`FRAME_FIELDS`): the pixel
+attributes are the observation, and the geometry is only where the raw pose puts it on the
+ground (for display); :func:`frame_control_from_layers` reads the operator's edits back.
 """
 
 from qgis.core import Qgis, QgsFeature, QgsField, QgsFields, QgsGeometry, QgsPointXY
 
+from .base import crs_text
+
 if Qgis.QGIS_VERSION_INT >= 33800:
     from qgis.PyQt.QtCore import QMetaType
 
-    FIELD_TYPES = {"str": QMetaType.Type.QString, "float": QMetaType.Type.Double, "bool": QMetaType.Type.Bool}
+    FIELD_TYPES = {"str": QMetaType.Type.QString, "float": QMetaType.Type.Double, "bool": QMetaType.Type.Bool,
+                   "int": QMetaType.Type.Int}
 else:
     from qgis.PyQt.QtCore import QVariant
 
-    FIELD_TYPES = {"str": QVariant.Type.String, "float": QVariant.Type.Double, "bool": QVariant.Type.Bool}
+    FIELD_TYPES = {"str": QVariant.Type.String, "float": QVariant.Type.Double, "bool": QVariant.Type.Bool,
+                   "int": QVariant.Type.Int}
 
 # (field name, type, value from a detection record)
 FIELD_SPECS = (
@@ -86,14 +94,19 @@ def aoi_from_source(source, context=None):
             if rings and len(rings[0]) >= 3:
                 polygons.append((rings[0], rings[1:]))
     crs = source.sourceCrs()
-    crs_text = None
+    aoi_crs = None
     if crs.isValid():
-        crs_text = crs.authid() if crs.authid().upper().startswith("EPSG:") else crs.toWkt()
-    if crs_text:
+        aoi_crs = crs_text(crs)
+    if aoi_crs:
         from ..gcp_plugin.georef import parse_crs
 
-        crs_text = parse_crs(crs_text, "AOI CRS").to_wkt()
-    return Aoi(polygons, crs_text, "AOI layer")
+        aoi_crs = parse_crs(aoi_crs, "AOI CRS").to_wkt()
+    return Aoi(polygons, aoi_crs, "AOI layer")
+
+
+def _float_or_none(value):
+    """A number from a layer attribute; a null stays None (an unknown score is not 0.0)."""
+    return None if value is None else float(value)
 
 
 def _attr(feat, name):
@@ -122,7 +135,7 @@ def control_from_layers(validated, review, feedback):
     from ..gcp_plugin.survey import SurveyPoint
 
     crs = validated.sourceCrs()
-    label = crs.authid() if crs.authid().upper().startswith("EPSG:") else crs.toWkt()
+    label = crs_text(crs)
     cache = TransformerCache()
     georefs = {}
     matches, decisions = [], []
@@ -152,7 +165,7 @@ def control_from_layers(validated, review, feedback):
                 rx, ry = back.transform(point.x(), point.y())
                 px, py = g.source_to_pixel(rx, ry)
                 pixel = (float(px), float(py))
-            det = Detection(file=path, pixel=pixel, score=float(_attr(feat, "score") or 0.0),
+            det = Detection(file=path, pixel=pixel, score=_float_or_none(_attr(feat, "score")),
                             scale=_attr(feat, "scale"), template=_attr(feat, "template") or "",
                             projected=(point.x(), point.y()), target_crs=label, status=VALIDATED)
             sz = _attr(feat, "survey_z")
@@ -195,7 +208,7 @@ def survey_from_source(source, name_field: str, height_field=None, heights=None,
     crs = source.sourceCrs()
     if not crs.isValid():
         raise SurveyError(f"{label}: the GCP layer has no CRS")
-    crs_text = crs.authid() if crs.authid().upper().startswith("EPSG:") else crs.toWkt()
+    survey_crs = crs_text(crs)
     fields = source.fields()
     name_idx = fields.indexFromName(name_field) if name_field else -1
     if name_idx < 0:
@@ -234,7 +247,7 @@ def survey_from_source(source, name_field: str, height_field=None, heights=None,
         columns["height"] = height_field
     elif use_z:
         columns["height"] = "geometry z"
-    return survey_from_points(points(), crs_text, heights, label, columns)
+    return survey_from_points(points(), survey_crs, heights, label, columns)
 
 
 def operator_control(matches, crs):
@@ -243,3 +256,196 @@ def operator_control(matches, crs):
     from ..gcp_plugin.associate import Association
 
     return Association(matches=matches, missing=[], unmatched=[], crs=crs, height_kind=None)
+
+
+# ---------------------------------------------------------------------------------- raw frames
+
+# OBSERVATIONS and REVIEW of gcp:detectframes: (field name, type). The operator may edit pixel_x,
+# pixel_y, accept and note; detected_x/detected_y keep the engine's measurement, so that
+# gcp:exportmarkers sees (and audits) a correction.
+FRAME_FIELDS = (
+    ("image", "str"), ("gcp_name", "str"), ("pixel_x", "float"), ("pixel_y", "float"),
+    ("detected_x", "float"), ("detected_y", "float"), ("predicted_x", "float"), ("predicted_y", "float"),
+    ("offset_px", "float"), ("score", "float"), ("sigma_px", "float"), ("scale", "float"), ("angle_deg", "float"),
+    ("template", "str"), ("marker_id", "str"), ("exif_orientation", "int"),
+    ("survey_x", "float"), ("survey_y", "float"), ("survey_z", "float"),
+    ("projected_x", "float"), ("projected_y", "float"), ("local_crs", "str"),
+    ("status", "str"), ("reason", "str"), ("reasons", "str"), ("chip", "str"), ("accept", "bool"), ("note", "str"),
+)
+# The fields that mark a layer as a frames layer (gcp:exportmarkers branches on them).
+FRAME_MARKER_FIELDS = ("image", "detected_x", "detected_y", "predicted_x", "predicted_y")
+MISSING_FRAME_FIELDS = (("gcp_name", "str"), ("survey_x", "float"), ("survey_y", "float"), ("survey_z", "float"),
+                        ("reason", "str"), ("frames_predicted", "int"))
+
+
+def _fields(specs) -> QgsFields:
+    fields = QgsFields()
+    for name, kind in specs:
+        fields.append(QgsField(name, FIELD_TYPES[kind]))
+    return fields
+
+
+def frame_fields() -> QgsFields:
+    return _fields(FRAME_FIELDS)
+
+
+def missing_frame_fields() -> QgsFields:
+    return _fields(MISSING_FRAME_FIELDS)
+
+
+def is_frame_layer(source) -> bool:
+    names = set(source.fields().names())
+    return all(n in names for n in FRAME_MARKER_FIELDS)
+
+
+def frame_feature(record, fields: QgsFields, point=None, orientation=None, chip=None) -> QgsFeature:
+    """A feature for one frame observation (or review row). ``point`` is the tied GCP as surveyed, in
+    the local CRS (its height None when the survey has none); the geometry is the engine's
+    ``projected``, the ground under the detected pixel seen from the *raw* pose: display only (it is
+    off by the frame's GNSS error), null for a detection tied to no GCP."""
+    pred = record.predicted
+    offset = None if pred is None else ((record.pixel[0] - pred[0]) ** 2 + (record.pixel[1] - pred[1]) ** 2) ** 0.5
+    proj = record.projected
+    values = {
+        "image": record.file, "gcp_name": record.gcp_name,
+        "pixel_x": record.pixel[0], "pixel_y": record.pixel[1],
+        "detected_x": record.pixel[0], "detected_y": record.pixel[1],
+        "predicted_x": pred[0] if pred else None, "predicted_y": pred[1] if pred else None, "offset_px": offset,
+        "score": record.score, "sigma_px": record.sigma_px, "scale": record.scale, "angle_deg": record.angle_deg,
+        "template": record.template, "marker_id": record.marker_id,
+        "exif_orientation": None if orientation is None else int(orientation),
+        "survey_x": point.x if point is not None else None, "survey_y": point.y if point is not None else None,
+        "survey_z": point.z if point is not None else None,
+        "projected_x": proj[0] if proj else None, "projected_y": proj[1] if proj else None,
+        "local_crs": record.target_crs, "status": record.status, "reason": record.reason,
+        "reasons": ";".join(record.reasons) or None, "chip": chip, "accept": None, "note": None,
+    }
+    feat = QgsFeature(fields)
+    feat.setAttributes([_plain(values[name]) for name, _ in FRAME_FIELDS])
+    if proj is not None:
+        feat.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(float(proj[0]), float(proj[1]))))
+    return feat
+
+
+def missing_frame_feature(row: dict, point, frames_predicted: int, fields: QgsFields) -> QgsFeature:
+    """A MISSING feature: a surveyed GCP without a validated observation in any frame, at its surveyed
+    position (local CRS); ``row`` is the engine's missing entry (its reason)."""
+    feat = QgsFeature(fields)
+    feat.setAttributes([row["gcp_name"], float(point.x), float(point.y), None if point.z is None else float(point.z),
+                        row.get("reason"), int(frames_predicted)])
+    feat.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(float(point.x), float(point.y))))
+    return feat
+
+
+def _key(xyz):
+    return tuple(None if v is None else round(float(v), 6) for v in xyz)
+
+
+def frame_control_from_layers(observations, review, feedback):
+    """The operator's control from the OBSERVATIONS and REVIEW layers of gcp:detectframes.
+
+    Exported: every OBSERVATIONS row; a REVIEW row only when ``accept`` is ticked (correcting its
+    pixel_x/pixel_y alone does not export it, as for orthophoto markers: nothing from review is
+    exported without the operator's decision). The pixel attributes are authoritative: the geometry (a display position from
+    the raw pose) is never read. The surveyed position is the row's survey_x/y/z; a row without
+    one (an unassigned detection the operator named) takes that of the other rows of its GCP.
+    Refused (InputError): one GCP twice in one frame, rows of one GCP with different surveyed
+    positions, or two GCPs with one position (a row renamed but not re-surveyed). Returns the
+    matches, the decisions and the CRS label, as :func:`control_from_layers`.
+    """
+    import datetime
+    import getpass
+    import math
+    import os
+
+    from ..gcp_plugin.associate import Match
+    from ..gcp_plugin.errors import InputError
+    from ..gcp_plugin.records import VALIDATED, Detection
+    from ..gcp_plugin.survey import SurveyPoint
+
+    rows = [(feat, False) for feat in observations.getFeatures()]
+    if review is not None:
+        rows += [(feat, True) for feat in review.getFeatures()]
+    everywhere = {}  # GCP name -> the surveyed positions its rows carry (all rows: to fill a row without one)
+    for feat, _ in rows:
+        name, sx, sy = _attr(feat, "gcp_name"), _attr(feat, "survey_x"), _attr(feat, "survey_y")
+        if name is not None and sx is not None and sy is not None:
+            everywhere.setdefault(str(name), set()).add(_key((sx, sy, _attr(feat, "survey_z"))))
+    chosen = []  # (feat, name, position, accept, corrected) of the rows to export
+    for feat, from_review in rows:
+        image = _attr(feat, "image")
+        accept = _attr(feat, "accept")
+        accept = None if accept is None else bool(accept)
+        px, py = _attr(feat, "pixel_x"), _attr(feat, "pixel_y")
+        dx, dy = _attr(feat, "detected_x"), _attr(feat, "detected_y")
+        corrected = None
+        if None not in (px, py, dx, dy):
+            corrected = math.hypot(float(px) - float(dx), float(py) - float(dy))
+        if from_review and not accept:
+            continue
+        where = f"{image} pixel ({px}, {py})"
+        name = _attr(feat, "gcp_name")
+        if px is None or py is None or not image or name is None:
+            feedback.reportError(f"{where}: no image, pixel position or GCP name; not exported")
+            continue
+        name = str(name)
+        own = (_attr(feat, "survey_x"), _attr(feat, "survey_y"), _attr(feat, "survey_z"))
+        if own[0] is None or own[1] is None:
+            known = everywhere.get(name, set())
+            if len(known) != 1:
+                feedback.reportError(f"{where}: GCP {name} has no surveyed position in these layers "
+                                     f"({len(known)} different ones); not exported")
+                continue
+            own = next(iter(known))
+        chosen.append((feat, name, _key(own), accept, corrected, where))
+    exported = {}  # GCP name -> positions of its exported rows
+    for _, name, own, _, _, _ in chosen:
+        exported.setdefault(name, set()).add(own)
+    for name, found in exported.items():
+        if len(found) > 1:
+            raise InputError(f"the exported rows of GCP {name} carry different surveyed positions: a renamed row "
+                             f"keeps the survey_x/survey_y of its old GCP; correct them")
+        twin = [n for n, p in exported.items() if n != name and p == found]
+        if twin:
+            raise InputError(f"GCPs {name} and {twin[0]} are exported with one surveyed position: a renamed row "
+                             f"keeps the survey_x/survey_y of its old GCP; correct them")
+    who = getpass.getuser()
+    when = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    matches, decisions, crss, seen = [], [], set(), {}
+    for feat, name, own, accept, corrected, where in chosen:
+        image = str(_attr(feat, "image"))
+        pixel = (float(_attr(feat, "pixel_x")), float(_attr(feat, "pixel_y")))
+        key = (os.path.basename(image), name)
+        if key in seen:
+            raise InputError(f"GCP {name} is exported twice in {key[0]} (pixels {seen[key]} and {where}); "
+                             f"untick accept on one row or delete it")
+        seen[key] = where
+        label = _attr(feat, "local_crs")
+        if label:
+            crss.add(str(label))
+        moved = corrected is not None and corrected > 1e-6
+        pred = (_attr(feat, "predicted_x"), _attr(feat, "predicted_y"))
+        det = Detection(file=image, pixel=pixel, score=_float_or_none(_attr(feat, "score")),
+                        scale=_attr(feat, "scale"), template=_attr(feat, "template") or "",
+                        angle_deg=_attr(feat, "angle_deg"), sigma_px=None if moved else _attr(feat, "sigma_px"),
+                        marker_id=_attr(feat, "marker_id"), status=VALIDATED, gcp_name=name,
+                        predicted=None if None in pred else (float(pred[0]), float(pred[1])), surveyed=own)
+        matches.append(Match(SurveyPoint(name, own[0], own[1], own[2], 0), det, None, None, None, None,
+                             det.marker_id is not None))
+        dx, dy = _attr(feat, "detected_x"), _attr(feat, "detected_y")
+        decisions.append({
+            "file": image, "gcp_name": name, "was": _attr(feat, "status"), "reason": _attr(feat, "reason"),
+            "accept": accept, "note": _attr(feat, "note"), "moved_m": None, "pixel": list(pixel),
+            "detected_pixel": None if dx is None or dy is None else [float(dx), float(dy)],
+            "corrected_px": corrected, "residual_m": None, "by": who, "at": when, "kind": "frame",
+        })
+    if len(crss) > 1:
+        raise InputError(f"the frame layers mix local CRSs ({', '.join(sorted(crss))}); export one run at a time")
+    if crss:
+        label = crss.pop()
+    else:
+        crs = observations.sourceCrs()
+        label = crs_text(crs)
+    for m in matches:
+        m.detection.target_crs = label
+    return matches, decisions, label

@@ -7,6 +7,7 @@ from qgis.PyQt.QtGui import QIcon
 
 from .accuracy_report import AccuracyReportAlgorithm
 from .base import tr
+from .detect_frames import DetectFramesAlgorithm
 from .detect_targets import DetectTargetsAlgorithm
 from .export_markers import ExportMarkersAlgorithm
 from .make_target import MakeTargetAlgorithm
@@ -18,7 +19,7 @@ RESOURCES = os.path.join(os.path.dirname(os.path.dirname(__file__)), "resources"
 class GcpProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS's name)
         for alg in (DetectTargetsAlgorithm(), VerifyRunAlgorithm(), MakeTargetAlgorithm(), ExportMarkersAlgorithm(),
-                    AccuracyReportAlgorithm()):
+                    AccuracyReportAlgorithm(), DetectFramesAlgorithm()):
             self.addAlgorithm(alg)
 
     def id(self):

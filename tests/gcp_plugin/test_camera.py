@@ -195,3 +195,49 @@ def test_window_radii_grow_with_the_uncertainties():
 def test_uncertainty_check():
     with pytest.raises(InputError, match="horizontal_m"):
         PoseUncertainty(horizontal_m=-1.0).check()
+
+
+def test_pose_posterior_predicts_the_other_points_from_a_few():
+    """Points seen by a camera whose true pose differs from the written one by errors within the
+    bounds: three observed points pin the errors down, the fit predicts the others to a pixel,
+    and their spread shrinks from the prior window to a few pixels."""
+    from gcp_detect.gcp_plugin.camera import PlacedPose, perturbed_camera, pose_posterior
+
+    unc = PoseUncertainty()
+    written = make_camera(0.0, 0.0, 80.0, 30.0, -85.0, 1.0, 3650.0, 5472, 3648)
+    placed = PlacedPose(written, 30.0, -85.0, 1.0, "relative", 80.0)
+    truth = perturbed_camera(placed, unc, [0.6, -0.5, 0.3, 0.2, -0.4, 0.3, 0.1])  # the real pose
+    rng = np.random.default_rng(2)
+    pts = np.column_stack([rng.uniform(-25, 25, 8), rng.uniform(-15, 15, 8), np.zeros(8)])
+    uv_true, _ = truth.project(pts)
+    prior = window_radii(perturbation_shifts(placed, pts, unc))
+    post = pose_posterior(placed, unc, pts[:3], uv_true[:3], pts, sigma_px=0.5)
+    err = np.hypot(*(post.predicted - uv_true).T)
+    assert err.max() < 3.0 and np.abs(post.residual_px).max() < 1.0
+    assert (post.spread_px < 0.2 * prior).all()
+    none = pose_posterior(placed, unc, np.zeros((0, 3)), np.zeros((0, 2)), pts)
+    assert none.spread_px == pytest.approx(np.sqrt((perturbation_shifts(placed, pts, unc) ** 2).sum(axis=(0, 2))),
+                                           rel=0.05)
+    assert (none.spread_px >= 0.99 * prior).all()
+
+
+@pytest.mark.parametrize("lon, lat", [(16.0, 45.1), (13.5, 45.1), (14.8, 60.0), (16.0, -33.0)])
+def test_meridian_convergence_sign_agrees_with_pyproj(lon, lat):
+    """UTM 33 (central meridian 15 E). East of it in the northern hemisphere the meridians
+    converge towards the pole, so grid north lies east of true north and true north west of grid
+    north: a true heading of 0 is a grid azimuth below 0. The independent reference is PROJ's
+    Proj.get_factors(...).meridian_convergence, the clockwise angle from true north to grid north
+    (positive there); ours is the clockwise azimuth of true north from grid north: its negative."""
+    ensure_proj_data()
+    from gcp_detect.gcp_plugin.camera import grid_north_azimuth
+    from pyproj import Proj, Transformer
+
+    to_local = Transformer.from_crs("EPSG:4326", "EPSG:32633", always_xy=True)
+    ours = grid_north_azimuth(to_local, lon, lat)
+    reference = Proj("EPSG:32633").get_factors(lon, lat).meridian_convergence
+    assert ours == pytest.approx(-reference, abs=1e-3)
+    # By hand: the convergence of a transverse Mercator is about (lon - lon0) sin(lat).
+    by_hand = (lon - 15.0) * math.sin(math.radians(lat))
+    assert ours == pytest.approx(-by_hand, abs=0.02 * abs(by_hand) + 1e-3)
+    if lat > 0 and lon > 15.0:
+        assert ours < 0  # east of the central meridian, north: true north is west of grid north

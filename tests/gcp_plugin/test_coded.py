@@ -61,3 +61,16 @@ def test_unknown_dictionary_is_refused_up_front(coded_scene, make_params):
     with pytest.raises(TemplateError, match="unknown coded target type"):
         run_detection([coded_scene.path], [], make_params(coded="aruco_9x9"))
     assert "apriltag_36h11" in CODED_TYPES
+
+
+def test_the_same_code_twice_in_one_image_is_two_markers():
+    from gcp_detect.gcp_plugin.coded import detect_markers
+    from gcp_detect.gcp_plugin.synthetic import render_array
+
+    shapes = [Shape("aruco_4x4_50:5", 150.3, 160.7, 110, 12.0), Shape("aruco_4x4_50:5", 450.6, 170.2, 120, 200.0),
+              Shape("aruco_4x4_50:9", 300.2, 420.4, 100, 75.0)]
+    found = detect_markers(render_array(620, 560, shapes, seed=4), "aruco_4x4_50")
+    assert [m.marker_id for m in found] == [5, 5, 9]
+    for m, s in zip(found, sorted(shapes, key=lambda s: (int(s.kind.split(":")[1]), s.y))):
+        assert np.hypot(m.x - s.x, m.y - s.y) < 0.2
+        assert m.sigma_px is None or m.sigma_px < 0.5  # each marker's own estimates, never the other one's

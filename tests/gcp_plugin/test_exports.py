@@ -155,12 +155,14 @@ def test_odm_warns_about_few_gcps_and_few_images(tmp_path):
     assert "GCP GCP2 is marked in 2 image(s)" in written.warnings[1]
 
 
-def test_odm_unknown_height_is_nan_never_zero(tmp_path):
-    path = str(tmp_path / "gcp_list.txt")
-    written = write_odm_gcp_list(path, _control(heights=False), "EPSG:32633")
-    _, entries = read_odm(path)
-    assert all(math.isnan(e["z"]) for e in entries)
-    assert any("geo_z written as NaN" in w for w in written.warnings)
+def test_odm_refuses_unknown_heights_rather_than_write_nan_or_zero(tmp_path):
+    # ODM's GCPFile replaces NaN by 0: a point without a surveyed height cannot be written at all
+    path = tmp_path / "gcp_list.txt"
+    write_odm_gcp_list(str(path), _control(), "EPSG:32633")
+    before = path.read_bytes()
+    with pytest.raises(OutputError, match="no surveyed height for GCP1, GCP2.*reads a missing height as 0 m"):
+        write_odm_gcp_list(str(path), _control(n_points=2, heights=False), "EPSG:32633")
+    assert path.read_bytes() == before
 
 
 def test_odm_refuses_image_names_with_spaces_and_keeps_the_old_file(tmp_path):

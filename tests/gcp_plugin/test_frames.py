@@ -82,7 +82,22 @@ def test_every_visible_gcp_observed_within_half_a_pixel(block):
             assert not near
 
 
-def test_outputs_independent_of_workers(block):
+def _without_run_details(doc):
+    """The audit without what may differ between two runs of the same inputs: the time and the
+    worker count (a parameter of the run, not of its result)."""
+    doc = json.loads(json.dumps(doc))
+    doc["summary"].pop("timestamp")
+    doc["parameters"].pop("max_workers")
+    return doc
+
+
+def _written(folder):
+    """Every file under ``folder`` (relative path -> bytes)."""
+    return {os.path.relpath(os.path.join(r, n), folder): open(os.path.join(r, n), "rb").read()
+            for r, _, names in os.walk(folder) for n in names}
+
+
+def test_outputs_independent_of_workers(block, tmp_path):
     a, b = _run(block, max_workers=1), _run(block, max_workers=2, progressive=False)
     key = [(o.file, o.gcp_name, round(o.pixel[0], 6), round(o.pixel[1], 6), o.status) for o in a.observations]
     again = _run(block, max_workers=2)
@@ -90,6 +105,18 @@ def test_outputs_independent_of_workers(block):
     # The full-window search finds the same validated observations as the progressive one.
     va = sorted((o.file, o.gcp_name) for o in a.exported)
     assert va == sorted((o.file, o.gcp_name) for o in b.exported)
+    # Written (into the same folder, one after the other: the paths in the audit's warnings are the
+    # same): every CSV, export and chip byte for byte; the audit but for the time and the worker count.
+    docs, snapshots = [], []
+    for result in (a, again):
+        docs.append(write_frame_outputs(result, str(tmp_path), "blk", ("odm", "metashape", "pix4d")))
+        snapshots.append(_written(tmp_path))
+    one, two = snapshots
+    assert "blk_gcp_list.txt" in one and any(k.startswith("blk_chips" + os.sep) for k in one)
+    audit = "blk_frames_audit.json"
+    assert {k: v for k, v in one.items() if k != audit} == {k: v for k, v in two.items() if k != audit}
+    assert docs[0]["parameters"]["max_workers"] == 1 and docs[1]["parameters"]["max_workers"] == 2
+    assert _without_run_details(json.loads(one[audit])) == _without_run_details(json.loads(two[audit]))
 
 
 def read_odm(path):
@@ -196,3 +223,293 @@ def test_fit_similarity_recovers_a_known_transform():
     dst = src @ m.T + [12.0, -7.5]
     model = fit_similarity(src, dst)
     assert model[:, :2] == pytest.approx(m) and model[:, 2] == pytest.approx([12.0, -7.5])
+
+
+def test_coded_targets_tied_by_id_and_checked_by_position(tmp_path):
+    """ArUco GCPs in frames: each observation named by its decoded ID; a marker carrying the ID of
+    a surveyed GCP that this frame does not see (beside GCP3) goes to review as
+    code_far_from_survey; a marker with an ID no GCP has is unmatched_detection."""
+    import dataclasses
+
+    scene = sf.make_scene(CRS, CENTRE, n_gcps=4, spacing_m=6.0, size_m=1.0, n_decoys=1, n_distractors=8,
+                          extent_m=20.0, seed=3, coded="aruco_4x4_50")
+    assert [g.kind for g in scene.gcps] == [f"aruco_4x4_50:{k}" for k in (1, 2, 3, 4)]
+    g3 = scene.gcps[2]
+    far = sf.GroundShape("aruco_4x4_50:5", CENTRE[0] + 300.0, CENTRE[1], 1.0, 0.0, "GCP5")  # surveyed, in no frame
+    fake = sf.GroundShape("aruco_4x4_50:5", g3.x + 2.5, g3.y + 1.0, 1.0, 20.0)  # GCP5's code, 300 m from GCP5
+    scene = dataclasses.replace(scene, shapes=scene.shapes + (far, fake))
+    poses = sf.flight(scene, CENTRE, 30.0, 1400.0, 1000, 700, rows=2, cols=2, step_m=(4.0, 4.0),
+                      pitches=(-90.0, -80.0), seed=3)
+    frames = [sf.write_frame(str(tmp_path / f"DJI_{k:04d}.JPG"), scene, p, e)
+              for k, (p, e) in enumerate(zip(poses, _errors(len(poses), 3)))]
+    sf.write_survey(str(tmp_path / "gcps.csv"), scene)
+    survey = read_survey(str(tmp_path / "gcps.csv"), CRS)
+    result = run_frames([str(tmp_path)], [], survey, FramesParams(coded="aruco_4x4_50", target_size_m=1.0))
+    truth, validated = _check_against_truth(result, scene, frames)
+    assert all(o.marker_id == o.gcp_name[3:] for o in validated)
+    assert len({n for _, n in truth}) == 4
+    fakes = [o for o in result.records if o.marker_id == "5"]
+    assert fakes and all(o.status != VALIDATED and "code_far_from_survey" in o.reasons and o.gcp_name == "GCP5"
+                         for o in fakes)
+    for o in fakes:  # it is the marker beside GCP3, not GCP5's
+        f = next(fr for fr in frames if fr.path == o.file)
+        yaw = sf.grid_yaw(CRS, f.pose.x, f.pose.y, f.pose.yaw_deg)
+        uv = sf.project(f.pose, yaw, np.array([[fake.x, fake.y, scene.ground_z]]))[0]
+        assert math.hypot(o.pixel[0] - uv[0], o.pixel[1] - uv[1]) < 1.0
+    unknown = [o for o in result.records if o.marker_id == "14"]
+    assert all(o.status != VALIDATED and o.reasons == ["unmatched_detection"] for o in unknown)
+
+
+def _outcome(angle_image_deg, k):
+    from gcp_detect.gcp_plugin.camera import make_camera
+    from gcp_detect.gcp_plugin.frames import FrameOutcome
+    from gcp_detect.gcp_plugin.records import Detection
+
+    cam = make_camera(0.0, 0.0, 100.0, 0.0, -90.0, 0.0, 1000.0, 1000, 1000)
+    d = Detection(f"f{k}.jpg", (500.0, 500.0), 0.95, 1.0, "checkerboard", angle_deg=angle_image_deg,
+                  gcp_name="GCP1", surveyed=(0.0, 0.0, 0.0), status=VALIDATED)
+    return FrameOutcome(k, d.file, "ok", observations=[d], camera=cam)
+
+
+@pytest.mark.parametrize("order, angles, bad", [
+    (2, [10.0, 190.0, 11.0, 100.0], [False, False, False, True]),  # half turn alike; a quarter turn is not
+    (4, [10.0, 100.0, 191.0, 55.0], [False, False, False, True]),  # a cross: quarter turns alike
+    (0, [10.0, 100.0, 190.0, 55.0], [False, False, False, False]),  # a ring: no angle to compare
+])
+def test_cross_frame_orientation_modulo_the_symmetry_period(order, angles, bad):
+    from gcp_detect.gcp_plugin.frames import cross_frame_check
+
+    outcomes = [_outcome(a, k) for k, a in enumerate(angles)]
+    cross_frame_check(outcomes, {"checkerboard": order}, yaw_tol_deg=15.0)
+    assert ["inconsistent_across_frames" in o.observations[0].reasons for o in outcomes] == bad
+
+
+def _cross_outcomes(angles, scales=None):
+    scales = scales or [1.0] * len(angles)
+    outcomes = [_outcome(a, k) for k, a in enumerate(angles)]
+    for o, s in zip(outcomes, scales):
+        o.observations[0].scale = s
+    return outcomes
+
+
+def _inconsistent(outcomes):
+    return ["inconsistent_across_frames" in o.observations[0].reasons for o in outcomes]
+
+
+@pytest.mark.parametrize("angles, bad", [
+    ([10.0, 50.0, 10.0], [False, True, False]),  # the outlier goes to review, the two that agree stay
+    ([50.0, 10.0, 10.0], [True, False, False]),  # whatever the order of the frames
+    ([10.0, 10.0, 50.0], [False, False, True]),
+    ([10.0, 50.0], [True, True]),  # two that disagree: nothing says which is right, neither is trusted
+    ([10.0, 20.0], [False, False]),  # two that agree
+    ([10.0, 50.0, 90.0], [True, True, True]),  # no majority
+    ([10.0, 50.0, 12.0, 48.0], [True, True, True, True]),  # two against two: no majority
+    ([10.0, 50.0, 12.0, 48.0, 11.0], [False, True, False, True, False]),
+    ([170.0, 5.0, 100.0], [False, False, True]),  # 170 and 5 are 15 deg apart modulo 180
+])
+def test_cross_frame_consensus_is_a_majority_decided_before_any_mark(angles, bad):
+    from gcp_detect.gcp_plugin.frames import cross_frame_check
+
+    outcomes = _cross_outcomes(angles)
+    cross_frame_check(outcomes, {"checkerboard": 2}, yaw_tol_deg=15.0)
+    assert _inconsistent(outcomes) == bad
+    assert [o.observations[0].status == VALIDATED for o in outcomes] == [not b for b in bad]
+
+
+def test_cross_frame_size_and_doubted_observations():
+    from gcp_detect.gcp_plugin.frames import _set_reasons, cross_frame_check
+
+    outcomes = _cross_outcomes([10.0, 10.0, 10.0], [1.0, 1.7, 1.05])  # the middle target is 70 % larger
+    cross_frame_check(outcomes, {"checkerboard": 2}, yaw_tol_deg=15.0)
+    assert _inconsistent(outcomes) == [False, True, False]
+    # An observation its frame already doubts is no reference; it is marked when it is off the consensus.
+    outcomes = _cross_outcomes([10.0, 50.0, 10.0, 80.0])
+    _set_reasons(outcomes[3].observations[0], ["frame_fit_outlier"])
+    _set_reasons(outcomes[2].observations[0], ["frame_fit_outlier"])
+    cross_frame_check(outcomes, {"checkerboard": 2}, yaw_tol_deg=15.0)
+    assert _inconsistent(outcomes) == [True, True, False, False]  # 10 vs 50 clean: no majority; the doubted unjudged
+    outcomes = _cross_outcomes([10.0, 12.0, 50.0, 80.0, 11.0])
+    _set_reasons(outcomes[3].observations[0], ["frame_fit_outlier"])
+    cross_frame_check(outcomes, {"checkerboard": 2}, yaw_tol_deg=15.0)
+    assert _inconsistent(outcomes) == [False, False, True, True, False]
+
+
+def _checker(img, cx, cy, side):
+    """A 2 x 2 checkerboard of ``side`` px centred on (cx, cy), drawn with 8 x 8 supersampling."""
+    h, w = img.shape
+    ss = (np.arange(8) + 0.5) / 8
+    ys, xs = np.mgrid[0:h, 0:w]
+    acc = np.zeros_like(img)
+    for oy in ss:
+        for ox in ss:
+            u, v = xs + ox - cx, ys + oy - cy
+            inside = (np.abs(u) < side / 2) & (np.abs(v) < side / 2)
+            acc += np.where(inside, np.where((u > 0) == (v > 0), 230.0, 25.0), img)
+    img[:] = acc / 64.0
+
+
+def test_a_window_inside_a_searched_one_is_searched_at_its_own_sizes():
+    """The far GCP's window lies inside the near GCP's, which was searched for larger targets:
+    it is searched again at its sizes; a window already searched at its sizes is not."""
+    from gcp_detect.gcp_plugin.frames import FrameContext, _Searcher
+    from gcp_detect.gcp_plugin.pipeline import DetectParams
+
+    rng = np.random.default_rng(1)
+    img = 120.0 + rng.normal(0, 3.0, (320, 320))
+    _checker(img, 100.0, 100.0, 32.0)
+    _checker(img, 220.0, 220.0, 13.0)
+    ctx = FrameContext("", (), (), 0.0, tuple(resolve_templates([], "checkerboard", "0.6m")), FramesParams())
+    searcher = _Searcher(np.clip(img, 0, 255).astype(np.uint8), ctx, DetectParams(max_workers=1))
+    searcher.run((0, 0, 320, 320), 27.0, 38.0)
+    assert [round(c.x) for c in searcher.cands if abs(c.x - 220) < 3 and abs(c.y - 220) < 3 and
+            abs(c.footprint - 13) < 2] == []  # not found at the near GCP's sizes
+    pixels = searcher.pixels
+    searcher.run((180, 180, 260, 260), 11.0, 15.0)
+    assert searcher.pixels == pixels + 80 * 80
+    small = [c for c in searcher.cands if math.hypot(c.x - 220, c.y - 220) < 0.5]
+    assert small and abs(small[0].footprint - 13.0) < 2.0
+    searcher.run((190, 190, 250, 250), 28.0, 36.0)  # inside a window searched at these sizes: skipped
+    searcher.run((190, 190, 250, 250), 11.5, 14.5)
+    assert searcher.pixels == pixels + 80 * 80
+
+
+def _projected_side(pose, scene, g):
+    """The target's side in pixels in the true camera: the square root of its projected area."""
+    yaw = sf.grid_yaw(CRS, pose.x, pose.y, pose.yaw_deg)
+    h = g.size_m / 2
+    c = sf.project(pose, yaw, np.array([[g.x + dx, g.y + dy, scene.ground_z]
+                                        for dx, dy in ((-h, -h), (h, -h), (h, h), (-h, h))]))
+    x, y = c[:, 0], c[:, 1]
+    return math.sqrt(abs(float(np.dot(x, np.roll(y, 1)) - np.dot(y, np.roll(x, 1)))) / 2)
+
+
+@pytest.fixture(scope="module")
+def oblique(tmp_path_factory):
+    """Two frames at pitch -60, looking west (yaw 270) and east (yaw 90) over the same 16 GCPs:
+    the near targets are 1.7 times the size of the far ones (in area, 2.9 times), and each GCP near in one frame is
+    far in the other."""
+    d = tmp_path_factory.mktemp("oblique")
+    scene = sf.make_scene(CRS, CENTRE, n_gcps=16, spacing_m=9.0, size_m=1.0, n_decoys=0, n_distractors=8,
+                          extent_m=40.0, seed=5)
+    frames = []
+    for k, (yaw, err) in enumerate(((270.0, sf.PoseError(2.0, -1.5, 1.0, 1.5, 1.0, -0.5)),
+                                    (90.0, sf.PoseError(-1.0, 2.5, -1.5, -1.0, 0.5, 0.5)))):
+        a = math.radians(yaw)
+        pose = sf.TruePose(CENTRE[0] - 22 * math.sin(a), CENTRE[1] - 22 * math.cos(a), scene.ground_z + 35.0, yaw,
+                           -60.0, 0.5, 1000.0, 1200, 1000)
+        frames.append(sf.write_frame(str(d / f"DJI_{k:04d}.JPG"), scene, pose, err))
+    sf.write_survey(str(d / "gcps.csv"), scene)
+    return d, scene, frames
+
+
+@pytest.mark.parametrize("progressive", [True, False])
+def test_oblique_frames_near_and_far_targets_all_found(oblique, progressive):
+    d, scene, frames = oblique
+    for f in frames:
+        sides = [_projected_side(f.pose, scene, g) for g in scene.gcps if g.name in f.truth]
+        assert len(sides) >= 12 and max(sides) / min(sides) > 1.6
+    survey = read_survey(str(d / "gcps.csv"), CRS, "orthometric")
+    result = run_frames([str(d)], resolve_templates([], "checkerboard", "1.0m"), survey,
+                        FramesParams(progressive=progressive))
+    truth, validated = _check_against_truth(result, scene, frames)
+    assert len(validated) == len(truth)  # nothing validated that the truth does not have
+    # The expected sizes follow the oblique view: measured / expected agrees near and far.
+    assert all(0.6 < o.scale < 1.25 for o in validated), sorted(round(o.scale, 2) for o in validated)
+
+
+def test_a_repeated_file_name_is_skipped_naming_both_paths(block, tmp_path):
+    """flight1/DJI_0000.JPG and flight2/DJI_0000.JPG: the exports name images by file name, so
+    the second (in the run's order) is skipped with a reason naming both; the others go on."""
+    d, scene, frames = block
+    one, two = tmp_path / "flight1", tmp_path / "flight2"
+    one.mkdir()
+    two.mkdir()
+    shutil.copy(frames[0].path, one / "DJI_0000.JPG")
+    shutil.copy(frames[1].path, one / "DJI_0001.JPG")
+    shutil.copy(frames[2].path, two / "dji_0000.jpg")  # another frame; the same name but for the case
+    shutil.copy(frames[3].path, two / "DJI_0003.JPG")
+    survey = read_survey(str(d / "gcps.csv"), CRS, "orthometric")
+    result = run_frames([str(one), str(two)], resolve_templates([], "checkerboard", "0.6m"), survey)
+    status = [(os.path.relpath(f["path"], tmp_path), f["status"]) for f in result.frames]
+    assert status == [(os.path.join("flight1", "DJI_0000.JPG"), "ok"), (os.path.join("flight1", "DJI_0001.JPG"), "ok"),
+                      (os.path.join("flight2", "DJI_0003.JPG"), "ok"), (os.path.join("flight2", "dji_0000.jpg"), "skipped")]
+    reason = result.frames[3]["reason"]
+    assert str(two / "dji_0000.jpg") in reason and str(one / "DJI_0000.JPG") in reason and "file name" in reason
+    assert result.frames[3]["decoded"] is False
+    assert not [o for o in result.records if o.file == str(two / "dji_0000.jpg")]
+    source = {"DJI_0000.JPG": frames[0], "DJI_0001.JPG": frames[1], "DJI_0003.JPG": frames[3]}
+    for o in result.exported:  # each on its own frame's target: no observation of the skipped frame's
+        f = source[os.path.basename(o.file)]
+        g = next(g for g in scene.gcps if g.name == o.gcp_name)
+        uv = sf.project(f.pose, sf.grid_yaw(CRS, f.pose.x, f.pose.y, f.pose.yaw_deg), np.array([[g.x, g.y, scene.ground_z]]))[0]
+        assert math.hypot(o.pixel[0] - uv[0], o.pixel[1] - uv[1]) < 0.5, (o.file, o.gcp_name)
+    truth = {(name, n) for name, f in source.items() for n in f.truth}
+    assert truth <= {(os.path.basename(o.file), o.gcp_name) for o in result.exported}
+
+
+def test_chips_replace_the_previous_runs_only_when_the_outputs_are_written(block, tmp_path, monkeypatch):
+    from gcp_detect.gcp_plugin import audit
+
+    result = _run(block)
+    assert result.review and result.chips
+    write_frame_outputs(result, str(tmp_path), "blk")
+    chips = tmp_path / "blk_chips"
+    first = sorted(p.name for p in chips.iterdir())
+    assert first and all(n.endswith(".png") for n in first)
+    (chips / "DJI_9999.JPG_GCP1_1_1.png").write_bytes(b"a chip of an earlier run")
+    before = _written(tmp_path)
+
+    def broken(doc, path):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr(audit, "write_audit", broken)
+    with pytest.raises(OSError):
+        write_frame_outputs(result, str(tmp_path), "blk", ("odm",))
+    assert _written(tmp_path) == before  # nothing changed: the chips, the CSVs, no export, no staging folder
+    assert sorted(os.listdir(tmp_path)) == sorted({k.split(os.sep)[0] for k in before})
+    monkeypatch.undo()
+    write_frame_outputs(result, str(tmp_path), "blk")
+    assert sorted(p.name for p in chips.iterdir()) == first  # the earlier run's chip is gone
+    with open(tmp_path / "blk_frames_review.csv", encoding="utf-8") as fh:
+        listed = sorted(os.path.basename(r["chip"]) for r in csv.DictReader(fh) if r["chip"])
+    assert listed == first
+    # A run with nothing for review removes the chips folder.
+    for o in result.review:
+        result.chips.pop(id(o), None)
+    write_frame_outputs(result, str(tmp_path), "blk")
+    assert not chips.exists() and not [n for n in os.listdir(tmp_path) if n.startswith(".")]
+
+
+def test_exports_the_data_cannot_fill_are_skipped_and_the_rest_is_written(block, tmp_path):
+    """Nothing validated: no ODM/Metashape/Pix4D file, a warning each, recorded in the audit; the
+    CSVs, chips and audit are written. Pix4D without surveyed heights: the same for Pix4D, and
+    the formats that can be written are."""
+    from gcp_detect.gcp_plugin.frames import _set_reasons
+
+    d, scene, frames = block
+    result = _run(block)
+    for o in result.observations:
+        _set_reasons(o, list(o.reasons) + ["frame_fit_outlier"])
+    warned = []
+    doc = write_frame_outputs(result, str(tmp_path), "blk", ("odm", "metashape", "pix4d"), on_warning=warned.append)
+    assert [e["format"] for e in doc["exports_skipped"]] == ["odm", "metashape", "pix4d"]
+    assert all("nothing to write" in e["reason"] for e in doc["exports_skipped"])
+    assert len(warned) == 3 and all("export not written" in w for w in warned)
+    audit = json.loads((tmp_path / "blk_frames_audit.json").read_text())
+    assert audit["exports_skipped"] == doc["exports_skipped"] and set(warned) <= set(audit["warnings"])
+    assert {e["format"] for e in audit["exports"]} == {"frames_observations", "frames_review", "frames_missing"}
+    assert not [n for n in os.listdir(tmp_path) if "gcp_list" in n or "metashape" in n or "pix4d" in n]
+    with open(tmp_path / "blk_frames_review.csv", encoding="utf-8") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == len(result.review) and all(os.path.isfile(tmp_path / r["chip"]) for r in rows)
+    # No surveyed heights: Pix4D refuses (it needs z); Metashape is written.
+    sf.write_survey(str(tmp_path / "flat.csv"), scene, heights=False)
+    result = run_frames([str(d)], resolve_templates([], "checkerboard", "0.6m"), read_survey(str(tmp_path / "flat.csv"), CRS))
+    out = tmp_path / "noz"
+    out.mkdir()
+    doc = write_frame_outputs(result, str(out), "blk", ("odm", "metashape", "pix4d"))
+    skipped = {e["format"]: e["reason"] for e in doc["exports_skipped"]}
+    assert "pix4d" in skipped and "metashape" not in skipped  # (ODM too may refuse GCPs without heights)
+    assert all("no surveyed height" in r and str(out) not in r for r in skipped.values())
+    assert {e["format"] for e in doc["exports"]} >= {"metashape_reference", "metashape_projections"}
+    assert not [n for n in os.listdir(out) if "pix4d" in n]

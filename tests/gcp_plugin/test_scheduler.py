@@ -12,6 +12,7 @@ import shutil
 import socket
 import subprocess
 import sys
+import time
 from dataclasses import asdict
 from pathlib import Path
 
@@ -143,7 +144,11 @@ def test_the_executor_shares_big_arguments_and_reports_failures(cluster):
         futures = [pool.submit(np.sum, big) for _ in range(4)]
         assert [f.result(timeout=60) for f in futures] == [float(big.sum())] * 4
         shared = [ts for key, ts in cluster.scheduler.tasks.items() if ts.who_wants and not ts.run_spec]
-        assert len(shared) == 1 and len(shared[0].who_has) == 2
+        assert len(shared) == 1  # scattered once, not once per job
+        deadline = time.monotonic() + 10  # the scheduler learns of the second copy asynchronously
+        while len(shared[0].who_has) < 2 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert len(shared[0].who_has) == 2  # broadcast: every worker holds it
         with pytest.raises(InputError, match="scales 'x'"):  # an engine error comes back as raised
             pool.submit(parse_scales, "x").result(timeout=60)
         with pytest.raises(GcpError, match=r"a job failed on the cluster \(ZeroDivisionError: integer division"):
@@ -178,4 +183,8 @@ def test_a_command_line_worker_needs_the_same_engine_sources(tmp_path, changed):
                         assert pool.submit(parse_scales, "0.5:0.5").result(timeout=60) == (0.5,)
         finally:
             worker.terminate()
-            worker.wait(timeout=30)
+            try:
+                worker.wait(timeout=15)
+            except subprocess.TimeoutExpired:  # a worker still closing its comms: its exit is not under test
+                worker.kill()
+                worker.wait(timeout=30)

@@ -2,7 +2,8 @@
 
 import pytest
 
-FROZEN_IDS = {"gcp:detecttargets", "gcp:verifyrun", "gcp:maketarget", "gcp:exportmarkers", "gcp:accuracyreport"}
+FROZEN_IDS = {"gcp:detecttargets", "gcp:verifyrun", "gcp:maketarget", "gcp:exportmarkers", "gcp:accuracyreport",
+              "gcp:detectframes"}
 
 
 def test_provider_identity(gcp_provider):
