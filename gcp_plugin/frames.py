@@ -911,6 +911,24 @@ def cross_frame_check(outcomes: Sequence[FrameOutcome], orders: Dict[str, int], 
         _set_reasons(d, list(d.reasons) + ["inconsistent_across_frames"])
 
 
+def unconfirmed_check(outcomes: Sequence[FrameOutcome]) -> None:
+    """Send to review (``unconfirmed_observation``) an observation that nothing checks: the only
+    untroubled observation of its GCP in the whole run, in a frame where it is the only untroubled
+    observation. A frame with two or more GCPs checks each against the others (the frame's fit),
+    and a GCP seen in two or more frames is checked across them (:func:`cross_frame_check`); a lone
+    one could be a look-alike target where the real one was missed. (OpenDroneMap wants a GCP in
+    three images anyway.) Decided on the state before any mark, like the cross-frame check."""
+    clean = [(o, d) for o in outcomes if o.status == "ok" for d in o.observations if not d.reasons]
+    per_gcp: Dict[str, int] = {}
+    per_frame: Dict[int, int] = {}
+    for o, d in clean:
+        per_gcp[d.gcp_name] = per_gcp.get(d.gcp_name, 0) + 1
+        per_frame[o.index] = per_frame.get(o.index, 0) + 1
+    lone = [d for o, d in clean if per_gcp[d.gcp_name] == 1 and per_frame[o.index] == 1]
+    for d in lone:
+        _set_reasons(d, list(d.reasons) + ["unconfirmed_observation"])
+
+
 def _disagreeing(values: Sequence[Tuple[int, float, float]], clean: Sequence[bool], dist, tol: float) -> List[int]:
     """Indices of ``values`` ([(index, value, slack)]) that do not agree with the consensus of the
     clean ones (see :func:`cross_frame_check`); two agree when ``dist`` of their values is at most
@@ -1107,6 +1125,7 @@ def run_frames(
     orders = {t.name: symmetry_order(t.image) for t in templates}
     unc = params.uncertainty
     cross_frame_check(ordered, orders, yaw_tol_deg=2 * max(unc.yaw_deg, unc.tilt_deg) + 5.0)
+    unconfirmed_check(ordered)
     observations, unassigned, chips, missing = [], [], {}, []
     orientations = {}
     for o in ordered:

@@ -30,6 +30,8 @@ REASONS = {
     "inconsistent_across_frames": "the GCP's target looks different here than in its other frames (size or "
                                   "orientation on the ground)",
     "unassigned_detection": "a target found in a frame that matches no predicted GCP",
+    "unconfirmed_observation": "the only observation of its GCP in any frame, and alone in its frame: no other "
+                               "frame and no other GCP checks it",
 }
 
 

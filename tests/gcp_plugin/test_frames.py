@@ -2,6 +2,7 @@
 checked against the truth of the renderer (an independent inverse-mapping camera)."""
 
 import csv
+import dataclasses
 import json
 import math
 import os
@@ -11,7 +12,7 @@ import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic_frames as sf
 from gcp_detect.gcp_plugin.frames import FramesParams, associate_frame, fit_similarity, run_frames, write_frame_outputs
-from gcp_detect.gcp_plugin.records import REASONS, VALIDATED
+from gcp_detect.gcp_plugin.records import REASONS, REVIEW, VALIDATED
 from gcp_detect.gcp_plugin.survey import read_survey
 from gcp_detect.gcp_plugin.targets import resolve_templates
 
@@ -513,3 +514,21 @@ def test_exports_the_data_cannot_fill_are_skipped_and_the_rest_is_written(block,
     assert all("no surveyed height" in r and str(out) not in r for r in skipped.values())
     assert {e["format"] for e in doc["exports"]} >= {"metashape_reference", "metashape_projections"}
     assert not [n for n in os.listdir(out) if "pix4d" in n]
+
+
+def test_a_lone_observation_nothing_checks_goes_to_review():
+    from gcp_detect.gcp_plugin.frames import unconfirmed_check
+
+    def frame(k, *names):
+        o = _outcome(0.0, k)
+        base = o.observations[0]
+        o.observations = [dataclasses.replace(base, gcp_name=n, pixel=(100.0 + 50 * i, 500.0)) for i, n in enumerate(names)]
+        return o
+
+    # GCP1 alone in frame 0 and nowhere else: unchecked. GCP2 alone in frame 1 but also in frame 2
+    # (cross-frame check). GCP3 and GCP4 share frame 3 (the frame's fit checks them).
+    outcomes = [frame(0, "GCP1"), frame(1, "GCP2"), frame(2, "GCP2"), frame(3, "GCP3", "GCP4")]
+    unconfirmed_check(outcomes)
+    flagged = [(o.index, d.gcp_name) for o in outcomes for d in o.observations if d.reasons]
+    assert flagged == [(0, "GCP1")]
+    assert outcomes[0].observations[0].status == REVIEW and outcomes[0].observations[0].reason == "unconfirmed_observation"
