@@ -1186,11 +1186,10 @@ def frame_output_paths(out_dir: str, project_id: str) -> Dict[str, str]:
 
 
 def parse_frame_exports(text: Optional[str]) -> Tuple[str, ...]:
-    names = tuple(dict.fromkeys(v.strip().lower() for v in (text or "").split(",") if v.strip()))
-    unknown = [n for n in names if n not in FRAME_EXPORTS]
-    if unknown:
-        raise InputError(f"unknown frame export format(s) {', '.join(unknown)}; choose from {', '.join(FRAME_EXPORTS)}")
-    return names
+    """'odm,pix4d' -> ('odm', 'pix4d'): the export formats of raw frames (no QGIS .points)."""
+    from .pipeline import parse_exports
+
+    return parse_exports(text, FRAME_EXPORTS, "frame export")
 
 
 def chip_name(d: Detection) -> str:

@@ -288,13 +288,6 @@ class Candidate:
     marker_id: Optional[int] = None  # coded targets: the decoded ID (template is then -1)
 
 
-def normalise(grey: np.ndarray, valid: np.ndarray) -> np.ndarray:
-    """Zero mean, unit standard deviation over the valid pixels (float32), so sums stay precise."""
-    vals = grey[valid] if valid.any() else grey.ravel()
-    std = float(vals.std()) or 1.0
-    return ((grey - float(vals.mean())) / std).astype(np.float32)
-
-
 def _octave(octaves: Dict[int, np.ndarray], k: int) -> np.ndarray:
     """The image halved ``log2(k)`` times (k a power of two), each from the one before."""
     import cv2

@@ -190,22 +190,28 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
     if params.coded:
         return coded_tile(grey, valid, params)
     # Every stage is invariant to gain and offset: the coarse levels are normalised each, and the
-    # full-resolution checks subtract their patch's mean.
-    norm = grey
+    # full-resolution checks subtract their patch's mean; the grey image is used as read.
     cands, raw = coarse_candidates(
-        norm, valid, plan, params.min_threshold, params.k_sigma, params.max_candidates_per_tile, cancelled,
+        grey, valid, plan, params.min_threshold, params.k_sigma, params.max_candidates_per_tile, cancelled,
     )
     hits = []
     for c in cands:
         if cancelled is not None and cancelled():
             raise Cancelled("cancelled")
-        hit = verify(norm, plan, c, search_margin(c.footprint), params.min_threshold)
-        if hit is None or hit.score < params.min_threshold:
-            continue
-        refine(norm, plan, hit)
-        hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)
-        hits.append(hit)
+        hit = _check(grey, valid, plan, c, params)
+        if hit is not None:
+            hits.append(hit)
     return suppress(hits), raw
+
+
+def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams) -> Optional[Candidate]:
+    """A coarse candidate verified and refined on ``grey`` (full resolution), or None if it fails."""
+    hit = verify(grey, plan, cand, search_margin(cand.footprint), params.min_threshold)
+    if hit is None or hit.score < params.min_threshold:
+        return None
+    refine(grey, plan, hit)
+    hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
+    return hit
 
 
 def _valid_share(valid: np.ndarray, x: float, y: float, footprint: float) -> float:
@@ -262,13 +268,10 @@ def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectPa
             raise Cancelled("cancelled")
         dx, dy = box.col - tile.col, box.row - tile.row
         c.x, c.y = c.x - dx, c.y - dy
-        hit = verify(g, plan, c, search_margin(c.footprint), params.min_threshold)
-        if hit is None or hit.score < params.min_threshold:
-            continue
-        refine(g, plan, hit)
-        hit.valid_fraction = _valid_share(v, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
-        hit.x, hit.y = hit.x + dx, hit.y + dy
-        hits.append(hit)
+        hit = _check(g, v, plan, c, params)
+        if hit is not None:
+            hit.x, hit.y = hit.x + dx, hit.y + dy
+            hits.append(hit)
     return "ok", (suppress(hits), raw)
 
 
@@ -557,12 +560,12 @@ def tie_to_survey(result: RunResult, control: ControlParams) -> None:
 EXPORT_FORMATS = ("odm", "metashape", "pix4d", "points")
 
 
-def parse_exports(text: Optional[str]) -> Tuple[str, ...]:
-    """'odm,metashape' -> ('odm', 'metashape'); names are checked."""
+def parse_exports(text: Optional[str], allowed: Sequence[str] = EXPORT_FORMATS, what: str = "export") -> Tuple[str, ...]:
+    """'odm,metashape' -> ('odm', 'metashape'); names are checked against ``allowed``."""
     names = tuple(dict.fromkeys(v.strip().lower() for v in (text or "").split(",") if v.strip()))
-    unknown = [n for n in names if n not in EXPORT_FORMATS]
+    unknown = [n for n in names if n not in allowed]
     if unknown:
-        raise InputError(f"unknown export format(s) {', '.join(unknown)}; choose from {', '.join(EXPORT_FORMATS)}")
+        raise InputError(f"unknown {what} format(s) {', '.join(unknown)}; choose from {', '.join(allowed)}")
     return names
 
 

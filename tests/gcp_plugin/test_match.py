@@ -20,7 +20,6 @@ from gcp_detect.gcp_plugin.match import (
     disc_kernel,
     local_norm,
     make_bank,
-    normalise,
     opencv_corner_to_centre,
     suppress,
     symmetry_order,
@@ -106,7 +105,7 @@ def test_bound_is_never_below_the_ncc_of_any_rotated_copy_but_for_the_dropped_en
 def test_best_angle_recovers_a_rotated_target(angle):
     img, _ = _scene([Shape("checkerboard", 160.3, 150.6, 40, angle)])
     bank = make_bank(CHECKER.image, 40, 2, True)
-    bound, corr, norm = bank_response(normalise(img, np.ones(img.shape, bool)), bank)
+    bound, corr, norm = bank_response(img, bank)
     iy, ix = np.unravel_index(int(bound.argmax()), bound.shape)
     score, found = best_angles(corr, norm, bank, np.array([iy]), np.array([ix]))
     assert score[0] > 0.9
@@ -129,7 +128,7 @@ def test_coarse_candidates_find_rotated_and_scaled_targets_and_skip_distractors(
     distractors = [Shape("white_square", 230.0, 80.0, 40, 10.0), Shape("disc", 80.0, 230.0, 40)]
     img, valid = _scene(targets + distractors)
     plan = build_plan([CHECKER], [1.0, 1.3])
-    cands, raw = coarse_candidates(normalise(img, valid), valid, plan, 0.75, 1.5, 50)
+    cands, raw = coarse_candidates(img, valid, plan, 0.75, 1.5, 50)
     assert raw == len(cands)
     for t in targets:
         near = [c for c in cands if np.hypot(c.x - t.x, c.y - t.y) < 4]
@@ -142,7 +141,7 @@ def test_valid_fraction_is_the_valid_share_of_the_footprint():
     img, valid = _scene([Shape("checkerboard", 150.0, 150.0, 40)])
     valid[:, :150] = False  # the left half of the target is masked
     plan = build_plan([CHECKER], [1.0])
-    cands, _ = coarse_candidates(normalise(img, valid), valid, plan, 0.75, 1.5, 50)
+    cands, _ = coarse_candidates(img, valid, plan, 0.75, 1.5, 50)
     (c,) = [c for c in cands if np.hypot(c.x - 150, c.y - 150) < 4]
     assert c.valid_fraction == pytest.approx(0.5, abs=0.06)
 
@@ -150,7 +149,7 @@ def test_valid_fraction_is_the_valid_share_of_the_footprint():
 def test_candidate_cap_keeps_the_strongest_and_reports_the_distinct_count():
     img, valid = _scene([Shape("checkerboard", 160.0, 160.0, 40)], seed=4)
     plan = build_plan([CHECKER], [1.0])
-    cands, raw = coarse_candidates(normalise(img, valid), valid, plan, 0.0, 0.0, 5)
+    cands, raw = coarse_candidates(img, valid, plan, 0.0, 0.0, 5)
     assert raw > 5 and len(cands) == 5
     assert (cands[0].x, cands[0].y) == pytest.approx((160.0, 160.0), abs=1.5)
 

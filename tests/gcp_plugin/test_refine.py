@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic
-from gcp_detect.gcp_plugin.match import Candidate, build_plan, normalise
+from gcp_detect.gcp_plugin.match import Candidate, build_plan
 from gcp_detect.gcp_plugin.refine import aligned_centre, is_point_symmetric, refine, symmetric_centre, verify
 from gcp_detect.gcp_plugin.synthetic import Shape
 from gcp_detect.gcp_plugin.targets import make_template, render_target
@@ -56,7 +56,7 @@ def test_point_symmetry_of_templates():
 
 def test_verify_measures_the_full_resolution_score_and_refine_the_centre():
     img = synthetic.render_array(200, 200, [Shape("checkerboard", 100.3, 99.6, 52, 24.0)], seed=1)
-    norm = normalise(img, np.ones(img.shape, bool))
+    norm = img  # the engine works on the grey image as read
     plan = build_plan([make_template("chk", render_target("checkerboard", 40))], [1.3])
     rough = Candidate(101.5, 98.5, 0.8, 1.3, 22.0, 0, 52.0)
     hit = verify(norm, plan, rough, 3.0)
