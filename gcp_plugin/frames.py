@@ -65,6 +65,7 @@ from .camera import (
 )
 from .errors import Cancelled, InputError, OutputError, TemplateError
 from .records import REASONS, REVIEW, VALIDATED, Detection
+from .support import prepare_templates
 
 log = logging.getLogger("gcp_plugin")
 
@@ -767,13 +768,10 @@ def _chip(grey: np.ndarray, x: float, y: float, size: int) -> bytes:
 
 
 def _gate_reasons(c, min_threshold: float) -> List[str]:
-    from .gate import LOW_CONFIDENCE_MARGIN, MAX_SIGMA_PX, MIN_SYMMETRY
+    from .gate import weak
 
     reasons = []
-    if getattr(c, "flooded", False):
-        reasons.append("candidate_flood")
-    if (c.score < min_threshold + LOW_CONFIDENCE_MARGIN or c.sigma_px is None or c.sigma_px > MAX_SIGMA_PX
-            or (c.symmetry is not None and c.symmetry < MIN_SYMMETRY)):
+    if weak(c.score, c.sigma_px, c.symmetry, c.edge, min_threshold, bool(getattr(c, "shadow", False))):
         reasons.append("low_confidence")
     if c.ambiguous:
         reasons.append("ambiguous")
@@ -811,7 +809,8 @@ def _records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, cands, a
             file=out.path, pixel=(float(c.x), float(c.y)), score=float(c.score),
             scale=(float(c.footprint / exp) if (exp and not coded) else None),
             template=params.coded if coded else (plan.templates[c.template].name if plan else ""),
-            angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, ambiguous=c.ambiguous,
+            angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge,
+            shadow_edge=bool(getattr(c, "shadow", False)), ambiguous=c.ambiguous,
             valid_fraction=c.valid_fraction, flood=bool(getattr(c, "flooded", False)),
             marker_id=str(c.marker_id) if coded else None, target_crs=label,
         )
@@ -1081,6 +1080,10 @@ def run_frames(
                          "height and focal length turn it into pixels")
     if not survey.points:
         raise InputError(f"{survey.path}: the survey holds no point")
+    given = list(templates)
+    template_notes: List[dict] = []
+    if not params.coded:
+        templates, template_notes = prepare_templates(given)
     proj_dir = ensure_proj_data()
     local = local_crs_for(survey, params.local_crs)
     moved = survey_to_crs(survey, local, TransformerCache())
@@ -1163,7 +1166,9 @@ def run_frames(
         warn(f"none of the {len(ordered)} frames could be used; first reason: {skipped[0].reason}")
     parameters = params.to_dict()
     parameters["templates"] = [{"name": t.name, "width": int(t.image.shape[1]), "height": int(t.image.shape[0]),
-                                "size_m": t.size_m} for t in templates]
+                                "size_m": t.size_m} for t in given]
+    for entry, note in zip(parameters["templates"], template_notes):
+        entry["support"] = note
     parameters["local_crs"] = crs_label(local)
     parameters["ground_z"] = ground_z
     return FramesResult([o.report() for o in ordered], observations, unassigned, missing, survey, moved,

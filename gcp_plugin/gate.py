@@ -1,8 +1,9 @@
 """The gate: every detection leaves it as ``validated`` or as ``review`` with a reason.
 
 A marker is validated only when nothing speaks against it: it is georeferenced, its footprint
-lies on valid data, its tile was not flooded with candidates, it lies inside the target CRS's
-area of use and inside the optional area of interest.
+lies on valid data, its match is strong, sharp, certain and (for symmetric targets) symmetric, it
+lies inside the target CRS's area of use and inside the optional area of interest. A crowded tile
+(more look-alikes than were verified) is a warning, not a reason: what was verified stands.
 """
 
 import json
@@ -22,9 +23,30 @@ LOW_CONFIDENCE_MARGIN = 0.05
 # A refined centre less certain than this (1-sigma, px) is only for review.
 MAX_SIGMA_PX = 0.5
 # A point-symmetric target must look like one: 1 - (asymmetric energy / energy) at its centre. Clean
-# targets score 0.99 even blurred, noisy and JPEG-compressed; a shadow edge across one drops it to
-# about 0.6 and biases its centre by a pixel or more.
-MIN_SYMMETRY = 0.85
+# targets score 0.997 or better even blurred, noisy and JPEG-compressed; a shadow edge across one
+# drops it (to 0.6 for an edge through the centre) and biases the plain centre by up to a pixel,
+# and by 0.1 px already at 0.98-0.99.
+MIN_SYMMETRY = 0.99
+# A centre fitted with a shadow edge (refine.shadowed_centre) is trusted when the model explains the
+# target almost entirely and its (inflated, see there) sigma is small: measured errors stay under
+# 0.07 px then.
+MIN_SHADOW_SYMMETRY, MAX_SHADOW_SIGMA_PX = 0.995, 0.075
+# The target's own edges must be there: NCC of the band-passed pattern (refine.edge_score). Texture
+# that happens to share the pattern's coarse shape (a saddle of grass clumps looks like a checker)
+# has no sharp edges where the pattern has them.
+MIN_EDGE_SCORE = 0.7
+
+
+def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bool = False) -> bool:
+    """Whether a verified hit is too weak, uncertain, asymmetric or blunt to validate."""
+    return (
+        score is None
+        or score < min_threshold + LOW_CONFIDENCE_MARGIN
+        or sigma_px is None
+        or sigma_px > (MAX_SHADOW_SIGMA_PX if shadow else MAX_SIGMA_PX)
+        or (symmetry is not None and symmetry < (MIN_SHADOW_SYMMETRY if shadow else MIN_SYMMETRY))
+        or (edge_score is not None and edge_score < MIN_EDGE_SCORE)
+    )
 
 
 def _points_in_ring(x: np.ndarray, y: np.ndarray, ring: np.ndarray) -> np.ndarray:
@@ -156,18 +178,11 @@ def apply_gate(records: Sequence[Detection], georef=None, aoi: Optional[Aoi] = N
             reasons.append("no_georeference")
         if r.valid_fraction is not None and r.valid_fraction < MIN_VALID_FRACTION:
             reasons.append("nodata")
-        if r.flood:
-            reasons.append("candidate_flood")
         if geo_ok is not None and not geo_ok[i]:
             reasons.append("out_of_crs_area")
         if aoi_ok is not None and not aoi_ok[i]:
             reasons.append("outside_aoi")
-        if (
-            r.score < min_threshold + LOW_CONFIDENCE_MARGIN
-            or r.sigma_px is None
-            or r.sigma_px > MAX_SIGMA_PX
-            or (r.symmetry is not None and r.symmetry < MIN_SYMMETRY)
-        ):
+        if weak(r.score, r.sigma_px, r.symmetry, r.edge_score, min_threshold, r.shadow_edge):
             reasons.append("low_confidence")
         if r.ambiguous:
             reasons.append("ambiguous")

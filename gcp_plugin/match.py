@@ -28,6 +28,12 @@ MIN_KERNEL = 8  # smallest kernel that still carries a pattern
 COARSE_MARGIN = 0.05  # the coarse cut-off floor sits this far below min_threshold
 BASIS_ENERGY = 0.97  # share of the rotated copies' energy the basis keeps
 NMS_FRACTION = 0.75  # hits closer than this fraction of the larger footprint are one target
+# A painted target stands out from the ground it lies on: its local contrast (the image's deviation
+# under the matched disc) is several times the ground's typical one at the same scale, even in a
+# cast shadow. A place that matches the pattern's shape with no more contrast than the median of the
+# tile is ground texture (grass clumps, gravel, ripples make saddles and blobs of every shape) and
+# is not worth a full-resolution look.
+SALIENCE_MIN = 2.0
 
 
 def opencv_corner_to_centre(col, row, width, height):
@@ -217,9 +223,10 @@ def local_norm(img: np.ndarray, disc: np.ndarray) -> np.ndarray:
 
 
 def bank_response(img: np.ndarray, bank: Bank):
-    """(bound on the NCC over all angles, basis correlations, local norm) at every placement.
+    """(bound on the NCC over all angles, basis correlations, local norm, flat floor) at every placement.
 
-    The basis correlations are a list of arrays (one per basis kernel), all the same shape.
+    The basis correlations are a list of arrays (one per basis kernel), all the same shape; the
+    local norm is raised to the flat floor, below which a placement counts as flat (bound 0).
     """
     import cv2
 
@@ -234,7 +241,7 @@ def bank_response(img: np.ndarray, bank: Bank):
     bound = np.sqrt(energy, out=energy)
     bound /= norm
     bound[flat] = 0.0
-    return bound, corr, norm
+    return bound, corr, norm, floor
 
 
 def best_angles(corr: np.ndarray, norm: np.ndarray, bank: Bank, ys: np.ndarray, xs: np.ndarray):
@@ -286,6 +293,9 @@ class Candidate:
     symmetry: Optional[float] = None
     ambiguous: bool = False
     marker_id: Optional[int] = None  # coded targets: the decoded ID (template is then -1)
+    salience: Optional[float] = None  # local contrast over the tile's median at the matched size
+    edge: Optional[float] = None  # NCC of the band-passed pattern (refine.edge_score), after verification
+    shadow: bool = False  # the centre comes from the shadowed-symmetry model (refine.shadowed_centre)
 
 
 def _octave(octaves: Dict[int, np.ndarray], k: int) -> np.ndarray:
@@ -320,6 +330,14 @@ def _level(grey: np.ndarray, level: float, octaves: Dict[int, np.ndarray]):
     return ((small - float(small.mean())) / std).astype(np.float32), sx, sy
 
 
+def _ground_norm(norm: np.ndarray, floor: float) -> float:
+    """The tile's typical local norm at one kernel size: the median over the non-flat placements
+    (every 4th in each direction: the median of a texture needs no more)."""
+    sample = norm[::4, ::4]
+    sample = sample[sample > floor]
+    return float(np.median(sample)) if sample.size else floor
+
+
 def coarse_candidates(
     grey: np.ndarray,
     valid: np.ndarray,
@@ -330,8 +348,12 @@ def coarse_candidates(
     cancelled: Optional[Callable[[], bool]] = None,
     full_shape: Optional[Tuple[int, int]] = None,
 ) -> Tuple[List[Candidate], int]:
-    """Candidates of one tile in full-resolution tile coordinates after NMS (the strongest
-    ``max_candidates``), and how many distinct places passed the threshold before that cap.
+    """Candidates of one tile in full-resolution tile coordinates after NMS, strongest first (at
+    most ``max_candidates``: what the full-resolution check may spend on one tile), and how many
+    distinct places qualified before that cap.
+
+    A place qualifies when its coarse correlation passes the cut-off and its local contrast is at
+    least ``SALIENCE_MIN`` times the tile's median at that size (see there).
 
     ``grey`` is the tile at full resolution or, with ``full_shape`` (rows, cols at full
     resolution), already decimated (read from an overview); every search level must then be at
@@ -358,16 +380,21 @@ def coarse_candidates(
         bank = plan.banks[(search.template, search.size)]
         if bank.size > min(small.shape):
             continue
-        bound, corr, norm = bank_response(small, bank)
+        bound, corr, norm, flat = bank_response(small, bank)
         tau = adaptive_threshold(bound, floor, k_sigma)
         ksize = max(3, (bank.size // 2) | 1)
         peak = (bound >= tau) & (bound >= cv2.dilate(bound, np.ones((ksize, ksize), np.uint8)))
         ys, xs = np.nonzero(peak)
         if ys.size == 0:
             continue
+        salience = norm[ys, xs] / _ground_norm(norm, flat)
+        keep = salience >= SALIENCE_MIN
+        ys, xs, salience = ys[keep], xs[keep], salience[keep]
+        if ys.size == 0:
+            continue
         score, angle = best_angles(corr, norm, bank, ys, xs)
         keep = score >= floor
-        ys, xs, score, angle = ys[keep], xs[keep], score[keep], angle[keep]
+        ys, xs, score, angle, salience = ys[keep], xs[keep], score[keep], angle[keep], salience[keep]
         cx, cy = opencv_corner_to_centre(xs.astype(np.float64), ys.astype(np.float64), bank.size, bank.size)
         cx, cy = cx * sx, cy * sy
         half = search.full_size / 2.0
@@ -380,16 +407,14 @@ def coarse_candidates(
             found.append(Candidate(
                 float(cx[i]), float(cy[i]), float(score[i]), search.scale,
                 None if plan.orders[search.template] == 0 or not plan.rotation else float(angle[i]),
-                search.template, search.full_size, float(box) / area,
+                search.template, search.full_size, float(box) / area, salience=float(salience[i]),
             ))
     found = suppress(found, prefer_larger=True)
     for c in found:
         c.ambiguous = False  # decided on full-resolution scores, after verification
-    # Distinct places that already pass the acceptance threshold at the coarse level, whatever the
-    # number of scales and templates: a tile with more of them than the cap is flooded. (The ones
-    # between the coarse floor and the threshold are verified too, strongest first, within the cap.)
-    raw = sum(1 for c in found if c.score >= min_threshold)
-    return found[:max_candidates], raw
+    # Distinct qualifying places, whatever the number of scales and templates. More than the cap
+    # is a crowded tile: the strongest are verified, the rest are not looked at (the caller warns).
+    return found[:max_candidates], len(found)
 
 
 AMBIGUITY_MARGIN = 0.03

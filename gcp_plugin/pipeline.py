@@ -32,7 +32,8 @@ from .io import (
 from .match import COARSE_KERNEL, Candidate, SearchPlan, build_plan, coarse_candidates, suppress
 from .projdata import ensure_proj_data
 from .records import VALIDATED, Detection
-from .refine import refine, verify, verify_reach
+from .refine import EDGE_REJECT, edge_score, refine, verify, verify_reach
+from .support import prepare_templates
 from .targets import Template
 
 log = logging.getLogger("gcp_plugin")
@@ -210,6 +211,9 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     if hit is None or hit.score < params.min_threshold:
         return None
     refine(grey, plan, hit)
+    hit.edge = edge_score(grey, plan.templates[hit.template].image, hit.x, hit.y, hit.footprint, hit.angle)
+    if hit.edge is not None and hit.edge < EDGE_REJECT:
+        return None  # texture of the pattern's coarse shape without its edges: not worth a review row
     hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
     return hit
 
@@ -306,9 +310,9 @@ def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, ca
         flooded = raw > params.max_candidates_per_tile
         if flooded:
             warn(
-                f"{job.path}: tile {tile.index} at col {tile.col}, row {tile.row} gave {raw} candidates "
-                f"(over {params.max_candidates_per_tile}); kept the strongest for review only. The tile is "
-                f"probably low-contrast: raise k_sigma (2.0-2.5) or min_threshold"
+                f"{job.path}: tile {tile.index} at col {tile.col}, row {tile.row} holds {raw} places that look like "
+                f"the target; only the strongest {params.max_candidates_per_tile} were verified "
+                f"(max_candidates_per_tile): a weaker target there may be missed"
             )
         for c in cands:
             c.x += tile.col
@@ -331,7 +335,8 @@ def _records(job: _FileJob, cands: List[Candidate], plan: Optional[SearchPlan], 
             file=job.path, pixel=(float(c.x), float(c.y)), score=float(c.score),
             scale=None if coded else float(c.scale / plan.factors[c.template]),
             template=params.coded if coded else plan.templates[c.template].name,
-            angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, ambiguous=c.ambiguous,
+            angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge, shadow_edge=c.shadow,
+            ambiguous=c.ambiguous,
             valid_fraction=c.valid_fraction, flood=c.flooded,
             marker_id=str(c.marker_id) if coded else None,
             gcp_name=gcp_name(c.marker_id, params.gcp_pattern, params.id_mapping) if coded else None,
@@ -382,6 +387,10 @@ def run_detection(
     if not paths:
         raise InputError("no input raster given")
     proj_dir = ensure_proj_data()
+    given = list(templates)
+    template_notes: List[dict] = []
+    if not params.coded:
+        templates, template_notes = prepare_templates(given)
     metric = any(t.size_m for t in templates)
     # With targets sized in metres the plan depends on each raster's GSD and is made per raster.
     plan = None if (metric or params.coded) else build_plan(templates, params.scales, params.rotation)
@@ -497,8 +506,10 @@ def run_detection(
     parameters = params.to_dict()
     parameters["templates"] = [
         {"name": t.name, "width": int(t.image.shape[1]), "height": int(t.image.shape[0]), "size_m": t.size_m}
-        for t in templates
+        for t in given
     ]
+    for entry, note in zip(parameters["templates"], template_notes):
+        entry["support"] = note
     parameters["aoi"] = aoi.source if aoi is not None else None
     return RunResult(records, inputs, warnings, parameters, proj_dir, target_label)
 

@@ -13,7 +13,6 @@ REVIEW = "review"
 REASONS = {
     "no_georeference": "the raster has no CRS or no geotransform; position is in pixels only",
     "nodata": "the target footprint touches nodata or masked pixels",
-    "candidate_flood": "the tile produced an abnormal number of candidates (low contrast); raise k_sigma",
     "out_of_crs_area": "the marker lies outside the target CRS's area of use",
     "outside_aoi": "the marker lies outside the area of interest",
     "low_confidence": "the match is too weak, too uncertain or too asymmetric to trust",
@@ -47,9 +46,13 @@ class Detection:
     angle_deg: Optional[float] = None
     sigma_px: Optional[float] = None
     symmetry: Optional[float] = None
+    # NCC of the band-passed pattern at the refined pose: how well the target's own edges are there
+    edge_score: Optional[float] = None
+    # The centre was fitted with a straight shadow edge across the target (refine.shadowed_centre)
+    shadow_edge: bool = False
     ambiguous: bool = False
     valid_fraction: Optional[float] = None
-    flood: bool = False
+    flood: bool = False  # the tile held more look-alikes than were verified (a warning, never a reason)
     projected: Optional[Tuple[float, float]] = None
     geographic: Optional[Tuple[float, float]] = None
     source_crs: Optional[str] = None

@@ -123,6 +123,132 @@ def symmetric_centre(grey: np.ndarray, x: float, y: float, radius: float, iterat
     return Refined(cx + ox, cy + oy, _sigma(res, normal, 2), converged, symmetry)
 
 
+# A cast shadow across a point-symmetric target: the image is the symmetric pattern times a shadow
+# factor S(p) = 1 - depth * logistic((n . (p - c) - offset) / width), one straight soft edge. Then
+# I(c + u) S(c - u) = I(c - u) S(c + u) for every pair, whatever the pattern: the centre is fitted
+# with the edge (Levenberg-Marquardt over centre, depth, edge angle, offset and width), started from
+# the best of a grid of edges. Only what this model explains is trusted (gate: shadow hits need a
+# tighter sigma and symmetry).
+SHADOW_ANGLES = np.arange(0.0, 360.0, 15.0)
+SHADOW_DEPTHS = (0.3, 0.5)
+SHADOW_WIDTH = 1.5  # px, the starting softness of the shadow edge (penumbra and blur)
+
+
+def _shadow_factor(px, py, cx, cy, depth, angle, offset, width):
+    t = (np.cos(angle) * (px - cx) + np.sin(angle) * (py - cy) - offset) / max(width, 0.2)
+    return 1.0 - depth / (1.0 + np.exp(-np.clip(t, -40.0, 40.0)))
+
+
+class _ShadowModel:
+    """Residuals of the shadowed-symmetry model over the half-disc pairs, caching the image samples
+    (they depend on the centre only; the other parameters only change the shadow factors)."""
+
+    def __init__(self, img, u, v, scale):
+        self.img, self.u, self.v, self.scale = img, u, v, scale
+        self.cache = {}
+
+    def samples(self, cx, cy):
+        key = (cx, cy)
+        if key not in self.cache:
+            if len(self.cache) > 64:
+                self.cache.clear()
+            self.cache[key] = (self.img(cx + self.u, cy + self.v), self.img(cx - self.u, cy - self.v))
+        return self.cache[key]
+
+    def pairs(self, p):
+        """(a, b): each side of every pair times the other side's shadow factor (equal when the model holds)."""
+        cx, cy, depth, angle, offset, width = p
+        a, b = self.samples(cx, cy)
+        u, v = self.u, self.v
+        return (a * _shadow_factor(cx - u, cy - v, cx, cy, depth, angle, offset, width),
+                b * _shadow_factor(cx + u, cy + v, cx, cy, depth, angle, offset, width))
+
+    def __call__(self, p):
+        a, b = self.pairs(p)
+        return (a - b) / self.scale
+
+
+def _shadow_fit(residual, p, iterations: int):
+    """Levenberg-Marquardt from ``p``: (parameters, residuals, energy, jacobian, converged)."""
+    lam = 1e-3
+    res = residual(p)
+    energy = float(res @ res)
+    jac = None
+    converged = False
+    for _ in range(iterations):
+        jac = np.empty((res.size, p.size))
+        for k in range(p.size):
+            q = p.copy()
+            q[k] += 1e-3
+            jac[:, k] = (residual(q) - res) / 1e-3
+        normal = jac.T @ jac
+        grad = jac.T @ res
+        while True:
+            try:
+                step = -np.linalg.solve(normal + lam * np.diag(np.diag(normal) + 1e-12), grad)
+            except np.linalg.LinAlgError:
+                return p, res, energy, jac, False
+            q = p + step
+            q[2] = min(max(q[2], -0.9), 0.9)
+            q[5] = min(max(q[5], 0.3), 6.0)
+            r2 = residual(q)
+            e2 = float(r2 @ r2)
+            if e2 <= energy:
+                lam = max(lam / 3.0, 1e-7)
+                break
+            lam *= 4.0
+            if lam > 1e6:
+                return p, res, energy, jac, True  # no step lowers the residual: at the minimum
+        shift = float(np.hypot(q[0] - p[0], q[1] - p[1]))
+        p, res, energy = q, r2, e2
+        if shift < 1e-4:
+            converged = True
+            break
+    return p, res, energy, jac, converged
+
+
+# Clean targets are symmetric to 0.997 or better even blurred, noisy and JPEG-compressed; below
+# SHADOW_TRY the shadow model is fitted, and taken when it explains at least SHADOW_GAIN more.
+SHADOW_TRY, SHADOW_GAIN = 0.995, 0.003
+SHADOW_STARTS = 3  # the best grid edges of distinct angles that are each fitted
+# The formal standard error of the shadow fit is optimistic (neighbouring residuals are correlated
+# through the blur and the edge model is only approximate): measured errors run at about three times
+# it, so it is reported three times larger.
+SHADOW_SIGMA_INFLATION = 3.0
+
+
+def shadowed_centre(grey: np.ndarray, x: float, y: float, radius: float, iterations: int = 40) -> Refined:
+    """Centre of a point-symmetric target crossed by one straight shadow edge (see above)."""
+    patch, ox, oy = _patch(grey, x, y, radius + 3)
+    u, v = _disc_offsets(radius, half=True)
+    model = _ShadowModel(_Spline(patch), u, v, float(np.std(patch)) or 1.0)
+    c0 = (x - ox, y - oy)
+    grid = {}
+    for a in np.radians(SHADOW_ANGLES):
+        for off in np.linspace(-0.8 * radius, 0.8 * radius, 13):
+            for depth in SHADOW_DEPTHS:
+                p = np.array([c0[0], c0[1], depth, a, off, SHADOW_WIDTH])
+                e = float(np.sum(model(p) ** 2))
+                if a not in grid or e < grid[a][0]:
+                    grid[a] = (e, p)
+    starts = sorted(grid.values(), key=lambda t: t[0])[:SHADOW_STARTS]
+    best = None
+    for _, p in starts:
+        fit = _shadow_fit(model, p, iterations)
+        if np.hypot(fit[0][0] - c0[0], fit[0][1] - c0[1]) > max(1.5, 0.25 * radius):
+            continue
+        if best is None or fit[2] < best[2]:
+            best = fit
+    if best is None or best[3] is None:
+        return Refined(x, y, None, False)
+    p, res, _, jac, converged = best
+    a, b = model.pairs(p)
+    total = float(np.sum((a - a.mean()) ** 2) + np.sum((b - b.mean()) ** 2))
+    symmetry = 1.0 - float(np.sum((a - b) ** 2)) / total if total > 0 else 0.0
+    sigma = _sigma(res, jac.T @ jac, 6)
+    return Refined(p[0] + ox, p[1] + oy, None if sigma is None else SHADOW_SIGMA_INFLATION * sigma, converged, symmetry)
+
+
 def aligned_centre(grey: np.ndarray, x: float, y: float, template: np.ndarray, iterations: int = 12,
                    mask: Optional[np.ndarray] = None) -> Refined:
     """Refine (x, y) by fitting ``template`` (already rotated and scaled, centred) with gain and
@@ -313,7 +439,59 @@ def verify(grey: np.ndarray, plan, cand, search_px: float, min_score: float = -1
             return None
         best = found
     return Candidate(best[1], best[2], float(best[0]), float(scale), angle, cand.template, base * scale,
-                     cand.valid_fraction, cand.flooded)
+                     cand.valid_fraction, cand.flooded, salience=cand.salience)
+
+
+# Band-pass of the edge check: a difference of Gaussians of EDGE_SIGMA and EDGE_RATIO times that,
+# with EDGE_SIGMA at least 0.7 px and a fortieth of the target (a large target's edges are wider
+# in pixels: motion, focus, JPEG). Flat paint and the pattern's coarse shape fall out; what is left
+# is where the edges are.
+EDGE_SIGMA, EDGE_RATIO = 0.7, 2.5
+# Below this the pattern's edges are not there at all (texture of its coarse shape): dropped. Between
+# this and gate.MIN_EDGE_SCORE a hit is kept for review.
+EDGE_REJECT = 0.5
+
+
+def _band_pass(img: np.ndarray, sigma: float) -> np.ndarray:
+    import cv2
+
+    return cv2.GaussianBlur(img, (0, 0), sigma) - cv2.GaussianBlur(img, (0, 0), EDGE_RATIO * sigma)
+
+
+def edge_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footprint: float,
+               angle: Optional[float]) -> Optional[float]:
+    """NCC between the band-passed image and the band-passed template (turned by ``angle``, scaled to
+    ``footprint`` px) over the disc of the footprint centred on (x, y); None when that reaches out
+    of ``grey``. Invariant to gain and offset like the plain score, but blind to the coarse shape
+    that texture shares with many patterns."""
+    import cv2
+
+    from .match import _disc
+
+    size = max(8, int(round(footprint)))
+    sigma = max(EDGE_SIGMA, footprint / 40.0)
+    h, w = grey.shape
+    # as much context as the band-pass wants (3 sigma of its wider Gaussian) and the image holds
+    room = min(x, y, w - x, h - y) - size / 2.0 - 1.0
+    if room < 0:
+        return None
+    pad = int(min(math.ceil(3.0 * EDGE_RATIO * sigma), math.floor(room)))
+    side = size + 2 * pad
+    patch = cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (side, side), (x - 0.5, y - 0.5))
+    th, tw = template.shape
+    scale = footprint / float(min(th, tw))
+    src = template if scale >= 0.75 else cv2.GaussianBlur(template, (0, 0), round(0.5 / scale, 2))
+    mat = cv2.getRotationMatrix2D((tw / 2.0 - 0.5, th / 2.0 - 0.5), -(angle or 0.0), scale)
+    mat[0, 2] += side / 2.0 - tw / 2.0
+    mat[1, 2] += side / 2.0 - th / 2.0
+    kern = cv2.warpAffine(src, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    disc = _disc(size)
+    a = _band_pass(patch, sigma)[pad:pad + size, pad:pad + size][disc].astype(np.float64)
+    b = _band_pass(kern, sigma)[pad:pad + size, pad:pad + size][disc].astype(np.float64)
+    a -= a.mean()
+    b -= b.mean()
+    den = math.sqrt(float(a @ a) * float(b @ b))
+    return float(a @ b) / den if den > 0 else None
 
 
 def _kernel(template: np.ndarray, size: int, angle: float, stretch: float) -> np.ndarray:
@@ -364,6 +542,11 @@ def refine(grey: np.ndarray, plan, cand) -> None:
 
     if plan.point_symmetric(cand.template):
         res = symmetric_centre(grey, cand.x, cand.y, 0.35 * cand.footprint)
+        if res.converged and res.symmetry is not None and res.symmetry < SHADOW_TRY:
+            shaded = shadowed_centre(grey, res.x, res.y, 0.35 * cand.footprint)
+            if shaded.converged and shaded.symmetry > res.symmetry + SHADOW_GAIN:
+                res = shaded  # a straight shadow edge explains what breaks the symmetry
+                cand.shadow = True
     else:
         template = plan.templates[cand.template].image
         size = max(8, int(round(cand.footprint)))

@@ -124,7 +124,12 @@ def test_parameters_are_recorded(run, make_params, sizes):
     params = _load(run.audit)["parameters"]
     expected = make_params().to_dict()
     assert {k: params[k] for k in expected} == expected
-    assert params["templates"] == [{"name": "checker", "width": sizes.target, "height": sizes.target, "size_m": None}]
+    (entry,) = params["templates"]
+    assert {k: entry[k] for k in ("name", "width", "height", "size_m")} == {
+        "name": "checker", "width": sizes.target, "height": sizes.target, "size_m": None}
+    # the template is a clean render of the checkerboard: recognised and used as the built-in model
+    assert entry["support"]["kind"] == "checkerboard" and entry["support"]["cropped"] is False
+    assert entry["support"]["used"].startswith("built-in checkerboard model")
     assert params["aoi"] is None
     assert os.path.isfile(os.path.join(_load(run.audit)["environment"]["proj_data_dir"], "proj.db"))
 

@@ -121,15 +121,15 @@ def test_gate_lists_every_reason_in_the_shared_order():
     records = [
         _record(),
         _record(valid_fraction=0.9, flood=True),
-        _record(geographic=(30.0, 45.0), projected=(9.0, 9.0), flood=True),
+        _record(geographic=(30.0, 45.0), projected=(9.0, 9.0)),
         _record(projected=(-1.0, 1.0)),
         _record(score=0.78, ambiguous=True),
     ]
     apply_gate(records, _Georef(), aoi, min_threshold=0.75)
     assert [(r.status, r.reason, r.reasons) for r in records] == [
         (VALIDATED, None, []),
-        (REVIEW, "nodata", ["nodata", "candidate_flood"]),
-        (REVIEW, "candidate_flood", ["candidate_flood", "out_of_crs_area", "outside_aoi"]),
+        (REVIEW, "nodata", ["nodata"]),
+        (REVIEW, "out_of_crs_area", ["out_of_crs_area", "outside_aoi"]),
         (REVIEW, "outside_aoi", ["outside_aoi"]),
         (REVIEW, "low_confidence", ["low_confidence", "ambiguous"]),
     ]

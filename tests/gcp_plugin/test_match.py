@@ -91,7 +91,7 @@ def test_bound_is_never_below_the_ncc_of_any_rotated_copy_but_for_the_dropped_en
 
     img = np.random.default_rng(3).normal(0, 1, (80, 80)).astype(np.float32)
     bank = make_bank(CHECKER.image, 16, 2, True)
-    bound, corr, norm = bank_response(img, bank)
+    bound, corr, norm, _ = bank_response(img, bank)
     for i in (0, len(bank.angles) // 3, len(bank.angles) - 1):
         k, disc = disc_kernel(CHECKER.image, 16, bank.angles[i])
         ncc = cv2.matchTemplate(img, k, cv2.TM_CCORR) / local_norm(img, disc)
@@ -105,7 +105,7 @@ def test_bound_is_never_below_the_ncc_of_any_rotated_copy_but_for_the_dropped_en
 def test_best_angle_recovers_a_rotated_target(angle):
     img, _ = _scene([Shape("checkerboard", 160.3, 150.6, 40, angle)])
     bank = make_bank(CHECKER.image, 40, 2, True)
-    bound, corr, norm = bank_response(img, bank)
+    bound, corr, norm, _ = bank_response(img, bank)
     iy, ix = np.unravel_index(int(bound.argmax()), bound.shape)
     score, found = best_angles(corr, norm, bank, np.array([iy]), np.array([ix]))
     assert score[0] > 0.9
@@ -147,11 +147,56 @@ def test_valid_fraction_is_the_valid_share_of_the_footprint():
 
 
 def test_candidate_cap_keeps_the_strongest_and_reports_the_distinct_count():
-    img, valid = _scene([Shape("checkerboard", 160.0, 160.0, 40)], seed=4)
+    centres = [(60.0 + 100 * i, 60.0 + 100 * j) for j in range(3) for i in range(3)]
+    img, valid = _scene([Shape("checkerboard", x, y, 40, 5.0 * k) for k, (x, y) in enumerate(centres)], seed=4)
     plan = build_plan([CHECKER], [1.0])
-    cands, raw = coarse_candidates(img, valid, plan, 0.0, 0.0, 5)
-    assert raw > 5 and len(cands) == 5
-    assert (cands[0].x, cands[0].y) == pytest.approx((160.0, 160.0), abs=1.5)
+    everything, total = coarse_candidates(img, valid, plan, 0.75, 1.5, 100)
+    cands, raw = coarse_candidates(img, valid, plan, 0.75, 1.5, 5)
+    assert raw == total >= 9 and len(cands) == 5
+    assert [c.score for c in cands] == [c.score for c in everything[:5]] == sorted((c.score for c in cands), reverse=True)
+    for c in cands:
+        assert min(np.hypot(c.x - x, c.y - y) for x, y in centres) < 1.5
+
+
+def _grass(size, seed):
+    """Ground with grain and clumps at the target's own scale (1.5-30 px), std about 20 grey levels."""
+    import cv2
+
+    rng = np.random.default_rng(seed)
+    out = np.full((size, size), 120.0)
+    for cell, amp in ((30, 35.0), (12, 35.0), (4, 25.0), (1.5, 15.0)):
+        n = int(size / cell) + 2
+        noise = cv2.resize(rng.uniform(-0.5, 0.5, (n, n)), (size, size), interpolation=cv2.INTER_CUBIC)
+        out += amp * noise
+    return out
+
+
+def test_texture_of_the_patterns_shape_gives_no_candidates():
+    # A 2x2 checker correlates with every saddle of grass clumps (coarse scores up to 0.94 here, as
+    # high as the real targets'), but only the targets stand out from the ground's contrast.
+    size = 640
+    centres = [(160.5, 160.5), (480.2, 170.7), (170.4, 470.1), (470.9, 480.3)]
+    img = _grass(size, 3)
+    synthetic._draw(img, 0, [Shape("checker", x, y, 30, 20.0 * k, border=4.0) for k, (x, y) in enumerate(centres)])
+    img = (img + np.random.default_rng(4).normal(0, 2, img.shape)).astype(np.float32)
+    template = make_template("checker", render_target("checkerboard", 30))
+    plan = build_plan([template], [0.8, 1.0, 1.25])
+    cands, raw = coarse_candidates(img, np.ones(img.shape, bool), plan, 0.75, 1.5, 200)
+    near = [min(np.hypot(c.x - x, c.y - y) for x, y in centres) for c in cands]
+    # every candidate is a target or a corner of its plate: none in the open grass
+    assert raw == len(cands) and all(d < 45 for d in near), sorted(near)[-5:]
+    assert all(min(np.hypot(c.x - x, c.y - y) for c in cands) < 1.5 for x, y in centres)
+    assert all(c.salience >= 2.0 for c in cands)
+    # without the contrast test the same search drowns in texture
+    from gcp_detect.gcp_plugin import match
+
+    saved = match.SALIENCE_MIN
+    try:
+        match.SALIENCE_MIN = 0.0
+        _, flood = coarse_candidates(img, np.ones(img.shape, bool), plan, 0.75, 1.5, 200)
+    finally:
+        match.SALIENCE_MIN = saved
+    assert flood > 50
 
 
 def test_cancelled_is_polled_between_searches():

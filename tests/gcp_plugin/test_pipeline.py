@@ -163,24 +163,33 @@ def test_target_on_nodata_goes_to_review(nodata_scene, templates, make_params, m
             assert r.valid_fraction == 1.0
 
 
-def test_tiny_candidate_cap_floods_tiles_for_review(ortho, templates, make_params):
+def test_a_crowded_tile_is_a_warning_and_its_verified_targets_stand(ortho, templates, make_params):
+    full = run_detection([ortho.path], templates, make_params())
     result = run_detection([ortho.path], templates, make_params(max_candidates_per_tile=1))
     flooded = [r for r in result.records if r.flood]
-    assert flooded and len(flooded) < len(result.records)
-    assert all(r.status == REVIEW and r.reason == "candidate_flood" for r in flooded)
-    assert all(r.status == VALIDATED for r in result.records if not r.flood)
+    assert flooded and not any(r.flood for r in full.records)
+    # what was verified in a crowded tile is judged on its own: the same hits, the same status
+    by_pixel = {tuple(round(v, 3) for v in r.pixel): r for r in full.records}
+    for r in flooded:
+        twin = by_pixel[tuple(round(v, 3) for v in r.pixel)]
+        assert (r.status, r.reasons) == (twin.status, twin.reasons)
+    assert any(r.status == VALIDATED for r in flooded)
+    assert all("candidate_flood" not in r.reasons for r in result.records)
     tiles = plan_tiles(1536, 1536, 512, 128)
     named = [t for t in tiles if any(f"tile {t.index} at col {t.col}, row {t.row}" in w for w in result.warnings)]
-    assert named and all("k_sigma" in w for w in result.warnings)
+    assert named and all("max_candidates_per_tile" in w for w in result.warnings)
     for r in flooded:  # each flagged hit lies in a tile a warning names
         assert any(t.col <= r.pixel[0] < t.col + t.width and t.row <= r.pixel[1] < t.row + t.height for t in named)
 
 
-def test_low_contrast_settings_flood_every_tile(scenes, small_layout, templates, make_params):
+def test_low_contrast_settings_crowd_every_tile_but_validate_nothing_false(scenes, small_layout, templates, make_params):
     scene = scenes(1024, 1024, small_layout, seed=1)
     result = run_detection([scene.path], templates, make_params(min_threshold=0.0, k_sigma=0.0, max_candidates_per_tile=5))
-    assert result.records and all(r.flood and r.reason == "candidate_flood" for r in result.records)
-    assert len(result.warnings) == len(plan_tiles(1024, 1024, 512, 128))
+    assert result.warnings and all("max_candidates_per_tile" in w for w in result.warnings)
+    assert any(r.flood for r in result.records)
+    truth = np.array([(s.x, s.y) for s in scene.targets])
+    for r in result.exported:
+        assert np.hypot(truth[:, 0] - r.pixel[0], truth[:, 1] - r.pixel[1]).min() < 1.0
 
 
 # --- determinism, parameters, inputs ---------------------------------------------------------

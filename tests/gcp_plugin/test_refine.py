@@ -65,3 +65,74 @@ def test_verify_measures_the_full_resolution_score_and_refine_the_centre():
     assert np.hypot(hit.x - 100.3, hit.y - 99.6) < 0.05 and hit.sigma_px is not None
     # a window that leaves the image is left to the neighbouring tile
     assert verify(norm, plan, Candidate(20.0, 100.0, 0.8, 1.3, 22.0, 0, 52.0), 3.0) is None
+
+
+# --- the edge check ---------------------------------------------------------------------------
+
+def test_edge_score_tells_a_target_from_a_smooth_saddle_of_the_same_shape():
+    from gcp_detect.gcp_plugin.refine import edge_score
+
+    template = render_target("checkerboard", 32)
+    target = synthetic.render_array(96, 96, [Shape("checkerboard", 48.0, 48.0, 32)], seed=2)
+    yy, xx = np.mgrid[0:96, 0:96] + 0.5
+    saddle = (120.0 - 60.0 * np.tanh((xx - 48.0) / 6.0) * np.tanh((yy - 48.0) / 6.0)
+              + np.random.default_rng(3).normal(0, 2, (96, 96))).astype(np.float32)
+    plain = [float(np.corrcoef(img[32:64, 32:64].ravel(), template.ravel())[0, 1]) for img in (target, saddle)]
+    assert plain[1] > 0.85  # the plain correlation barely tells them apart
+    assert edge_score(target, template, 48.0, 48.0, 32.0, 0.0) > 0.9
+    assert edge_score(saddle, template, 48.0, 48.0, 32.0, 0.0) < 0.5
+    assert edge_score(target, template, 5.0, 48.0, 32.0, 0.0) is None  # the disc leaves the image
+
+
+# --- shadow edges across symmetric targets ------------------------------------------------------
+
+@pytest.mark.parametrize("kind, angle, shadow_angle, offset", [
+    ("checker", 10.0, 140.0, 3.0), ("checker", 50.0, 200.0, -4.0), ("cross", 20.0, 110.0, 2.0),
+    ("checkerboard_border", 0.0, 300.0, 5.0),
+])
+def test_a_shadow_edge_biases_the_plain_centre_but_not_the_shadow_model(kind, angle, shadow_angle, offset):
+    from gcp_detect.gcp_plugin.refine import shadowed_centre
+
+    x, y, size = 64.3, 63.8, 32.0
+    img = synthetic._render_rows(0, 128, 128, [Shape(kind, x, y, size, angle)], seed=5, blur_sigma=0.8)
+    a = np.radians(shadow_angle)
+    img = img * synthetic._shade(0, 128, 128, [(x + offset * np.sin(a), y - offset * np.cos(a), shadow_angle)])
+    img = (img + np.random.default_rng(6).normal(0, 2, img.shape)).astype(np.float32)
+    plain = symmetric_centre(img, x + 0.6, y - 0.5, 0.35 * size)
+    fitted = shadowed_centre(img, x + 0.6, y - 0.5, 0.35 * size)
+    assert plain.symmetry < 0.99
+    assert fitted.converged and fitted.symmetry > 0.995
+    err = np.hypot(fitted.x - x, fitted.y - y)
+    assert err < 0.05 and np.hypot(plain.x - x, plain.y - y) > 2 * err
+    assert 0.2 * err < fitted.sigma_px < 0.1  # honest: the same order as the error, and small
+
+
+def test_a_shadow_fit_that_does_not_explain_the_target_says_so():
+    from gcp_detect.gcp_plugin.gate import weak
+    from gcp_detect.gcp_plugin.refine import shadowed_centre
+
+    x, y, size = 64.3, 63.8, 32.0  # an edge at 35 deg, 3 px off: the fit ends in a worse minimum
+    img = synthetic._render_rows(0, 128, 128, [Shape("checker", x, y, size, 10.0)], seed=5, blur_sigma=0.8)
+    a = np.radians(35.0)
+    img = img * synthetic._shade(0, 128, 128, [(x + 3.0 * np.sin(a), y - 3.0 * np.cos(a), 35.0)])
+    img = (img + np.random.default_rng(6).normal(0, 2, img.shape)).astype(np.float32)
+    fitted = shadowed_centre(img, x + 0.6, y - 0.5, 0.35 * size)
+    err = np.hypot(fitted.x - x, fitted.y - y)
+    assert err > 0.05 and fitted.sigma_px > 0.5 * err
+    assert weak(0.9, fitted.sigma_px, fitted.symmetry, 0.9, 0.75, shadow=True)  # review, not validated
+
+
+def test_refine_takes_the_shadow_model_only_when_it_explains_the_target():
+    x, y = 64.3, 63.8
+    clean = synthetic.render_array(128, 128, [Shape("checker", x, y, 32, 12.0)], seed=7)
+    shaded = synthetic._render_rows(0, 128, 128, [Shape("checker", x, y, 32, 12.0)], seed=7, blur_sigma=0.7)
+    shaded = (shaded * synthetic._shade(0, 128, 128, [(x + 2.0, y, 80.0)])
+              + np.random.default_rng(8).normal(0, 2, shaded.shape)).astype(np.float32)
+    plan = build_plan([make_template("checker", render_target("checkerboard", 32))], [1.0])
+    out = []
+    for img in (clean, shaded):
+        c = Candidate(x + 0.4, y - 0.3, 0.9, 1.0, 12.0, 0, 32.0)
+        refine(img, plan, c)
+        out.append(c)
+    assert not out[0].shadow and out[1].shadow
+    assert all(np.hypot(c.x - x, c.y - y) < 0.05 for c in out)
