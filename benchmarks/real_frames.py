@@ -30,6 +30,7 @@ import argparse
 import logging
 import math
 import os
+import re
 import sys
 import tempfile
 import time
@@ -46,8 +47,10 @@ FOUND_PX = 5.0  # a hit this close to a hand label finds its target
 NEAR_PX = 15.0  # a hit this close to a true target is not a false marker
 SAME_TARGET_PX = 10.0  # labels this close to each other label one target (gcp00 and gcp04 in IMG_0031)
 TARGET_RANGE_PX = (100.0, 250.0)  # side of the targets in these frames (data README)
-# Targets the labels leave out, seen by eye (about +-10 px): hits there are true, not false.
+# Targets the labels leave out, seen by eye (about +-10 px): hits there are true, not false. The data
+# folder's README lists them ("IMG_0064 near (3494, 2430)"); those it lists are added to these.
 UNLABELLED = {"IMG_0064.jpg": [(3494.0, 2430.0)], "IMG_0070.jpg": [(1974.0, 2458.0)]}
+_NEAR = re.compile(r"(IMG_\w+?)(?:\.jpe?g)?\s+near\s+\(\s*(\d+(?:\.\d*)?)\s*,\s*(\d+(?:\.\d*)?)\s*\)", re.IGNORECASE)
 CROSS_SIZE, CROSS_SCALES = 150, "0.6:1.7"
 
 
@@ -85,6 +88,31 @@ def read_labels(folder: str) -> Dict[str, List[Target]]:
         else:
             targets.append(Target([name], px, py))
     return out
+
+
+def unlabelled(folder: str) -> Dict[str, List[Tuple[float, float]]]:
+    """The known unlabelled targets: UNLABELLED and those the folder's README.md lists."""
+    out = {k: list(v) for k, v in UNLABELLED.items()}
+    try:
+        with open(os.path.join(folder, "README.md"), encoding="utf-8") as fh:
+            text = fh.read()
+    except OSError:
+        return out
+    for image, x, y in _NEAR.findall(text):
+        pts = out.setdefault(f"{image}.jpg", [])
+        if all(math.hypot(px - float(x), py - float(y)) > SAME_TARGET_PX for px, py in pts):
+            pts.append((float(x), float(y)))
+    return out
+
+
+@dataclass
+class Truth:
+    labels: Dict[str, List[Target]]  # image name -> distinct labelled targets
+    extras: Dict[str, List[Tuple[float, float]]]  # image name -> known unlabelled targets
+
+
+def load_truth(folder: str) -> Truth:
+    return Truth(read_labels(folder), unlabelled(folder))
 
 
 def frame_paths(folder: str) -> List[str]:
@@ -195,11 +223,9 @@ class FrameScore:
     hits: int = 0
 
 
-def score_frame(image: str, pixels: Sequence[Tuple[float, float]], labels: Dict[str, List[Target]]) -> FrameScore:
-    targets = labels.get(image, [])
-    truth = [(t.x, t.y) for t in targets]
-    extra = UNLABELLED.get(image, [])
-    allpts = np.array(truth + list(extra), dtype=np.float64).reshape(-1, 2)
+def score_frame(image: str, pixels: Sequence[Tuple[float, float]], truth: Truth) -> FrameScore:
+    targets = truth.labels.get(image, [])
+    allpts = np.array([(t.x, t.y) for t in targets] + list(truth.extras.get(image, [])), dtype=np.float64).reshape(-1, 2)
     px = np.asarray(pixels, dtype=np.float64).reshape(-1, 2)
     s = FrameScore(image, len(targets), hits=len(px))
     if not len(allpts):
@@ -229,7 +255,7 @@ def score_frame(image: str, pixels: Sequence[Tuple[float, float]], labels: Dict[
     return s
 
 
-def run_engine(source: Source, paths: Sequence[str], labels, workers: int = 2):
+def run_engine(source: Source, paths: Sequence[str], truth: Truth, workers: int = 2):
     """(scores per frame, detection records per frame): one ``run_detection`` per frame, timed."""
     from gcp_detect.gcp_plugin.pipeline import DetectParams, parse_scales, run_detection
 
@@ -242,14 +268,14 @@ def run_engine(source: Source, paths: Sequence[str], labels, workers: int = 2):
         # ungeoreferenced: every hit is in review as no_georeference, and every hit is a marker
         hits = [r for r in res.records if r.reason == "no_georeference"]
         name = os.path.basename(path)
-        s = score_frame(name, [r.pixel for r in hits], labels)
+        s = score_frame(name, [r.pixel for r in hits], truth)
         s.seconds = seconds
         scores.append(s)
         records[name] = hits
     return scores, records
 
 
-def run_baseline(source: Source, paths: Sequence[str], labels):
+def run_baseline(source: Source, paths: Sequence[str], truth: Truth):
     if HERE not in sys.path:
         sys.path.insert(0, HERE)
     import baseline
@@ -259,7 +285,7 @@ def run_baseline(source: Source, paths: Sequence[str], labels):
         t = time.perf_counter()
         hits = baseline.detect(path, source.image)
         seconds = time.perf_counter() - t
-        s = score_frame(os.path.basename(path), [(x, y) for x, y, _, _ in hits], labels)
+        s = score_frame(os.path.basename(path), [(x, y) for x, y, _, _ in hits], truth)
         s.seconds = seconds
         scores.append(s)
     return scores
@@ -409,14 +435,14 @@ def main() -> int:
     if not available(args.data):
         print(f"{args.data}: no copr frames (gcp_list.txt and images/); set GCP_COPR_DIR", file=sys.stderr)
         return 2
-    labels = read_labels(args.data)
+    truth = load_truth(args.data)
     paths = frame_paths(args.data)
     cuts = {"first": CUTS[:1], "all": CUTS, "none": ()}[args.cuts]
     results, notes = [], []
     with tempfile.TemporaryDirectory(prefix="gcp-copr-") as tmp:
         srcs = sources(args.data, tmp, cuts, cross=not args.no_cross)
         for k, src in enumerate(srcs):
-            scores, records = run_engine(src, paths, labels, args.workers)
+            scores, records = run_engine(src, paths, truth, args.workers)
             results.append(("engine", f"{src.name}, scales {src.scales}", scores))
             t = total(scores)
             print(f"done: engine, {src.name}: {t.found}/{t.targets}, false {t.false}, dup {t.duplicates}", file=sys.stderr)
@@ -435,10 +461,10 @@ def main() -> int:
                                      f"symmetry {r.symmetry}, reasons {r.reasons}")
             # the guide's pipeline: the README's cut and the built-in cross (it knows its scales only)
             if not args.no_baseline and (k == 0 or src.name.startswith("built-in")):
-                scores = run_baseline(src, paths, labels)
+                scores = run_baseline(src, paths, truth)
                 results.append(("baseline", f"{src.name}, scales 1,0.75,0.5", scores))
                 print(f"done: baseline, {src.name}", file=sys.stderr)
-    print(f"{len(paths)} frames, {sum(len(v) for v in labels.values())} labelled targets, found within "
+    print(f"{len(paths)} frames, {sum(len(v) for v in truth.labels.values())} labelled targets, found within "
           f"{FOUND_PX:g} px, false beyond {NEAR_PX:g} px of every true target, {args.workers} workers\n")
     print(table(results, per_frame=not args.totals))
     if notes:

@@ -35,11 +35,11 @@ WORKERS = 2  # a shared CI machine: the tile threads, not a detection setting
 def run(request, tmp_path_factory):
     """(source, per-frame scores) of one detection pass over every frame, shared by the asserts."""
     folder = bench.copr_dir()
-    labels = bench.read_labels(folder)
+    truth = bench.load_truth(folder)
     cuts = bench.CUTS[:1] if request.param == "cut" else ()
     source = bench.sources(folder, str(tmp_path_factory.mktemp("copr-template")), cuts, cross=request.param == "cross")
     assert len(source) == 1, f"no {request.param} template could be made from {folder}"
-    scores, _ = bench.run_engine(source[0], bench.frame_paths(folder), labels, WORKERS)
+    scores, _ = bench.run_engine(source[0], bench.frame_paths(folder), truth, WORKERS)
     return source[0], scores
 
 
