@@ -27,23 +27,25 @@ class Shape:
     angle_deg: float = 0.0
     border: float = 0.0
     aspect: float = 1.0  # foreshortening: image rows squeezed by this factor (oblique view)
+    levels: Optional[Tuple[float, float]] = None  # (dark, light) grey levels; None: the built-in targets' levels
 
     @property
     def radius(self) -> float:
-        extent = {"edge": 1.6, "stripes": 1.2, "l_corner": 1.0}.get(self.kind, 0.75)
+        extent = {"edge": 1.6, "stripes": 1.2, "l_corner": 1.0, "dash": 1.05, "domino": 1.0}.get(self.kind, 0.75)
         return (self.size * extent + self.border) * math.sqrt(2) + 2
 
 
 def _shape_value(s: Shape, u: np.ndarray, v: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
     """(covered, value) of a shape at local rotated coordinates (u right, v down, origin at centre)."""
     h = s.size / 2.0
+    dark, light = s.levels or (DARK, LIGHT)
     if s.kind in BUILTIN_TARGETS or s.kind == "checker":
         pattern = target_pattern("checkerboard" if s.kind == "checker" else s.kind)
         inner = (u * u + v * v < h * h) if s.kind == "ring" else ((np.abs(u) < h) & (np.abs(v) < h))
-        val = DARK + (LIGHT - DARK) * pattern(u / s.size, v / s.size)
+        val = dark + (light - dark) * pattern(u / s.size, v / s.size)
         if s.border:
             outer = (np.abs(u) < h + s.border) & (np.abs(v) < h + s.border)
-            return outer, np.where(inner, val, LIGHT)
+            return outer, np.where(inner, val, light)
         return inner, val
     if ":" in s.kind:  # a coded marker "dictionary:id", quiet zone included in its size
         kind, marker_id = s.kind.split(":")
@@ -52,24 +54,36 @@ def _shape_value(s: Shape, u: np.ndarray, v: np.ndarray) -> Tuple[np.ndarray, np
         inside = (np.abs(u) < h) & (np.abs(v) < h)
         iy = np.clip(((v / s.size + 0.5) * n).astype(int), 0, n - 1)
         ix = np.clip(((u / s.size + 0.5) * n).astype(int), 0, n - 1)
-        return inside, np.where(img[iy, ix] > 127, LIGHT, DARK)
+        return inside, np.where(img[iy, ix] > 127, light, dark)
+    square = (np.abs(u) < h) & (np.abs(v) < h)
     if s.kind == "white_square":
-        return (np.abs(u) < h) & (np.abs(v) < h), np.full(u.shape, LIGHT)
+        return square, np.full(u.shape, light)
     if s.kind == "dark_square":
-        return (np.abs(u) < h) & (np.abs(v) < h), np.full(u.shape, DARK)
+        return square, np.full(u.shape, dark)
     if s.kind == "disc":
-        return u * u + v * v < h * h, np.full(u.shape, LIGHT)
+        return u * u + v * v < h * h, np.full(u.shape, light)
     if s.kind == "edge":  # a long dark band with straight edges (a road, a shadow)
-        return (np.abs(u) < 1.6 * s.size) & (v > 0) & (v < s.size), np.full(u.shape, DARK)
+        return (np.abs(u) < 1.6 * s.size) & (v > 0) & (v < s.size), np.full(u.shape, dark)
     if s.kind == "l_corner":  # two painted bars meeting at a right angle
         w = s.size / 5.0
         bar1 = (u > -w / 2) & (u < s.size) & (np.abs(v) < w / 2)
         bar2 = (v > -w / 2) & (v < s.size) & (np.abs(u) < w / 2)
-        return bar1 | bar2, np.full(u.shape, LIGHT)
+        return bar1 | bar2, np.full(u.shape, light)
     if s.kind == "stripes":  # a zebra crossing
         w = s.size / 4.0
         inside = (np.abs(u) < 1.2 * s.size) & (np.abs(v) < 0.6 * s.size)
-        return inside & (np.floor(u / w) % 2 == 0), np.full(u.shape, LIGHT)
+        return inside & (np.floor(u / w) % 2 == 0), np.full(u.shape, light)
+    if s.kind == "quadrant":  # a light plate with one dark quadrant (a box, a sign, a plate half painted)
+        return square, np.where((u < 0) & (v < 0), dark, light)
+    if s.kind == "domino":  # a dark and a light square side by side
+        return (np.abs(u) < s.size) & (np.abs(v) < h), np.where(u < 0, dark, light)
+    if s.kind == "dash":  # a painted road dash at the targets' size
+        return (np.abs(u) < s.size) & (np.abs(v) < s.size / 6.0), np.full(u.shape, light)
+    if s.kind == "bowtie":  # two dark triangles meeting at the centre on a light plate
+        return square, np.where(np.abs(v) < np.abs(u), dark, light)
+    if s.kind == "manhole":  # a dark cover in a light concrete ring
+        r2 = u * u + v * v
+        return r2 < h * h, np.where(r2 < (0.72 * h) ** 2, dark, light)
     raise ValueError(f"unknown shape kind {s.kind}")
 
 
@@ -129,22 +143,36 @@ def _draw(block: np.ndarray, r0: int, shapes: Sequence[Shape], ss: int = 10) -> 
         block[y0 - r0:y1 - r0, x0:x1] = sub * (1.0 - cov) + acc
 
 
-def _render_rows(lo: int, hi: int, width: int, shapes: Sequence[Shape], seed: int, blur_sigma: float) -> np.ndarray:
-    """Rows lo..hi of a scene (ground, shapes, optical blur), before sensor noise."""
+def _render_rows(lo: int, hi: int, width: int, shapes: Sequence[Shape], seed: int, blur_sigma: float,
+                 ground=None) -> np.ndarray:
+    """Rows lo..hi of a scene (ground, shapes, optical blur), before sensor noise. ``ground``: None for
+    the plain ground, or a :class:`synthetic_ground.Ground`."""
     import cv2
 
-    block = _background(np.arange(lo, hi), np.arange(width), seed)
+    if ground is None or ground.kind == "plain":
+        block = _background(np.arange(lo, hi), np.arange(width), seed if ground is None else ground.seed)
+    else:
+        from .synthetic_ground import ground_rows
+
+        block = ground_rows(ground, lo, hi, width)
     _draw(block, lo, [s for s in shapes if s.y + s.radius >= lo and s.y - s.radius <= hi])
     return cv2.GaussianBlur(block, (0, 0), blur_sigma) if blur_sigma > 0 else block
 
 
-def _shade(r0: int, r1: int, width: int, shadows: Sequence[Tuple[float, float, float]]) -> np.ndarray:
-    """Brightness factors of rows r0..r1 under the given shadow edges (1 outside every shadow)."""
+def _shade(r0: int, r1: int, width: int, shadows: Sequence) -> np.ndarray:
+    """Brightness factors of rows r0..r1 under the given shadows (1 outside every shadow): half-plane
+    edges (x, y, angle_deg) and :class:`synthetic_ground.Shadow` objects (poles, people, trees, walls)."""
     out = np.ones((r1 - r0, width))
-    if not shadows:
+    cast = [s for s in shadows if hasattr(s, "shade")]
+    edges = [s for s in shadows if not hasattr(s, "shade")]
+    if cast:
+        from .synthetic_ground import shade_rows
+
+        out = shade_rows(r0, r1, width, cast)
+    if not edges:
         return out
     yy, xx = np.mgrid[r0:r1, 0:width] + 0.5
-    for x, y, angle in shadows:
+    for x, y, angle in edges:
         a = math.radians(angle)
         side = (xx - x) * math.sin(a) - (yy - y) * math.cos(a)  # > 0 left of the line's direction
         out *= 1.0 - 0.45 / (1.0 + np.exp(-np.clip(side / 1.5, -50.0, 50.0)))
@@ -166,11 +194,23 @@ def _jpeg(data: np.ndarray, quality: int) -> np.ndarray:
 
 
 def render_array(width: int, height: int, shapes: Sequence[Shape], seed: int = 0, noise_sigma: float = 2.0,
-                 blur_sigma: float = 0.7) -> np.ndarray:
-    """A small grey scene as a float32 array (for unit tests); large scenes go through render_orthophoto."""
-    img = _render_rows(0, height, width, shapes, seed, blur_sigma)
+                 blur_sigma: float = 0.7, ground="plain", shadows: Sequence = ()) -> np.ndarray:
+    """A small grey scene as a float32 array (for unit tests); large scenes go through render_orthophoto.
+    ``ground`` and ``shadows`` as for :func:`render_orthophoto`."""
+    img = _render_rows(0, height, width, shapes, seed, blur_sigma, _ground(ground, width, height, seed))
+    if shadows:
+        img = img * _shade(0, height, width, shadows)
     img = img + np.random.default_rng(seed + 1).normal(0, noise_sigma, img.shape)
     return np.clip(img, 0, 255).astype(np.float32)
+
+
+def _ground(ground, width: int, height: int, seed: int):
+    """None for today's plain ground, else a synthetic_ground.Ground (a name is made from the seed)."""
+    if ground is None or (isinstance(ground, str) and ground == "plain"):
+        return None
+    from .synthetic_ground import resolve_ground
+
+    return resolve_ground(ground, width, height, seed)
 
 
 def layout(
@@ -216,19 +256,26 @@ def render_orthophoto(
     dtype: str = "uint8",
     nodata_box: Optional[Tuple[int, int, int, int]] = None,
     strip: int = 512,
-    shadows: Sequence[Tuple[float, float, float]] = (),
+    shadows: Sequence = (),
     jpeg_quality: Optional[int] = None,
+    ground="plain",
 ) -> None:
     """Write a GeoTIFF (or a plain TIFF with ``crs=None``) showing ``shapes`` on textured ground.
 
     ``nodata_box`` (col0, row0, col1, row1) is written as nodata (0) / transparent. Each shadow
     (x, y, angle_deg) darkens the half-plane left of a line through (x, y) to 55 %, with a soft
-    edge; ``jpeg_quality`` passes every strip through JPEG compression (8-bit only).
+    edge; a :class:`synthetic_ground.Shadow` casts a pole's, a person's, a tree's or a wall's shadow.
+    ``jpeg_quality`` passes every strip through JPEG compression (8-bit only). ``ground``: "plain"
+    (a smooth field with fine grain, the default), a name of :data:`synthetic_ground.GROUNDS`
+    ("grass", "gravel", "sand", "asphalt"; its look drawn from ``seed``) or a
+    :class:`synthetic_ground.Ground`. Textured grounds and cast shadows are evaluated from global
+    pixel coordinates: a row is the same whatever ``strip`` renders it.
     """
     import rasterio
     from rasterio.transform import Affine
 
     rng = np.random.default_rng(seed + 1)
+    ground = _ground(ground, width, height, seed)
     margin = int(4 * blur_sigma) + 2
     profile = dict(
         driver="GTiff", width=width, height=height, count=bands + (1 if nodata_box and bands == 3 else 0),
@@ -250,7 +297,7 @@ def render_orthophoto(
             for r0 in range(0, height, strip):
                 r1 = min(height, r0 + strip)
                 lo, hi = max(0, r0 - margin), min(height, r1 + margin)
-                block = _render_rows(lo, hi, width, shapes, seed, blur_sigma)[r0 - lo:r1 - lo]
+                block = _render_rows(lo, hi, width, shapes, seed, blur_sigma, ground)[r0 - lo:r1 - lo]
                 block = block * _shade(r0, r1, width, shadows)
                 block = block + rng.normal(0, noise_sigma, block.shape)
                 grey = np.clip(block, 1, 255)
