@@ -178,7 +178,7 @@ class Paint:
         sd = None
         pts = self.points
         area = sum(pts[i][0] * pts[i - 1][1] - pts[i - 1][0] * pts[i][1] for i in range(len(pts)))
-        sign = 1.0 if area > 0 else -1.0
+        sign = -1.0 if area > 0 else 1.0
         for i in range(len(pts)):
             (ax, ay), (bx, by) = pts[i - 1], pts[i]
             nx, ny = (by - ay), -(bx - ax)  # outward for a counter-clockwise (y down: clockwise) ring
@@ -273,8 +273,8 @@ def _grass(g: Ground, rows, cols) -> np.ndarray:
         y = rows.astype(np.float64)[:, None] + 0.5
         ph = (x * math.cos(a) + y * math.sin(a)) / g.period
         grass = grass + F32(g.stripes) * np.tanh(3.0 * np.sin(np.pi * ph)).astype(F32)
-    soil = g.base + 38.0 + c * (34.0 * pixel_noise(rows, cols, _sub(sd, 12)) + 30.0 * value_noise(rows, cols, 2.6 * s, _sub(sd, 13))
-                                + 20.0 * value_noise(rows, cols, 8.0 * s, _sub(sd, 14)))
+    soil = g.base + 38.0 + c * (34.0 * pixel_noise(rows, cols, _sub(sd, 12)) + 34.0 * value_noise(rows, cols, 2.6 * s, _sub(sd, 13))
+                                + 36.0 * value_noise(rows, cols, 6.0 * s, _sub(sd, 14)) - 26.0 * (grain < -0.3))
     return grass * (1 - bare) + soil * bare + slow
 
 
@@ -326,8 +326,8 @@ def _asphalt(g: Ground, rows, cols) -> np.ndarray:
     chips = pixel_noise(rows, cols, _sub(sd, 2))
     out = g.base + c * (38.0 * fine + 30.0 * value_noise(rows, cols, 1.6 * s, _sub(sd, 3)))
     out = out + c * (60.0 * (chips > 0.485) - 40.0 * (chips < -0.48))  # bright chips, pits
-    out = out + c * (26.0 * value_noise(rows, cols, 9.0 * s, _sub(sd, 4)) + 34.0 * value_noise(rows, cols, 26.0 * s, _sub(sd, 5)))
-    stain = _smoothstep((value_noise(rows, cols, 40.0, _sub(sd, 6)) - 0.22) / 0.1)
+    out = out + c * (22.0 * value_noise(rows, cols, 7.0 * s, _sub(sd, 4)) + 30.0 * value_noise(rows, cols, 24.0 * s, _sub(sd, 5)))
+    stain = _smoothstep((value_noise(rows, cols, 40.0, _sub(sd, 6)) - 0.28) / 0.12)
     worn = _smoothstep((value_noise(rows, cols, 60.0, _sub(sd, 7)) - 0.25) / 0.12)  # ravelled: lighter, rougher
     out = out - 28.0 * stain + worn * (22.0 + c * 30.0 * value_noise(rows, cols, 3.0 * s, _sub(sd, 8)))
     return out + 14.0 * value_noise(rows, cols, 300.0, _sub(sd, 9))
@@ -383,10 +383,9 @@ def _paint(out, g: Ground, items: Sequence[Paint], lo: int, hi: int, width: int)
         if p.mode == "add":
             sub += cov * p.value
             continue
-        if p.wear:
-            worn = _smoothstep((value_noise(rows, cols, 3.0, _sub(g.seed, 300)) + 0.5 * value_noise(rows, cols, 14.0, _sub(g.seed, 301))
-                                + 0.5 - p.wear) * 4.0)
-            cov = cov * (1.0 - worn)
+        if p.wear:  # about ``wear`` of the paint is gone, in flakes of 3-15 px
+            flakes = value_noise(rows, cols, 3.0, _sub(g.seed, 300)) + 0.5 * value_noise(rows, cols, 14.0, _sub(g.seed, 301))
+            cov = cov * (1.0 - _smoothstep((flakes - (0.33 - p.wear)) / 0.08)) * 0.92
         sub[:] = sub + cov * (p.value + 0.3 * (sub - g.base) - sub)
 
 
@@ -527,8 +526,8 @@ def tree_shadow(p, inward_deg: float, radius: float, rng: np.random.Generator, f
 
 
 def wall_shadow(p, direction_deg: float, depth: float, length: float, factor: float = 0.5, softness: float = 1.5) -> Shadow:
-    """A building's or wall's shadow: a straight edge along ``direction_deg`` through ``p``, the
-    shadow ``depth`` px deep on the left of it, ``length`` px long each way."""
+    """A wall's, a vehicle's or a building's shadow: a straight edge along ``direction_deg`` through
+    ``p``, the shadow ``depth`` px deep on the left of it, ``length`` px long each way."""
     t = (math.cos(math.radians(direction_deg)), math.sin(math.radians(direction_deg)))
     n = (-t[1], t[0])
     pts = ((p[0] - length * t[0], p[1] - length * t[1]), (p[0] + length * t[0], p[1] + length * t[1]),
@@ -661,15 +660,13 @@ def _asphalt_paint(width, height, rng, px_m) -> List[Paint]:
             out += _line_pieces(p0, p1, lw * rng.uniform(1.0, 1.4), 215.0, wear=0.15, label="lane line")
         else:
             out += _dashes(p0, p1, lw, 3.0 * px_m, rng.uniform(3.0, 6.0) * px_m, rng)
-    # a zebra crossing across the lanes: stripes 0.5 m wide (the targets' size), 3 m long, 0.5 m apart
+    # a zebra crossing: stripes 0.5 m wide (the targets' size) along the lanes, 0.5 m apart across the road, 3 m long
     along = rng.uniform(-0.3, 0.3) * min(width, height)
     zx, zy = cx + along * math.cos(a), cy + along * math.sin(a)
     sw = rng.uniform(0.45, 0.55) * px_m
-    for k in range(-4, 5):
-        sx, sy = zx + k * 2 * sw * math.cos(a), zy + k * 2 * sw * math.sin(a)
-        for side in (-0.5, 0.5):
-            qx, qy = sx + side * lane * n[0], sy + side * lane * n[1]
-            out.append(Paint("polygon", _rect(qx, qy, sw, lane * 0.95, a), 220.0, wear=0.25, label="zebra"))
+    for k in range(-int(lane // (2 * sw)), int(lane // (2 * sw)) + 1):
+        qx, qy = zx + k * 2 * sw * n[0], zy + k * 2 * sw * n[1]
+        out.append(Paint("polygon", _rect(qx, qy, 3.0 * px_m, sw, a), 220.0, wear=0.12, label="zebra"))
     # arrows in the lanes
     for _ in range(int(rng.integers(1, 4))):
         s = rng.uniform(-0.45, 0.45) * max(width, height)
@@ -748,6 +745,7 @@ class GroundScene:
     heading: str  # "north" (within 3 degrees) or "any"
     kind: str
     plate_ratio: float  # border / size of the targets
+    render_kw: Tuple[Tuple[str, object], ...] = ()  # the scene's optics and camera: blur_sigma, noise_sigma, jpeg_quality
 
     @property
     def shapes(self) -> List[Shape]:
@@ -769,14 +767,13 @@ class GroundScene:
         """Write the scene as a GeoTIFF (keywords as :func:`synthetic.render_orthophoto`)."""
         from .synthetic import render_orthophoto
 
-        kw.setdefault("pixel_size", (self.gsd, self.gsd))
-        kw.setdefault("seed", self.seed)
+        kw = {"pixel_size": (self.gsd, self.gsd), "seed": self.seed, **dict(self.render_kw), **kw}
         render_orthophoto(path, self.width, self.height, self.shapes, ground=self.ground, shadows=self.shadows, **kw)
 
     def render_array(self, **kw) -> np.ndarray:
         from .synthetic import render_array
 
-        kw.setdefault("seed", self.seed)
+        kw = {"seed": self.seed, **{k: v for k, v in self.render_kw if k != "jpeg_quality"}, **kw}
         return render_array(self.width, self.height, self.shapes, ground=self.ground, shadows=self.shadows, **kw)
 
 
@@ -859,7 +856,7 @@ def _random_shadow(rng, p, kind, sc, inward=None):
         return person_shadow(p, direction, rng.uniform(0.85, 1.2) * sc, rng.uniform(0.2, 0.8), factor, soft)
     if kind == "tree":
         return tree_shadow(p, direction if inward is None else inward, rng.uniform(60, 220) * sc, rng, factor, soft)
-    return wall_shadow(p, direction, rng.uniform(300, 1200) * sc, rng.uniform(300, 1200) * sc, factor, soft)
+    return wall_shadow(p, direction, rng.uniform(60, 300) * sc, rng.uniform(100, 400) * sc, factor, soft)
 
 
 SHADOW_KINDS = ("pole", "person", "tree", "wall")
@@ -876,6 +873,8 @@ def scene_preset(name: str, size: int = 4096, seed: int = 0, gsd: float = 0.02, 
     look-alikes per target at the targets' size; a shadow edge (a pole, a person, a tree, a wall)
     through or near the centre of 20-30 % of the targets (``-shadow``: half of them), and more
     shadows on the ground away from the targets. The truth says which targets are shadow-crossed.
+    The scene's optics (blur 0.6-1 px, noise 1.5-3.5 grey levels, JPEG 80-95 or none) are in
+    ``render_kw``, the defaults of :meth:`GroundScene.render`.
     """
     spec = _parse(name)
     if kind:
@@ -940,8 +939,11 @@ def scene_preset(name: str, size: int = 4096, seed: int = 0, gsd: float = 0.02, 
                 shadows.append(sh)
                 break
     truth = tuple(_truth(i, t, shadows) for i, t in enumerate(targets))
+    # optics and camera: resampled orthophotos are a little soft, often JPEG-compressed
+    jpeg = None if rng.random() < 0.4 else int(rng.integers(80, 96))
+    render_kw = (("blur_sigma", float(rng.uniform(0.6, 1.0))), ("noise_sigma", float(rng.uniform(1.5, 3.5))), ("jpeg_quality", jpeg))
     return GroundScene(name, width, height, int(seed), gsd, ground, tuple(targets), tuple(distractors), tuple(shadows), truth,
-                       band, spec["heading"], target_kind, plate)
+                       band, spec["heading"], target_kind, plate, render_kw)
 
 
 def _touches(t: Shape, sh: Shadow, tol: float = 0.02) -> bool:

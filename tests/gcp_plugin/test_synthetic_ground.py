@@ -173,3 +173,28 @@ def test_clean_template_is_centred_on_a_flat_margin():
     c = side / 2
     assert _symmetry_residual(img, c, c, 20.0) < 0.5
     assert img[int(c - 8), int(c - 8)] < 60 and img[int(c - 8), int(c + 8)] > 200  # dark top-left quadrant
+
+
+def test_paint_covers_its_area_whatever_the_winding():
+    xx, yy = np.meshgrid(np.arange(120) + 0.5, np.arange(120) + 0.5)
+    rect = sg._rect(60.2, 55.7, 40.0, 12.0, 0.7)
+    for pts, area in ((rect, 480.0), (tuple(reversed(rect)), 480.0), (((30, 30), (90, 30), (60, 90)), 1800.0)):
+        cov = sg.Paint("polygon", pts, 200.0).coverage(xx, yy)
+        assert cov.sum() == pytest.approx(area, rel=0.01)
+    line = sg.Paint("line", ((10.0, 20.0), (100.0, 80.0)), 200.0, width=6.0).coverage(xx, yy)
+    assert line.sum() == pytest.approx(6.0 * math.hypot(90, 60) + math.pi * 9, rel=0.03)
+    # the markings of a paved area are there in the rendered ground
+    g = sg.make_ground("asphalt", 2048, 2048, seed=1)
+    labels = {p.label for p in g.paint}
+    assert {"lane line", "dash", "zebra", "arrow", "crack", "patch"} <= labels
+    zebra = [p for p in g.paint if p.label == "zebra"][0]
+    x0, y0, x1, y1 = (int(v) for v in zebra.bbox())
+    bare = sg.ground_rows(replace_paint(g), y0, y1, 2048)[:, x0:x1]
+    painted = sg.ground_rows(g, y0, y1, 2048)[:, x0:x1]
+    assert painted.mean() > bare.mean() + 20
+
+
+def replace_paint(g):
+    import dataclasses
+
+    return dataclasses.replace(g, paint=())
