@@ -264,7 +264,7 @@ def _grass(g: Ground, rows, cols) -> np.ndarray:
     bare = value_noise(rows, cols, 34.0 * s, _sub(sd, 8)) + 0.45 * value_noise(rows, cols, 15.0 * s, _sub(sd, 9))
     bare = _smoothstep((bare - 0.25) / 0.07)
     slow = 16.0 * value_noise(rows, cols, 170.0, _sub(sd, 10)) + 14.0 * value_noise(rows, cols, 640.0, _sub(sd, 11))
-    grass = g.base + c * (30.0 * fine + 34.0 * grain + 55.0 * blades - 34.0 * tuft + 22.0 * dry + 40.0 * clump)
+    grass = g.base + c * (30.0 * fine + 34.0 * grain + 55.0 * blades - 40.0 * tuft + 26.0 * dry + 52.0 * clump)
     # blades cast tiny shadows: a few very dark pixels
     grass = grass - c * 30.0 * (fine < -0.42)
     if g.stripes and g.period:
@@ -285,8 +285,8 @@ def _gravel(g: Ground, rows, cols) -> np.ndarray:
     d1, d2, ident, dx, dy = cells(rows, cols, cell, _sub(sd, 1))
     tone = ident - 0.5
     tone = tone + 0.35 * np.sign(tone) * (np.abs(tone) > 0.42)  # some white quartz, some dark slate
-    out = g.base + c * (72.0 * tone + 30.0 * (dx * lx + dy * ly) / cell)
-    out = out - c * 55.0 * np.clip(1.0 - (d2 - d1) / 1.1, 0.0, 1.0)  # dark gaps between stones, sharp
+    out = g.base + c * (60.0 * tone + 26.0 * (dx * lx + dy * ly) / cell)
+    out = out - c * 48.0 * np.clip(1.0 - (d2 - d1) / 1.1, 0.0, 1.0)  # dark gaps between stones, sharp
     # larger stones (10-20 px), one in some cells
     big = 15.0 * s
     e1, _, bid, bdx, bdy = cells(rows, cols, big, _sub(sd, 2))
@@ -333,6 +333,7 @@ def _asphalt(g: Ground, rows, cols) -> np.ndarray:
     return out + 14.0 * value_noise(rows, cols, 300.0, _sub(sd, 9))
 
 
+COLUMN_CHUNK = 2048
 TEXTURES = {"grass": _grass, "gravel": _gravel, "sand": _sand, "asphalt": _asphalt}
 SURFACE_BASE = {"grass": 105.0, "gravel": 135.0, "sand": 160.0, "asphalt": 88.0}
 
@@ -344,7 +345,9 @@ def ground_rows(g: Ground, lo: int, hi: int, width: int) -> np.ndarray:
 
         return _background(np.arange(lo, hi), np.arange(width), g.seed)
     rows, cols = np.arange(lo, hi), np.arange(width)
-    out = TEXTURES[g.kind](g, rows, cols).astype(np.float64)
+    out = np.empty((hi - lo, width))
+    for c0 in range(0, width, COLUMN_CHUNK):  # bounded temporaries on wide rasters; values do not depend on the chunk
+        out[:, c0:c0 + COLUMN_CHUNK] = TEXTURES[g.kind](g, rows, cols[c0:c0 + COLUMN_CHUNK])
     for k, road in enumerate(g.roads):
         _road(out, g, road, k, lo, hi, width)
     _paint(out, g, g.paint, lo, hi, width)
@@ -365,9 +368,14 @@ def _road(out, g: Ground, road: Road, k: int, lo: int, hi: int, width: int) -> N
     if not cov.any():
         return
     surf = Ground(road.surface, _sub(g.seed, 200 + k), SURFACE_BASE[road.surface], g.contrast, g.scale, g.angle_deg)
-    tex = TEXTURES[road.surface](surf, rows, cols)
-    sub = out[r0 - lo:r1 - lo]
-    sub[:] = sub * (1 - cov) + tex * cov
+    for c0 in range(0, width, COLUMN_CHUNK):
+        c1 = min(width, c0 + COLUMN_CHUNK)
+        cc = cov[:, c0:c1]
+        if not cc.any():
+            continue
+        tex = TEXTURES[road.surface](surf, rows, cols[c0:c1])
+        sub = out[r0 - lo:r1 - lo, c0:c1]
+        sub[:] = sub * (1 - cc) + tex * cc
 
 
 def _paint(out, g: Ground, items: Sequence[Paint], lo: int, hi: int, width: int) -> None:
@@ -783,11 +791,13 @@ for _g in ("grass", "gravel", "sand", "asphalt"):
         PRESETS[f"{_g}-{_h}"] = dict(ground=_g, heading=_h)
 PRESETS["grass-any-small"] = dict(ground="grass", heading="any", small=True)
 PRESETS["gravel-north-small"] = dict(ground="gravel", heading="north", small=True)
+PRESETS["sand-any-wide"] = dict(ground="sand", heading="any", wide=True)
 PRESETS["grass-any-shadow"] = dict(ground="grass", heading="any", shadow_fraction=0.5)
 PRESETS["asphalt-north-shadow"] = dict(ground="asphalt", heading="north", shadow_fraction=0.5)
 
 SIZE_BAND_M = (0.55, 0.70)  # the checker's side (without its plate), metres
 SMALL_BAND_M = (0.24, 0.40)  # 12-20 px at 2 cm
+WIDE_BAND_M = (0.24, 0.80)  # 12-40 px at 2 cm: a survey mixing target sizes
 
 
 def _parse(name: str) -> dict:
@@ -795,12 +805,14 @@ def _parse(name: str) -> dict:
         return dict(PRESETS[name])
     parts = name.split("-")
     if len(parts) < 2 or parts[0] not in TEXTURES or parts[1] not in ("north", "any"):
-        raise ValueError(f"unknown scene preset '{name}'; use GROUND-north|any[-small][-shadow][-KIND], e.g. "
+        raise ValueError(f"unknown scene preset '{name}'; use GROUND-north|any[-small|-wide][-shadow][-KIND], e.g. "
                          f"{', '.join(PRESETS)}")
     out = dict(ground=parts[0], heading=parts[1])
     for p in parts[2:]:
         if p == "small":
             out["small"] = True
+        elif p == "wide":
+            out["wide"] = True
         elif p == "shadow":
             out["shadow_fraction"] = 0.5
         elif p in OTHER_TARGETS or p in ("checkerboard_border",):
@@ -865,9 +877,9 @@ SHADOW_WEIGHTS = (0.35, 0.3, 0.25, 0.1)
 
 def scene_preset(name: str, size: int = 4096, seed: int = 0, gsd: float = 0.02, n_targets: Optional[int] = None,
                  kind: Optional[str] = None, height: Optional[int] = None, n_distractors: Optional[int] = None) -> GroundScene:
-    """A named scene on ordinary ground (see ``PRESETS``; also GROUND-north|any[-small][-shadow][-KIND]).
+    """A named scene on ordinary ground (see ``PRESETS``; also GROUND-north|any[-small|-wide][-shadow][-KIND]).
 
-    Checkerboards of 0.55-0.7 m (27-35 px at 2 cm; ``-small``: 12-20 px) on a white plate, one plate
+    Checkerboards of 0.55-0.7 m (27-35 px at 2 cm; ``-small``: 12-20 px; ``-wide``: 12-40 px) on a white plate, one plate
     ratio per scene and a size per target, near north (within 3 degrees) or at any heading; 24
     targets per 4096² (at least 8), far enough apart for a template cut with a 2x margin; about 1.5
     look-alikes per target at the targets' size; a shadow edge (a pole, a person, a tree, a wall)
@@ -883,7 +895,7 @@ def scene_preset(name: str, size: int = 4096, seed: int = 0, gsd: float = 0.02, 
     rng = np.random.default_rng((int(seed), zlib.crc32(name.encode())))
     sc = 0.02 / gsd
     ground = make_ground(spec["ground"], width, height, seed=int(seed) * 7 + zlib.crc32(name.encode()) % 1000, gsd=gsd)
-    band_m = SMALL_BAND_M if spec.get("small") else SIZE_BAND_M
+    band_m = SMALL_BAND_M if spec.get("small") else (WIDE_BAND_M if spec.get("wide") else SIZE_BAND_M)
     band = (band_m[0] / gsd, band_m[1] / gsd)
     target_kind = spec.get("kind", "checker")
     plate = float(rng.uniform(0.12, 0.25)) if target_kind == "checker" else 0.0
