@@ -29,6 +29,7 @@ import math
 import os
 import sys
 import time
+import zlib
 
 import numpy as np
 
@@ -152,7 +153,7 @@ def ground_templates(scene, path):
     level = 128.0 if abs(base - 128.0) > 25 else (base + 50.0 if base < 128 else base - 50.0)
     clean = sg.clean_template(mid, mid * scene.plate_ratio, kind, margin=1.5, margin_level=level)
     pick = next(t for t, tr in zip(scene.targets, scene.truth) if not tr.shadowed)
-    cut = sg.random_cut(path, pick, seed=scene.seed + 11)
+    cut = sg.random_cut(path, pick, seed=scene.seed * 1000 + zlib.crc32(scene.name.encode()) % 1000)  # a margin and shift per scene
     return [
         (f"built-in {KIND_TEMPLATE.get(kind, kind)} {int(round(mid))} px", builtin),
         (f"clean, flat margin {level:.0f} ({clean.shape[0]} px)", clean),

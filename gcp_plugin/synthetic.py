@@ -3,6 +3,8 @@
 Scenes are rendered in strips of rows, so a large raster never has to fit in memory. Targets
 and distractors are anti-aliased by supersampling; their true centres are continuous pixel
 coordinates in the engine's convention (0, 0 at the top-left corner of the top-left pixel).
+Ordinary ground (grass, gravel, sand, asphalt), cast shadows, field layouts, cut templates and
+the scene presets are in :mod:`synthetic_ground`; ``ground=`` and ``shadows=`` here take them.
 """
 
 import math
@@ -20,7 +22,8 @@ DISTRACTOR_KINDS = ("white_square", "dark_square", "disc", "edge", "l_corner", "
 
 @dataclass(frozen=True)
 class Shape:
-    kind: str  # a built-in target type ("checker" for "checkerboard"), or one of DISTRACTOR_KINDS
+    kind: str  # a built-in target type ("checker" for "checkerboard"), one of DISTRACTOR_KINDS or of
+    # synthetic_ground.GROUND_DISTRACTORS (quadrant, domino, dash, bowtie, manhole), or "DICT:id"
     x: float
     y: float
     size: float

@@ -730,10 +730,6 @@ class TargetTruth:
     def footprint_px(self) -> float:
         return self.size_px + 2 * self.border_px
 
-    @property
-    def size_m_at(self):  # pragma: no cover - convenience
-        return lambda gsd: self.size_px * gsd
-
 
 @dataclass(frozen=True)
 class GroundScene:
@@ -770,6 +766,12 @@ class GroundScene:
     @property
     def mid_size_px(self) -> float:
         return 0.5 * (self.size_band_px[0] + self.size_band_px[1])
+
+    def truth_table(self) -> List[dict]:
+        """The truth as plain dicts (for CSV / JSON), sizes also in metres."""
+        from dataclasses import asdict
+
+        return [{**asdict(t), "size_m": t.size_px * self.gsd, "footprint_m": t.footprint_px * self.gsd} for t in self.truth]
 
     def render(self, path: str, **kw) -> None:
         """Write the scene as a GeoTIFF (keywords as :func:`synthetic.render_orthophoto`)."""
