@@ -53,6 +53,7 @@ def _variant(kind: str, raster: str, template: str, workers: int) -> dict:
     from gcp_detect.gcp_plugin.io import plan_tiles, raster_info, read_tile
     from gcp_detect.gcp_plugin.match import build_plan
     from gcp_detect.gcp_plugin.pipeline import run_detection, tiling
+    from gcp_detect.gcp_plugin.support import prepare_templates
     from gcp_detect.gcp_plugin.targets import load_templates
 
     templates = load_templates(template)
@@ -69,7 +70,8 @@ def _variant(kind: str, raster: str, template: str, workers: int) -> dict:
     if kind.startswith("floor"):
         params = _engine_params("invariant", workers)
         info = raster_info(raster)
-        tiles = plan_tiles(info.width, info.height, *tiling(params, build_plan(templates, params.scales)))
+        searched, _ = prepare_templates(templates)  # the engine tiles for the templates it searches
+        tiles = plan_tiles(info.width, info.height, *tiling(params, build_plan(searched, params.scales)))
         if kind == "floor":
             for tile in tiles:
                 read_tile(raster, tile)
@@ -125,6 +127,27 @@ def _render(out: str, size: int) -> tuple:
     return raster, len(targets)
 
 
+def _render_ground(out: str, size: int, preset: str) -> tuple:
+    """An ordinary-ground scene (gcp_plugin.synthetic_ground preset, e.g. grass-any) of ``size`` px and
+    a clean template of its targets (the checker and its plate on a flat margin), kept and reused."""
+    import cv2
+    import numpy as np
+    from gcp_detect.gcp_plugin import synthetic_ground as sg
+
+    scene = sg.scene_preset(preset, size=size, seed=1)
+    raster = os.path.join(out, f"speed_{size}_{preset}.tif")
+    if not os.path.exists(raster):
+        print(f"rendering {raster} ...", file=sys.stderr)
+        tmp = raster + ".part.tif"
+        scene.render(tmp)
+        os.replace(tmp, raster)
+    mid = scene.mid_size_px
+    clean = sg.clean_template(mid, mid * scene.plate_ratio, scene.kind, margin=1.5, margin_level=128.0)
+    template = os.path.join(out, f"speed_{preset}_template.png")
+    cv2.imwrite(template, np.clip(clean, 0, 255).astype(np.uint8))
+    return raster, len(scene.targets), template
+
+
 def main() -> int:
     if len(sys.argv) > 1 and sys.argv[1] == "--variant":
         kind, raster, template, workers = sys.argv[2:6]
@@ -137,6 +160,9 @@ def main() -> int:
     ap.add_argument("--variants", default=",".join(VARIANTS), help=f"subset of {','.join(VARIANTS)}")
     ap.add_argument("--workers", type=int, default=4, help="max_workers of the engine (default 4, its default)")
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "bench"))
+    ap.add_argument("--ground", default="", help="render ordinary-ground scenes of this preset instead (e.g. grass-any, "
+                                                  "gravel-north; see gcp_plugin.synthetic_ground), with a clean template of "
+                                                  "their targets")
     args = ap.parse_args()
     variants = [v.strip() for v in args.variants.split(",") if v.strip()]
     unknown = sorted(set(variants) - set(VARIANTS))
@@ -148,12 +174,16 @@ def main() -> int:
     template = args.template or os.path.join(args.out, "speed_template.png")
     if not args.template:
         synthetic.write_template(template, 48)
-    rasters = [(path, None) for path in args.raster] or [_render(args.out, int(v)) for v in args.sizes.split(",")]
+    if args.ground:
+        rasters = [_render_ground(args.out, int(v), args.ground) for v in args.sizes.split(",")]
+    else:
+        rasters = [(path, None, template) for path in args.raster] or \
+            [_render(args.out, int(v)) + (template,) for v in args.sizes.split(",")]
     rows = []
-    for raster, n in rasters:
+    for raster, n, tpl in rasters:
         result = {}
         for kind in variants:
-            result[kind] = _measure(kind, raster, template, args.workers)
+            result[kind] = _measure(kind, raster, tpl, args.workers)
             print(f"done: {os.path.basename(raster)} {kind}: {result[kind]}", file=sys.stderr)
         rows.append((raster, n, result))
 

@@ -37,7 +37,12 @@ MIN_SHADOW_SYMMETRY, MAX_SHADOW_SIGMA_PX = 0.995, 0.075
 MIN_EDGE_SCORE = 0.7
 
 
-def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bool = False) -> bool:
+# The target's corners beyond the searched disc must continue its pattern (refine.extent_score).
+MIN_EXTENT_SCORE = 0.5
+
+
+def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bool = False,
+         extent_score=None) -> bool:
     """Whether a verified hit is too weak, uncertain, asymmetric or blunt to validate."""
     return (
         score is None
@@ -46,6 +51,7 @@ def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bo
         or sigma_px > (MAX_SHADOW_SIGMA_PX if shadow else MAX_SIGMA_PX)
         or (symmetry is not None and symmetry < (MIN_SHADOW_SYMMETRY if shadow else MIN_SYMMETRY))
         or (edge_score is not None and edge_score < MIN_EDGE_SCORE)
+        or (extent_score is not None and extent_score < MIN_EXTENT_SCORE)
     )
 
 
@@ -182,7 +188,7 @@ def apply_gate(records: Sequence[Detection], georef=None, aoi: Optional[Aoi] = N
             reasons.append("out_of_crs_area")
         if aoi_ok is not None and not aoi_ok[i]:
             reasons.append("outside_aoi")
-        if weak(r.score, r.sigma_px, r.symmetry, r.edge_score, min_threshold, r.shadow_edge):
+        if weak(r.score, r.sigma_px, r.symmetry, r.edge_score, min_threshold, r.shadow_edge, r.extent_score):
             reasons.append("low_confidence")
         if r.ambiguous:
             reasons.append("ambiguous")

@@ -23,7 +23,17 @@ import numpy as np
 from .errors import Cancelled, TemplateError
 from .targets import Template
 
-COARSE_KERNEL = 10  # target diameter at the search level, px
+COARSE_KERNEL = 10  # target diameter at the search level, px (at least: see coarse_kernel)
+# A pattern with fine structure (a ring's narrow rings) does not survive being shrunk to 10 px: its
+# coarse kernel is the smallest of these that keeps it (NCC of the shrunk-and-restored template with
+# the template over the disc) at KERNEL_FIDELITY.
+KERNEL_SIZES = (10, 12, 14, 17, 20, 24)
+KERNEL_FIDELITY = 0.9
+SHIFT_FIDELITY = 0.85
+SCALE_RATIO = 1.3  # steps of a scale range: the coarse search and the verification scan cover +-14 %
+# A pattern that changes fast with scale (a ring's radii) is searched at finer steps: the widest whose
+# half-step mismatch keeps the template's NCC with itself at SCALE_FIDELITY.
+SCALE_FIDELITY = 0.9
 MIN_KERNEL = 8  # smallest kernel that still carries a pattern
 COARSE_MARGIN = 0.05  # the coarse cut-off floor sits this far below min_threshold
 BASIS_ENERGY = 0.97  # share of the rotated copies' energy the basis keeps
@@ -112,6 +122,61 @@ def symmetry_order(image: np.ndarray) -> int:
     return 1
 
 
+def _shifted(image: np.ndarray, size: int, dx: float, dy: float) -> np.ndarray:
+    """disc_kernel of ``image`` at ``size`` px, its content moved by (dx, dy) kernel pixels."""
+    import cv2
+
+    h, w = image.shape
+    f = size / float(min(h, w))
+    moved = cv2.warpAffine(np.ascontiguousarray(image, dtype=np.float32), np.float32([[1, 0, dx / f], [0, 1, dy / f]]),
+                           (w, h), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    return disc_kernel(moved, size, 0.0)[0]
+
+
+def coarse_kernel(image: np.ndarray) -> int:
+    """The coarse kernel size (px) at which the template's pattern still reads: shrunk and restored it
+    keeps KERNEL_FIDELITY, and half a kernel pixel off (the grid of the search) it keeps SHIFT_FIDELITY."""
+    import cv2
+
+    side = int(min(image.shape))
+    ref, disc = disc_kernel(image, side, 0.0)
+    for k in KERNEL_SIZES:
+        if k >= side:
+            return k
+        small = cv2.resize(np.ascontiguousarray(image, dtype=np.float32), (k, k), interpolation=cv2.INTER_AREA)
+        back = cv2.resize(small, (side, side), interpolation=cv2.INTER_LINEAR)
+        restored, _ = disc_kernel(back, side, 0.0)
+        centred, _ = disc_kernel(image, k, 0.0)
+        off = float((_shifted(image, k, 0.5, 0.5) * centred).sum())
+        if float((restored * ref).sum()) >= KERNEL_FIDELITY and off >= SHIFT_FIDELITY:
+            return k
+    return KERNEL_SIZES[-1]
+
+
+def scale_step(image: np.ndarray, kernel: int) -> float:
+    """The ratio between neighbouring search scales the template tolerates (at most SCALE_RATIO)."""
+    ref, _ = disc_kernel(image, kernel, 0.0)
+    step = SCALE_RATIO
+    for half in (1.14, 1.1, 1.07, 1.05, 1.035):
+        worst = min(float((disc_kernel(image, kernel, 0.0, s)[0] * ref).sum()) for s in (half, 1.0 / half))
+        if worst >= SCALE_FIDELITY:
+            return min(step, half * half)
+    return 1.035 * 1.035
+
+
+def _finer(scales: Sequence[float], step: float) -> List[float]:
+    """``scales`` with the gaps of a range (neighbours at most SCALE_RATIO apart) cut to ``step``."""
+    out = sorted(set(float(v) for v in scales))
+    if step >= SCALE_RATIO * 0.999 or len(out) < 2:
+        return out
+    finer = [out[0]]
+    for lo, hi in zip(out[:-1], out[1:]):
+        gap = hi / lo
+        n = int(math.ceil(math.log(gap) / math.log(step) - 1e-9)) if gap <= SCALE_RATIO * 1.02 else 1
+        finer.extend(lo * gap ** (i / n) for i in range(1, n + 1))
+    return finer
+
+
 def angle_grid(order: int, size: int, rotation: bool) -> np.ndarray:
     """Clockwise angles to try, spaced so the disc's rim moves about one pixel between them."""
     if not rotation or order == 0:
@@ -188,16 +253,17 @@ def build_plan(templates: Sequence[Template], scales: Sequence[float], rotation:
     """The searches for every template and scale. ``factors`` (default 1) multiply the scales of
     each template: a metric target's expected size in pixels over its image size."""
     orders = [symmetry_order(t.image) for t in templates]
+    kernels = [coarse_kernel(t.image) for t in templates]
     factors = list(factors) if factors is not None else [1.0] * len(templates)
     searches = []
     banks: Dict[Tuple[int, int], Bank] = {}
     for ti, t in enumerate(templates):
         base = float(min(t.image.shape))
-        for s in sorted(set(float(v) * factors[ti] for v in scales)):
+        for s in _finer([float(v) * factors[ti] for v in scales], scale_step(t.image, kernels[ti])):
             full = base * s
             if full < MIN_KERNEL:
                 continue
-            level = max(1.0, full / COARSE_KERNEL)
+            level = max(1.0, full / kernels[ti])
             size = max(MIN_KERNEL, int(round(full / level)))
             searches.append(Search(ti, s, full, level, size))
             if (ti, size) not in banks:
@@ -262,8 +328,8 @@ def best_angles(corr: np.ndarray, norm: np.ndarray, bank: Bank, ys: np.ndarray, 
     return score, angle
 
 
-def adaptive_threshold(resp: np.ndarray, min_threshold: float, k_sigma: float) -> float:
-    """tau = max(min_threshold, mean(R) + k * std(R)), over the finite part of the response."""
+def adaptive_threshold(resp: np.ndarray, min_threshold: float, k_sigma: float, cap: float = float("inf")) -> float:
+    """tau = max(min_threshold, min(mean(R) + k * std(R), cap)), over the finite part of the response."""
     import cv2
 
     if resp.size == 0:
@@ -275,7 +341,7 @@ def adaptive_threshold(resp: np.ndarray, min_threshold: float, k_sigma: float) -
         if finite.size == 0:
             return float("inf")
         mean, std = float(finite.mean()), float(finite.std())
-    return max(float(min_threshold), mean + float(k_sigma) * std)
+    return max(float(min_threshold), min(mean + float(k_sigma) * std, float(cap)))
 
 
 @dataclass
@@ -296,6 +362,8 @@ class Candidate:
     salience: Optional[float] = None  # local contrast over the tile's median at the matched size
     edge: Optional[float] = None  # NCC of the band-passed pattern (refine.edge_score), after verification
     shadow: bool = False  # the centre comes from the shadowed-symmetry model (refine.shadowed_centre)
+    extent: Optional[float] = None  # NCC over the target's corners (refine.extent_score)
+    shadow_params: Optional[np.ndarray] = None  # the fitted shadow (refine.shadowed_centre)
 
 
 def _octave(octaves: Dict[int, np.ndarray], k: int) -> np.ndarray:
@@ -381,7 +449,9 @@ def coarse_candidates(
         if bank.size > min(small.shape):
             continue
         bound, corr, norm, flat = bank_response(small, bank)
-        tau = adaptive_threshold(bound, floor, k_sigma)
+        # the cut-off never rises above the acceptance threshold: on ground that resembles the pattern
+        # (ripples and a bordered checker) mean + k sigma would pass over a shadowed target
+        tau = adaptive_threshold(bound, floor, k_sigma, cap=min_threshold)
         ksize = max(3, (bank.size // 2) | 1)
         peak = (bound >= tau) & (bound >= cv2.dilate(bound, np.ones((ksize, ksize), np.uint8)))
         ys, xs = np.nonzero(peak)

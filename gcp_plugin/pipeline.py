@@ -29,10 +29,10 @@ from .io import (
     read_tile,
     read_windows,
 )
-from .match import COARSE_KERNEL, Candidate, SearchPlan, build_plan, coarse_candidates, suppress
+from .match import COARSE_KERNEL, SCALE_RATIO, Candidate, SearchPlan, build_plan, coarse_candidates, suppress
 from .projdata import ensure_proj_data
 from .records import VALIDATED, Detection
-from .refine import EDGE_REJECT, edge_score, refine, verify, verify_reach
+from .refine import EDGE_REJECT, deshadowed, disc_score, edge_score, extent_score, refine, verify, verify_reach
 from .support import prepare_templates
 from .targets import Template
 
@@ -79,7 +79,6 @@ class DetectParams:
         return d
 
 
-SCALE_RATIO = 1.3  # steps of a scale range: the coarse search and the verification scan cover +-14 %
 
 
 def parse_scales(text: str) -> Tuple[float, ...]:
@@ -205,15 +204,31 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
     return suppress(hits), raw
 
 
+# A shadow fit is tried only for hits whose edges are there: a shadow edge costs some of the edge
+# score (it adds an edge of its own), so the bar sits below gate.MIN_EDGE_SCORE.
+SHADOW_EDGE = 0.6
+
+
 def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams) -> Optional[Candidate]:
     """A coarse candidate verified and refined on ``grey`` (full resolution), or None if it fails."""
     hit = verify(grey, plan, cand, search_margin(cand.footprint), params.min_threshold)
     if hit is None or hit.score < params.min_threshold:
         return None
-    refine(grey, plan, hit)
-    hit.edge = edge_score(grey, plan.templates[hit.template].image, hit.x, hit.y, hit.footprint, hit.angle)
-    if hit.edge is not None and hit.edge < EDGE_REJECT:
+    template = plan.templates[hit.template].image
+    first = edge_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle)
+    if first is not None and first < EDGE_REJECT:
         return None  # texture of the pattern's coarse shape without its edges: not worth a review row
+    # only a hit that could be validated is worth a shadow fit
+    refine(grey, plan, hit, shadows=first is None or first >= SHADOW_EDGE)
+    hit.edge = edge_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle)
+    if hit.shadow:
+        # a shadow the centre was fitted with costs the plain scores: measure them with it divided out
+        clear, ox, oy = deshadowed(grey, hit.x, hit.y, 0.75 * hit.footprint + 8, hit.shadow_params)
+        score = disc_score(clear, template, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
+        edge = edge_score(clear, template, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
+        hit.score = score if score is not None else hit.score
+        hit.edge = edge if edge is not None else hit.edge
+    hit.extent = extent_score(grey, template, plan.templates[hit.template].mask, hit.x, hit.y, hit.footprint, hit.angle)
     hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
     return hit
 
@@ -335,7 +350,7 @@ def _records(job: _FileJob, cands: List[Candidate], plan: Optional[SearchPlan], 
             file=job.path, pixel=(float(c.x), float(c.y)), score=float(c.score),
             scale=None if coded else float(c.scale / plan.factors[c.template]),
             template=params.coded if coded else plan.templates[c.template].name,
-            angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge, shadow_edge=c.shadow,
+            angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge, extent_score=c.extent, shadow_edge=c.shadow,
             ambiguous=c.ambiguous,
             valid_fraction=c.valid_fraction, flood=c.flooded,
             marker_id=str(c.marker_id) if coded else None,

@@ -48,6 +48,8 @@ class Detection:
     symmetry: Optional[float] = None
     # NCC of the band-passed pattern at the refined pose: how well the target's own edges are there
     edge_score: Optional[float] = None
+    # NCC over the target's corners beyond the searched disc: the pattern reaches the target's outline
+    extent_score: Optional[float] = None
     # The centre was fitted with a straight shadow edge across the target (refine.shadowed_centre)
     shadow_edge: bool = False
     ambiguous: bool = False

@@ -26,6 +26,7 @@ class Refined:
     sigma_px: Optional[float]
     converged: bool
     symmetry: Optional[float] = None  # 1 - normalised residual energy; 1.0 is perfectly symmetric
+    shadow: Optional[np.ndarray] = None  # shadowed_centre: the shadow's parameters (see _shadow_terms)
 
 
 class _Spline:
@@ -70,13 +71,32 @@ def _patch(grey: np.ndarray, x: float, y: float, reach: float):
     return np.ascontiguousarray(grey[y0:y1, x0:x1], dtype=np.float32), x0, y0
 
 
+def small_solve(a: np.ndarray, b: np.ndarray) -> Optional[np.ndarray]:
+    """x with a x = b for a small square system (Gaussian elimination with partial pivoting), or None
+    when ``a`` is singular. LAPACK through OpenBLAS can take milliseconds on a 7x7 system when its
+    threads compete with the tile workers for the cores; the refinements solve thousands of them."""
+    n = a.shape[0]
+    m = np.concatenate([np.array(a, dtype=np.float64), np.array(b, dtype=np.float64).reshape(n, -1)], axis=1)
+    scale = float(np.abs(m[:, :n]).max()) or 1.0
+    for k in range(n):
+        piv = k + int(np.argmax(np.abs(m[k:, k])))
+        if abs(m[piv, k]) <= 1e-13 * scale:
+            return None
+        if piv != k:
+            m[[k, piv]] = m[[piv, k]]
+        m[k + 1:] -= np.outer(m[k + 1:, k] / m[k, k], m[k])
+    x = np.zeros((n, m.shape[1] - n))
+    for k in range(n - 1, -1, -1):
+        x[k] = (m[k, n:] - m[k, k + 1:n] @ x[k + 1:]) / m[k, k]
+    return x.reshape(np.shape(b)) if np.ndim(b) == 1 else x
+
+
 def _solve(jac: np.ndarray, res: np.ndarray):
     normal = jac.T @ jac
-    try:
-        step = -np.linalg.solve(normal, jac.T @ res)
-    except np.linalg.LinAlgError:
+    step = small_solve(normal, jac.T @ res)
+    if step is None:
         return None, None
-    return step, normal
+    return -step, normal
 
 
 def _sigma(res: np.ndarray, normal: np.ndarray, n_params: int) -> Optional[float]:
@@ -84,10 +104,10 @@ def _sigma(res: np.ndarray, normal: np.ndarray, n_params: int) -> Optional[float
     if dof <= 0:
         return None
     var = float(res @ res) / dof
-    try:
-        cov = var * np.linalg.inv(normal)
-    except np.linalg.LinAlgError:
+    inv = small_solve(normal, np.eye(normal.shape[0]))
+    if inv is None:
         return None
+    cov = var * inv
     return float(np.sqrt(max(cov[0, 0], 0.0) + max(cov[1, 1], 0.0)))
 
 
@@ -124,24 +144,68 @@ def symmetric_centre(grey: np.ndarray, x: float, y: float, radius: float, iterat
 
 
 # A cast shadow across a point-symmetric target: the image is the symmetric pattern times a shadow
-# factor S(p) = 1 - depth * logistic((n . (p - c) - offset) / width), one straight soft edge. Then
+# factor S(p) = 1 - depth * L((t - offset) / width) [* L((offset + band - t) / width)], with L the
+# logistic and t = n . (p - c) - bend (m . (p - c))^2: one soft edge, straight or gently bent (a tree's
+# or a person's outline), or a band between two such edges (a pole's shadow). Then
 # I(c + u) S(c - u) = I(c - u) S(c + u) for every pair, whatever the pattern: the centre is fitted
-# with the edge (Levenberg-Marquardt over centre, depth, edge angle, offset and width), started from
-# the best of a grid of edges. Only what this model explains is trusted (gate: shadow hits need a
-# tighter sigma and symmetry).
+# with the shadow (Levenberg-Marquardt over centre, depth, angle, offset, width, bend and band, the
+# shadow's derivatives analytic), started from the best of a grid. Only what the model explains is trusted (gate: shadow hits
+# need a tighter sigma and symmetry).
 SHADOW_ANGLES = np.arange(0.0, 360.0, 15.0)
 SHADOW_DEPTHS = (0.3, 0.5)
 SHADOW_WIDTH = 1.5  # px, the starting softness of the shadow edge (penumbra and blur)
+SHADOW_BANDS = (3.0, 6.0, 10.0)  # px, the band widths the band model starts from
 
 
-def _shadow_factor(px, py, cx, cy, depth, angle, offset, width):
-    t = (np.cos(angle) * (px - cx) + np.sin(angle) * (py - cy) - offset) / max(width, 0.2)
-    return 1.0 - depth / (1.0 + np.exp(-np.clip(t, -40.0, 40.0)))
+def _logistic(t):
+    from scipy.special import expit
+
+    return expit(t)
+
+
+def _shadow_terms(dx, dy, p):
+    """Shadow factor S at offsets (dx, dy) from the centre, and its derivatives by the shadow's
+    parameters (depth, angle, offset, width, bend[, band]), as an (n_params - 2, N) array."""
+    depth, angle, offset, width, bend = p[2:7]
+    w = max(width, 0.2)
+    c, s = math.cos(angle), math.sin(angle)
+    across = c * dx + s * dy
+    along = -s * dx + c * dy
+    t = across - bend * along * along
+    z1 = (t - offset) / w
+    l1 = _logistic(z1)
+    d1 = l1 * (1.0 - l1) / w  # dL1/dt
+    dt_angle = along + 2.0 * bend * along * across
+    dt_bend = -along * along
+    if p.size > 7:
+        band = max(p[7], 0.5)
+        z2 = (offset + band - t) / w
+        l2 = _logistic(z2)
+        d2 = l2 * (1.0 - l2) / w  # dL2/d(offset + band - t)
+        cover = l1 * l2
+        dc_dt = d1 * l2 - l1 * d2
+        dc_offset = -d1 * l2 + l1 * d2
+        dc_width = -d1 * z1 * l2 - l1 * d2 * z2
+        dc_band = l1 * d2
+    else:
+        cover = l1
+        dc_dt = d1
+        dc_offset = -d1
+        dc_width = -d1 * z1
+        dc_band = None
+    rows = [-cover, -depth * dc_dt * dt_angle, -depth * dc_offset, -depth * dc_width, -depth * dc_dt * dt_bend]
+    if dc_band is not None:
+        rows.append(-depth * dc_band)
+    return 1.0 - depth * cover, np.array(rows)
+
+
+def _shadow_factor(px, py, p):
+    return _shadow_terms(px - p[0], py - p[1], p)[0]
 
 
 class _ShadowModel:
     """Residuals of the shadowed-symmetry model over the half-disc pairs, caching the image samples
-    (they depend on the centre only; the other parameters only change the shadow factors)."""
+    (they depend on the centre only; the shadow factors depend on the offsets from it only)."""
 
     def __init__(self, img, u, v, scale):
         self.img, self.u, self.v, self.scale = img, u, v, scale
@@ -157,41 +221,53 @@ class _ShadowModel:
 
     def pairs(self, p):
         """(a, b): each side of every pair times the other side's shadow factor (equal when the model holds)."""
-        cx, cy, depth, angle, offset, width = p
-        a, b = self.samples(cx, cy)
-        u, v = self.u, self.v
-        return (a * _shadow_factor(cx - u, cy - v, cx, cy, depth, angle, offset, width),
-                b * _shadow_factor(cx + u, cy + v, cx, cy, depth, angle, offset, width))
+        a, b = self.samples(p[0], p[1])
+        return a * _shadow_terms(-self.u, -self.v, p)[0], b * _shadow_terms(self.u, self.v, p)[0]
 
     def __call__(self, p):
         a, b = self.pairs(p)
         return (a - b) / self.scale
 
+    def jacobian(self, p, h: float = 1e-3):
+        """Residuals and their Jacobian: the centre by differences of the image samples, the shadow's
+        parameters analytically."""
+        a, b = self.samples(p[0], p[1])
+        s_minus, j_minus = _shadow_terms(-self.u, -self.v, p)
+        s_plus, j_plus = _shadow_terms(self.u, self.v, p)
+        res = (a * s_minus - b * s_plus) / self.scale
+        jac = np.empty((res.size, p.size))
+        for k in (0, 1):
+            q = [p[0], p[1]]
+            q[k] += h
+            ah, bh = self.samples(q[0], q[1])
+            jac[:, k] = ((ah * s_minus - bh * s_plus) / self.scale - res) / h
+        jac[:, 2:] = ((a * j_minus - b * j_plus) / self.scale).T
+        return res, jac
 
-def _shadow_fit(residual, p, iterations: int):
+
+def _clamp(q):
+    q[2] = min(max(q[2], -0.9), 0.9)
+    q[5] = min(max(q[5], 0.3), 6.0)
+    q[6] = min(max(q[6], -0.1), 0.1)
+    if q.size > 7:
+        q[7] = max(q[7], 0.5)
+    return q
+
+
+def _shadow_fit(model, p, iterations: int):
     """Levenberg-Marquardt from ``p``: (parameters, residuals, energy, jacobian, converged)."""
     lam = 1e-3
-    res = residual(p)
+    res, jac = model.jacobian(p)
     energy = float(res @ res)
-    jac = None
-    converged = False
     for _ in range(iterations):
-        jac = np.empty((res.size, p.size))
-        for k in range(p.size):
-            q = p.copy()
-            q[k] += 1e-3
-            jac[:, k] = (residual(q) - res) / 1e-3
         normal = jac.T @ jac
         grad = jac.T @ res
         while True:
-            try:
-                step = -np.linalg.solve(normal + lam * np.diag(np.diag(normal) + 1e-12), grad)
-            except np.linalg.LinAlgError:
+            step = small_solve(normal + lam * np.diag(np.diag(normal) + 1e-12), grad)
+            if step is None:
                 return p, res, energy, jac, False
-            q = p + step
-            q[2] = min(max(q[2], -0.9), 0.9)
-            q[5] = min(max(q[5], 0.3), 6.0)
-            r2 = residual(q)
+            q = _clamp(p - step)
+            r2 = model(q)
             e2 = float(r2 @ r2)
             if e2 <= energy:
                 lam = max(lam / 3.0, 1e-7)
@@ -200,53 +276,124 @@ def _shadow_fit(residual, p, iterations: int):
             if lam > 1e6:
                 return p, res, energy, jac, True  # no step lowers the residual: at the minimum
         shift = float(np.hypot(q[0] - p[0], q[1] - p[1]))
-        p, res, energy = q, r2, e2
-        if shift < 1e-4:
-            converged = True
-            break
-    return p, res, energy, jac, converged
+        gain = energy - e2
+        p = q
+        res, jac = model.jacobian(p)
+        energy = float(res @ res)
+        if shift < 2e-4 or gain <= 1e-7 * max(energy, 1e-12):
+            return p, res, energy, jac, True
+    return p, res, energy, jac, False
 
 
+SHADOW_STARTS = 3  # the best grid starts of distinct angles that are each fitted, per model
 # Clean targets are symmetric to 0.997 or better even blurred, noisy and JPEG-compressed; below
 # SHADOW_TRY the shadow model is fitted, and taken when it explains at least SHADOW_GAIN more.
 SHADOW_TRY, SHADOW_GAIN = 0.995, 0.003
-SHADOW_STARTS = 3  # the best grid edges of distinct angles that are each fitted
+# The band model is fitted too when the single edge leaves the symmetry below this.
+BAND_TRY = 0.995
 # The formal standard error of the shadow fit is optimistic (neighbouring residuals are correlated
 # through the blur and the edge model is only approximate): measured errors run at about three times
 # it, so it is reported three times larger.
 SHADOW_SIGMA_INFLATION = 3.0
 
 
+def _starts(model, c0, radius, band: Optional[float]):
+    """The best grid starts (edge or band, every angle and offset; the depth solved in closed form):
+    one per angle, the SHADOW_STARTS best."""
+    a, b = model.samples(c0[0], c0[1])
+    u, v = model.u, model.v
+    angles = np.radians(SHADOW_ANGLES)
+    offsets = np.linspace(-0.8 * radius, 0.8 * radius, 13)
+    bands = (None,) if band is None else SHADOW_BANDS
+    # t of each pair's two sides along every angle: (angles, 1, 1, N)
+    t_plus = (np.cos(angles)[:, None] * u[None, :] + np.sin(angles)[:, None] * v[None, :])[:, None, None, :]
+    off = offsets[None, :, None, None]
+
+    def cover(t):
+        c = _logistic((t - off) / SHADOW_WIDTH)
+        if band is not None:
+            c = c * _logistic((off + np.array(bands)[None, None, :, None] - t) / SHADOW_WIDTH)
+        return c
+
+    r0 = a - b
+    q = a * cover(-t_plus) - b * cover(t_plus)  # residual = r0 - depth * q
+    qq = np.einsum("abcn,abcn->abc", q, q)
+    rq = np.einsum("n,abcn->abc", r0, q)
+    rr = float(r0 @ r0)
+    # two starting depths (a shadow darkens; the angles cover both sides)
+    energies = np.stack([rr - 2 * d * rq + d * d * qq for d in SHADOW_DEPTHS])
+    pick = energies.argmin(axis=0)
+    depth = np.array(SHADOW_DEPTHS)[pick]
+    energy = energies.min(axis=0)
+    best_per_angle = energy.reshape(len(angles), -1).argmin(axis=1)
+    order = np.argsort(energy.reshape(len(angles), -1)[np.arange(len(angles)), best_per_angle])[:SHADOW_STARTS]
+    starts = []
+    for ia in order:
+        io, ib = np.unravel_index(best_per_angle[ia], (len(offsets), len(bands)))
+        p = [c0[0], c0[1], float(depth[ia, io, ib]), float(angles[ia]), float(offsets[io]), SHADOW_WIDTH, 0.0]
+        if band is not None:
+            p.append(float(bands[ib]))
+        starts.append(np.array(p))
+    return starts
+
+
 def shadowed_centre(grey: np.ndarray, x: float, y: float, radius: float, iterations: int = 40) -> Refined:
-    """Centre of a point-symmetric target crossed by one straight shadow edge (see above)."""
+    """Centre of a point-symmetric target crossed by a straight shadow edge or band (see above)."""
     patch, ox, oy = _patch(grey, x, y, radius + 3)
     u, v = _disc_offsets(radius, half=True)
     model = _ShadowModel(_Spline(patch), u, v, float(np.std(patch)) or 1.0)
     c0 = (x - ox, y - oy)
-    grid = {}
-    for a in np.radians(SHADOW_ANGLES):
-        for off in np.linspace(-0.8 * radius, 0.8 * radius, 13):
-            for depth in SHADOW_DEPTHS:
-                p = np.array([c0[0], c0[1], depth, a, off, SHADOW_WIDTH])
-                e = float(np.sum(model(p) ** 2))
-                if a not in grid or e < grid[a][0]:
-                    grid[a] = (e, p)
-    starts = sorted(grid.values(), key=lambda t: t[0])[:SHADOW_STARTS]
+
+    def symmetry_of(p):
+        a, b = model.pairs(p)
+        total = float(np.sum((a - a.mean()) ** 2) + np.sum((b - b.mean()) ** 2))
+        return 1.0 - float(np.sum((a - b) ** 2)) / total if total > 0 else 0.0
+
     best = None
-    for _, p in starts:
-        fit = _shadow_fit(model, p, iterations)
-        if np.hypot(fit[0][0] - c0[0], fit[0][1] - c0[1]) > max(1.5, 0.25 * radius):
-            continue
-        if best is None or fit[2] < best[2]:
-            best = fit
-    if best is None or best[3] is None:
+    for band in (None, 1.0):
+        for p in _starts(model, c0, radius, band):
+            fit = _shadow_fit(model, p, iterations)
+            if np.hypot(fit[0][0] - c0[0], fit[0][1] - c0[1]) > max(1.5, 0.25 * radius) or fit[3] is None:
+                continue
+            # a band has one parameter more: it must buy a clearly better fit
+            if best is None or fit[2] < (best[2] if best[0].size == fit[0].size else 0.8 * best[2]):
+                best = fit
+        if best is not None and symmetry_of(best[0]) >= BAND_TRY:
+            break
+    if best is None:
         return Refined(x, y, None, False)
     p, res, _, jac, converged = best
-    a, b = model.pairs(p)
-    total = float(np.sum((a - a.mean()) ** 2) + np.sum((b - b.mean()) ** 2))
-    symmetry = 1.0 - float(np.sum((a - b) ** 2)) / total if total > 0 else 0.0
-    sigma = _sigma(res, jac.T @ jac, 6)
-    return Refined(p[0] + ox, p[1] + oy, None if sigma is None else SHADOW_SIGMA_INFLATION * sigma, converged, symmetry)
+    sigma = _sigma(res, jac.T @ jac, p.size)
+    return Refined(p[0] + ox, p[1] + oy, None if sigma is None else SHADOW_SIGMA_INFLATION * sigma, converged,
+                   symmetry_of(p), p.copy())
+
+
+def deshadowed(grey: np.ndarray, x: float, y: float, reach: float, shadow: np.ndarray):
+    """The neighbourhood of (x, y) with a fitted shadow divided out (``shadow`` from shadowed_centre,
+    centred on (x, y)), and its origin in ``grey``."""
+    patch, ox, oy = _patch(grey, x, y, reach)
+    yy, xx = np.mgrid[0:patch.shape[0], 0:patch.shape[1]] + 0.5
+    p = np.concatenate([[0.0, 0.0], shadow[2:]])
+    factor = _shadow_terms(xx + ox - x, yy + oy - y, p)[0]
+    return (patch / np.maximum(factor, 0.05)).astype(np.float32), ox, oy
+
+
+def disc_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footprint: float,
+               angle: Optional[float]) -> Optional[float]:
+    """NCC of the template (turned, scaled to ``footprint``) with the image over the disc at (x, y)."""
+    import cv2
+
+    size = max(8, int(round(footprint)))
+    h, w = grey.shape
+    if x - size / 2.0 < 0 or y - size / 2.0 < 0 or x + size / 2.0 > w or y + size / 2.0 > h:
+        return None
+    kern = _kernel(template, size, angle or 0.0, footprint / size)
+    patch = cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (size, size), (x - 0.5, y - 0.5))
+    disc = kern != 0
+    a = patch[disc].astype(np.float64)
+    a -= a.mean()
+    den = float(np.linalg.norm(a))
+    return float(a @ kern[disc]) / den if den > 0 else None
 
 
 def aligned_centre(grey: np.ndarray, x: float, y: float, template: np.ndarray, iterations: int = 12,
@@ -296,7 +443,7 @@ def is_point_symmetric(template: np.ndarray, min_score: float = 0.9) -> bool:
     return denom > 0 and float((a * b).sum()) / denom >= min_score
 
 
-# The coarse search is off by up to half a scale step (pipeline.SCALE_RATIO 1.3: +-14 %), a few
+# The coarse search is off by up to half a scale step (match.SCALE_RATIO 1.3: +-14 %), a few
 # degrees and about one coarse pixel. Verification first settles scale and angle on a patch
 # resampled so the target is MID_KERNEL px across (cheap, and sharp enough to tell a target from
 # a look-alike), then measures the score and position once at full resolution.
@@ -494,6 +641,57 @@ def edge_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footp
     return float(a @ b) / den if den > 0 else None
 
 
+# The corners must carry a pattern to be checked: a deviation of at least this share of the
+# template's own (a checker's quadrants reach its corners; a plate or a ring's surround is flat).
+EXTENT_CONTRAST = 0.4
+EXTENT_REACH = 1.12  # the corners' part checked starts this far out, in disc radii
+
+
+def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarray], x: float, y: float,
+                 footprint: float, angle: Optional[float]) -> Optional[float]:
+    """NCC of the template and the image over the target's corners: the part of its square (``mask``,
+    None: the whole template image) outside the inscribed disc the search and the score look at.
+
+    A pattern of the target's own shape inside the disc (a checker's quadrants) may also belong to
+    something else (a bowtie of triangles, a painted diamond); the target's corners continue the
+    pattern to its outline. None when the corners hold no pattern (a ring's flat surround) or leave
+    the image."""
+    import cv2
+
+
+    th, tw = template.shape
+    base = float(min(th, tw))
+    scale = footprint / base
+    side = int(math.ceil(footprint * math.sqrt(2.0))) + 4
+    h, w = grey.shape
+    if x - side / 2.0 < 0 or y - side / 2.0 < 0 or x + side / 2.0 > w or y + side / 2.0 > h:
+        return None
+    mat = cv2.getRotationMatrix2D((tw / 2.0 - 0.5, th / 2.0 - 0.5), -(angle or 0.0), scale)
+    mat[0, 2] += side / 2.0 - tw / 2.0
+    mat[1, 2] += side / 2.0 - th / 2.0
+    src = template if scale >= 0.75 else cv2.GaussianBlur(template, (0, 0), round(0.5 / scale, 2))
+    model = cv2.warpAffine(src, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT)
+    inside = np.ones((th, tw), np.uint8) if mask is None else mask.astype(np.uint8)
+    # shrink the target's area by a pixel so no sample straddles its outline
+    inside = cv2.erode(inside, np.ones((3, 3), np.uint8), borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    region = cv2.warpAffine(inside * 255, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT) > 250
+    yy, xx = np.mgrid[0:side, 0:side] + 0.5
+    # the outer part of the corners only: next to the disc a look-alike of the disc's size still is there
+    region &= np.hypot(xx - side / 2.0, yy - side / 2.0) > EXTENT_REACH * footprint / 2.0 + 1.0
+    if region.sum() < 12:
+        return None
+    patch = cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (side, side), (x - 0.5, y - 0.5))
+    a = patch[region].astype(np.float64)
+    b = model[region].astype(np.float64)
+    a -= a.mean()
+    b -= b.mean()
+    bb = float(b @ b)
+    if bb < (EXTENT_CONTRAST ** 2) * b.size * float(np.var(template)):
+        return None  # the corners are (nearly) flat in the template, e.g. a plate: nothing to tell
+    den = math.sqrt(float(a @ a) * bb)
+    return float(a @ b) / den if den > 0 else None
+
+
 def _kernel(template: np.ndarray, size: int, angle: float, stretch: float) -> np.ndarray:
     """The template at ``angle``, ``size`` px across its disc, scaled by ``stretch`` inside it (so a
     scale between two integer sizes is matched exactly)."""
@@ -535,18 +733,20 @@ def _peak_offset(resp: np.ndarray, iy: int, ix: int):
     return dx, dy
 
 
-def refine(grey: np.ndarray, plan, cand) -> None:
+def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
     """Sub-pixel centre and its uncertainty, in place: symmetric targets by their centre of
-    symmetry, others by a least-squares fit of the matched template."""
+    symmetry (with ``shadows``, fitted with a shadow edge when one breaks the symmetry), others by
+    a least-squares fit of the matched template."""
     from .match import disc_kernel
 
     if plan.point_symmetric(cand.template):
         res = symmetric_centre(grey, cand.x, cand.y, 0.35 * cand.footprint)
-        if res.converged and res.symmetry is not None and res.symmetry < SHADOW_TRY:
+        if shadows and res.converged and res.symmetry is not None and res.symmetry < SHADOW_TRY:
             shaded = shadowed_centre(grey, res.x, res.y, 0.35 * cand.footprint)
             if shaded.converged and shaded.symmetry > res.symmetry + SHADOW_GAIN:
-                res = shaded  # a straight shadow edge explains what breaks the symmetry
+                res = shaded  # a shadow edge explains what breaks the symmetry
                 cand.shadow = True
+                cand.shadow_params = shaded.shadow
     else:
         template = plan.templates[cand.template].image
         size = max(8, int(round(cand.footprint)))

@@ -113,12 +113,31 @@ def _outline_strength(grad: np.ndarray, cx: float, cy: float, half: np.ndarray, 
     return out
 
 
+def _symmetry_peak(image: np.ndarray) -> Tuple[float, float]:
+    """The point about which the crop is most nearly symmetric under a half turn, to the pixel: the
+    peak of the image convolved with itself (weighted towards the crop's middle, where the target is)."""
+    from scipy.signal import fftconvolve
+
+    h, w = image.shape
+    yy, xx = np.mgrid[0:h, 0:w] + 0.5
+    weight = np.exp(-0.5 * (((xx - w / 2.0) / (0.35 * w)) ** 2 + ((yy - h / 2.0) / (0.35 * h)) ** 2))
+    a = (image - float(image.mean())) * weight
+    conv = fftconvolve(a, a, mode="full")
+    # only centres within a quarter of the crop from its middle
+    ny, nx = np.mgrid[0:conv.shape[0], 0:conv.shape[1]]
+    far = (np.abs(nx / 2.0 + 0.5 - w / 2.0) > 0.25 * w) | (np.abs(ny / 2.0 + 0.5 - h / 2.0) > 0.25 * h)
+    conv[far] = -np.inf
+    iy, ix = np.unravel_index(int(np.argmax(conv)), conv.shape)
+    return ix / 2.0 + 0.5, iy / 2.0 + 0.5
+
+
 def _centre(image: np.ndarray) -> Tuple[Tuple[float, float], Optional[float]]:
     h, w = image.shape
     side = float(min(h, w))
-    res = symmetric_centre(image, w / 2.0, h / 2.0, 0.3 * side)
+    x0, y0 = _symmetry_peak(image)
+    res = symmetric_centre(image, x0, y0, 0.3 * side)
     if res.converged and res.symmetry is not None and res.symmetry >= MIN_CENTRE_SYMMETRY \
-            and math.hypot(res.x - w / 2.0, res.y - h / 2.0) < 0.2 * side:
+            and math.hypot(res.x - w / 2.0, res.y - h / 2.0) < 0.25 * side:
         return (res.x, res.y), res.symmetry
     return (w / 2.0, h / 2.0), None
 
@@ -290,15 +309,28 @@ def prepare_template(template: Template) -> Tuple[Template, dict]:
     if sup.kind is not None:
         size = max(8, int(round(sup.kind_side)))
         image = _turned(render_target(sup.kind, size), sup.kind_angle_deg)
+        mask = _square_mask(size, size, sup.kind_angle_deg)
         note["used"] = f"built-in {sup.kind} model, {size} px, turned {sup.kind_angle_deg:.1f} deg"
     elif sup.cropped or abs(sup.centre[0] - template.image.shape[1] / 2.0) > 0.25 \
             or abs(sup.centre[1] - template.image.shape[0] / 2.0) > 0.25:
         image = cv2.getRectSubPix(template.image, (size, size), (sup.centre[0] - 0.5, sup.centre[1] - 0.5))
+        # the outline (without the pad past it) at its heading; a circle's has no corners to check
+        mask = None if sup.heading_deg is None else _square_mask(size, sup.side - OUTLINE_PAD, sup.heading_deg)
+        if sup.heading_deg is None and sup.cropped:
+            mask = np.zeros((size, size), dtype=bool)
         note["used"] = f"the crop's target support, {size} px around its centre"
     else:
         note["used"] = "the whole template"
         return template, note
-    return Template(template.name, np.ascontiguousarray(image, dtype=np.float32), template.size_m), note
+    return Template(template.name, np.ascontiguousarray(image, dtype=np.float32), template.size_m, mask), note
+
+
+def _square_mask(size: int, side: float, heading: float) -> np.ndarray:
+    """Pixels of a ``size`` px image inside a square of ``side`` px about its centre, turned by ``heading``."""
+    yy, xx = np.mgrid[0:size, 0:size] + 0.5
+    dx, dy = xx - size / 2.0, yy - size / 2.0
+    c, s = math.cos(math.radians(heading)), math.sin(math.radians(heading))
+    return np.maximum(np.abs(c * dx + s * dy), np.abs(-s * dx + c * dy)) <= side / 2.0 - 0.5
 
 
 def _is_render(template: Template) -> bool:

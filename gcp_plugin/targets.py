@@ -19,6 +19,9 @@ class Template:
     name: str
     image: np.ndarray
     size_m: Optional[float] = None  # side of the real target in metres; the raster's GSD gives its pixels
+    # Where the target itself lies in ``image`` (support.prepare_template), None: everywhere. The search
+    # uses the inscribed disc; the extent check (refine.extent_score) the target's corners beyond it.
+    mask: Optional[np.ndarray] = None
 
     @property
     def footprint(self) -> int:

@@ -79,7 +79,9 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
         "with a template image, tile by tile (memory stays bounded), and ties every hit to map coordinates "
         "in one projected target CRS.<br><br>"
         "<b>VALIDATED</b> holds markers that passed every check; <b>REVIEW</b> holds every doubtful hit "
-        "with a reason (no_georeference, nodata, candidate_flood, out_of_crs_area, outside_aoi). "
+        "with a reason (no_georeference, nodata, out_of_crs_area, outside_aoi, low_confidence, ambiguous). "
+        "A template cut from imagery with ground around the target is reduced to the target itself (and "
+        "replaced by the built-in model when it shows a built-in kind); the audit says what was used. "
         "The audit JSON records parameters, input hashes, library versions and every detection; the CSV "
         "lists the validated markers.<br><br>"
         "Pixel coordinates are continuous, (0, 0) at the top-left corner of the top-left pixel."
@@ -168,8 +170,9 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
         self.add(
             QgsProcessingParameterNumber("K_SIGMA", self.tr("Adaptive cut-off k (sigma)"), NUMBER_DOUBLE,
                                          _DEFAULTS.k_sigma, minValue=0.0, maxValue=10.0),
-            "Cut-off = max(minimum correlation, mean + k x std of the correlation surface). Raise to 2-2.5 "
-            "when a tile floods with candidates.", True,
+            "Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never "
+            "above the minimum correlation. Places no more contrasted than the ground are not candidates, so "
+            "textured ground needs no tuning here.", True,
         )
         self.add(
             QgsProcessingParameterString("SCALES", self.tr("Template scales"),

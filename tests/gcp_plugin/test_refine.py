@@ -107,18 +107,18 @@ def test_a_shadow_edge_biases_the_plain_centre_but_not_the_shadow_model(kind, an
     assert 0.2 * err < fitted.sigma_px < 0.1  # honest: the same order as the error, and small
 
 
-def test_a_shadow_fit_that_does_not_explain_the_target_says_so():
+def test_a_shadow_the_model_does_not_explain_goes_to_review():
     from gcp_detect.gcp_plugin.gate import weak
     from gcp_detect.gcp_plugin.refine import shadowed_centre
 
-    x, y, size = 64.3, 63.8, 32.0  # an edge at 35 deg, 3 px off: the fit ends in a worse minimum
+    x, y, size = 64.3, 63.8, 32.0  # the corner of a building's shadow: two edges meeting by the centre
     img = synthetic._render_rows(0, 128, 128, [Shape("checker", x, y, size, 10.0)], seed=5, blur_sigma=0.8)
-    a = np.radians(35.0)
-    img = img * synthetic._shade(0, 128, 128, [(x + 3.0 * np.sin(a), y - 3.0 * np.cos(a), 35.0)])
+    img = (img * synthetic._shade(0, 128, 128, [(x + 2.0, y - 1.0, 35.0)]) ** 0.5
+           * synthetic._shade(0, 128, 128, [(x - 1.0, y + 2.0, 135.0)]) ** 0.5)
     img = (img + np.random.default_rng(6).normal(0, 2, img.shape)).astype(np.float32)
     fitted = shadowed_centre(img, x + 0.6, y - 0.5, 0.35 * size)
     err = np.hypot(fitted.x - x, fitted.y - y)
-    assert err > 0.05 and fitted.sigma_px > 0.5 * err
+    assert err > 0.05 and fitted.sigma_px > 0.5 * err  # off, and its sigma says so
     assert weak(0.9, fitted.sigma_px, fitted.symmetry, 0.9, 0.75, shadow=True)  # review, not validated
 
 
@@ -136,3 +136,28 @@ def test_refine_takes_the_shadow_model_only_when_it_explains_the_target():
         out.append(c)
     assert not out[0].shadow and out[1].shadow
     assert all(np.hypot(c.x - x, c.y - y) < 0.05 for c in out)
+
+
+# --- the extent check -----------------------------------------------------------------------------
+
+def test_extent_score_tells_a_checker_from_a_bowtie_of_the_same_disc():
+    from gcp_detect.gcp_plugin.refine import extent_score
+
+    template = render_target("checkerboard", 32)
+    img = synthetic.render_array(96, 96, [Shape("checker", 48.0, 48.0, 36, 0.0, border=5.0)], seed=2)
+    # four triangles meeting at the centre of a square: inside the disc a checker turned 45 degrees
+    yy, xx = np.mgrid[0:96, 0:96] + 0.5
+    dx, dy = xx - 48.0, yy - 48.0
+    inside = (np.abs(dx) < 20) & (np.abs(dy) < 20)
+    bowtie = np.where(inside, np.where(np.abs(dx) > np.abs(dy), 30.0, 230.0), 110.0)
+    bowtie = (bowtie + np.random.default_rng(3).normal(0, 2, bowtie.shape)).astype(np.float32)
+    assert extent_score(img, template, None, 48.0, 48.0, 36.0, 0.0) > 0.9
+    ncc = float(np.corrcoef(bowtie[30:66, 30:66][np.hypot(dx, dy)[30:66, 30:66] < 17],
+                            synthetic.render_array(96, 96, [Shape("checker", 48.0, 48.0, 36, 45.0)], seed=2,
+                                                   noise_sigma=0.0)[30:66, 30:66][np.hypot(dx, dy)[30:66, 30:66] < 17])[0, 1])
+    assert abs(ncc) > 0.9  # the discs look alike
+    assert extent_score(bowtie, template, None, 48.0, 48.0, 36.0, 45.0) < 0.3 or \
+        extent_score(bowtie, template, None, 48.0, 48.0, 36.0, 135.0) < 0.3
+    # a template whose corners are flat (a plate) has nothing to tell there
+    plate = np.pad(render_target("checkerboard", 24), 6, constant_values=235.0)
+    assert extent_score(img, plate, None, 48.0, 48.0, 46.0, 0.0) is None
