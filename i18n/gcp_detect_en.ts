@@ -559,399 +559,399 @@
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="77" />
-            <source>Finds ground control point targets in georeferenced orthophotos by normalised cross-correlation with a template image, tile by tile (memory stays bounded), and ties every hit to map coordinates in one projected target CRS.&lt;br&gt;&lt;br&gt;&lt;b&gt;VALIDATED&lt;/b&gt; holds markers that passed every check; &lt;b&gt;REVIEW&lt;/b&gt; holds every doubtful hit with a reason (no_georeference, nodata, candidate_flood, out_of_crs_area, outside_aoi). The audit JSON records parameters, input hashes, library versions and every detection; the CSV lists the validated markers.&lt;br&gt;&lt;br&gt;Pixel coordinates are continuous, (0, 0) at the top-left corner of the top-left pixel.</source>
+            <source>Finds ground control point targets in georeferenced orthophotos by normalised cross-correlation with a template image, tile by tile (memory stays bounded), and ties every hit to map coordinates in one projected target CRS.&lt;br&gt;&lt;br&gt;&lt;b&gt;VALIDATED&lt;/b&gt; holds markers that passed every check; &lt;b&gt;REVIEW&lt;/b&gt; holds every doubtful hit with a reason (no_georeference, nodata, out_of_crs_area, outside_aoi, low_confidence, ambiguous). A template cut from imagery with ground around the target is reduced to the target itself (and replaced by the built-in model when it shows a built-in kind); the audit says what was used. The audit JSON records parameters, input hashes, library versions and every detection; the CSV lists the validated markers.&lt;br&gt;&lt;br&gt;Pixel coordinates are continuous, (0, 0) at the top-left corner of the top-left pixel.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="90" />
+            <location filename="../processing/detect_targets.py" line="92" />
             <source>Input rasters</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="91" />
+            <location filename="../processing/detect_targets.py" line="93" />
             <source>One or more orthophotos (GeoTIFF or any GDAL raster file). A raster without CRS is still searched; its hits go to REVIEW with reason no_georeference.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="95" />
+            <location filename="../processing/detect_targets.py" line="97" />
             <source>Target template (image or folder)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="97" />
+            <location filename="../processing/detect_targets.py" line="99" />
             <source>An image of one target, cut so that the target centre is the image centre; or a folder of such images (each is matched). When given it wins over the built-in target type.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="101" />
+            <location filename="../processing/detect_targets.py" line="103" />
             <source>Built-in target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="103" />
+            <location filename="../processing/detect_targets.py" line="105" />
             <source>A built-in target searched when no template is given (no crop needed); the coded types (ArUco, AprilTag 36h11) read each marker's ID and name the GCP after it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="107" />
+            <location filename="../processing/detect_targets.py" line="109" />
             <source>Built-in target size</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="109" />
+            <location filename="../processing/detect_targets.py" line="111" />
             <source>Side of the built-in target, in the unit below: metres use each raster's ground sample distance.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="112" />
+            <location filename="../processing/detect_targets.py" line="114" />
             <source>Target size unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="112" />
+            <location filename="../processing/detect_targets.py" line="114" />
             <source>metres</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="112" />
+            <location filename="../processing/detect_targets.py" line="114" />
             <source>pixels</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="114" />
+            <location filename="../processing/detect_targets.py" line="116" />
             <source>Unit of the built-in target size.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="117" />
+            <location filename="../processing/detect_targets.py" line="119" />
             <source>GCP name of a coded marker</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="118" />
+            <location filename="../processing/detect_targets.py" line="120" />
             <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="121" />
+            <location filename="../processing/detect_targets.py" line="123" />
             <source>Coded marker id to GCP name (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="123" />
+            <location filename="../processing/detect_targets.py" line="125" />
             <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="126" />
+            <location filename="../processing/detect_targets.py" line="128" />
             <source>Search any yaw</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="127" />
+            <location filename="../processing/detect_targets.py" line="129" />
             <source>Find targets at any heading (the matched angle is reported); off searches axis-aligned targets only.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="130" />
+            <location filename="../processing/detect_targets.py" line="132" />
             <source>Target CRS</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="131" />
+            <location filename="../processing/detect_targets.py" line="133" />
             <source>Projected CRS of the markers. Default: the raster's CRS when it is projected, else the UTM zone at the raster's centre. Geographic CRSs are refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="135" />
+            <location filename="../processing/detect_targets.py" line="137" />
             <source>Area of interest</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="136" />
+            <location filename="../processing/detect_targets.py" line="138" />
             <source>Optional polygons; markers outside them go to REVIEW with reason outside_aoi.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="139" />
+            <location filename="../processing/detect_targets.py" line="141" />
             <source>Tile size (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="141" />
+            <location filename="../processing/detect_targets.py" line="143" />
             <source>Side of the square tiles read at once. Peak memory grows with its square.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="144" />
+            <location filename="../processing/detect_targets.py" line="146" />
             <source>Tile overlap (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="146" />
+            <location filename="../processing/detect_targets.py" line="148" />
             <source>Overlap between neighbouring tiles, so no target is cut at a seam. Empty: what the largest template footprint needs with its verification window (at least 64 px; 256 px for coded targets). A value that is too small is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="151" />
+            <location filename="../processing/detect_targets.py" line="153" />
             <source>Parallel tiles</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="153" />
+            <location filename="../processing/detect_targets.py" line="155" />
             <source>Tiles read and matched at once; each has its own dataset handle. Results do not depend on it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="157" />
+            <location filename="../processing/detect_targets.py" line="159" />
             <source>Dask scheduler</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="158" />
+            <location filename="../processing/detect_targets.py" line="160" />
             <source>Address of a Dask scheduler (tcp://host:8786): the tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="163" />
+            <location filename="../processing/detect_targets.py" line="165" />
             <source>Minimum correlation</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="165" />
+            <location filename="../processing/detect_targets.py" line="167" />
             <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="169" />
+            <location filename="../processing/detect_targets.py" line="171" />
             <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="171" />
-            <source>Cut-off = max(minimum correlation, mean + k x std of the correlation surface). Raise to 2-2.5 when a tile floods with candidates.</source>
+            <location filename="../processing/detect_targets.py" line="173" />
+            <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="175" />
+            <location filename="../processing/detect_targets.py" line="178" />
             <source>Template scales</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="177" />
+            <location filename="../processing/detect_targets.py" line="180" />
             <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 1.3x.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="181" />
+            <location filename="../processing/detect_targets.py" line="184" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="182" />
+            <location filename="../processing/detect_targets.py" line="185" />
             <source>Project identifier written into the audit log.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="185" />
+            <location filename="../processing/detect_targets.py" line="188" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="186" />
+            <location filename="../processing/detect_targets.py" line="189" />
             <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="190" />
+            <location filename="../processing/detect_targets.py" line="193" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="191" />
+            <location filename="../processing/detect_targets.py" line="194" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="194" />
+            <location filename="../processing/detect_targets.py" line="197" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="195" />
+            <location filename="../processing/detect_targets.py" line="198" />
             <source>ellipsoidal</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="195" />
+            <location filename="../processing/detect_targets.py" line="198" />
             <source>not declared</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="195" />
+            <location filename="../processing/detect_targets.py" line="198" />
             <source>orthometric</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="196" />
+            <location filename="../processing/detect_targets.py" line="199" />
             <source>Carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="199" />
+            <location filename="../processing/detect_targets.py" line="202" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="201" />
+            <location filename="../processing/detect_targets.py" line="204" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="204" />
+            <location filename="../processing/detect_targets.py" line="207" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="206" />
+            <location filename="../processing/detect_targets.py" line="209" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="209" />
+            <location filename="../processing/detect_targets.py" line="212" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="211" />
+            <location filename="../processing/detect_targets.py" line="214" />
             <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="215" />
+            <location filename="../processing/detect_targets.py" line="218" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="217" />
+            <location filename="../processing/detect_targets.py" line="220" />
             <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="221" />
+            <location filename="../processing/detect_targets.py" line="224" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="223" />
+            <location filename="../processing/detect_targets.py" line="226" />
             <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="227" />
-            <location filename="../processing/detect_targets.py" line="247" />
+            <location filename="../processing/detect_targets.py" line="230" />
+            <location filename="../processing/detect_targets.py" line="250" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="228" />
+            <location filename="../processing/detect_targets.py" line="231" />
             <source>Markers that passed every check, in the target CRS.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="231" />
-            <location filename="../processing/detect_targets.py" line="248" />
+            <location filename="../processing/detect_targets.py" line="234" />
+            <location filename="../processing/detect_targets.py" line="251" />
             <source>Markers for review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="232" />
+            <location filename="../processing/detect_targets.py" line="235" />
             <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="235" />
+            <location filename="../processing/detect_targets.py" line="238" />
             <source>Surveyed GCPs not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="237" />
+            <location filename="../processing/detect_targets.py" line="240" />
             <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="240" />
+            <location filename="../processing/detect_targets.py" line="243" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="240" />
+            <location filename="../processing/detect_targets.py" line="243" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="241" />
+            <location filename="../processing/detect_targets.py" line="244" />
             <source>Audit JSON: summary, parameters, inputs with SHA-256, versions, every detection.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="244" />
+            <location filename="../processing/detect_targets.py" line="247" />
             <source>CSV files (*.csv)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="244" />
+            <location filename="../processing/detect_targets.py" line="247" />
             <source>Export CSV</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="245" />
+            <location filename="../processing/detect_targets.py" line="248" />
             <source>Validated markers as CSV (image_path, pixel_x, pixel_y, projected_x, projected_y, confidence, ...).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="249" />
+            <location filename="../processing/detect_targets.py" line="252" />
             <source>Target CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="259" />
-            <location filename="../processing/detect_targets.py" line="287" />
+            <location filename="../processing/detect_targets.py" line="262" />
+            <location filename="../processing/detect_targets.py" line="290" />
             <source>no input raster given</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="261" />
+            <location filename="../processing/detect_targets.py" line="264" />
             <source>Incorrect parameter value for {name}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="280" />
+            <location filename="../processing/detect_targets.py" line="283" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="334" />
+            <location filename="../processing/detect_targets.py" line="337" />
             <source>the AOI layer holds no polygon</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="353" />
+            <location filename="../processing/detect_targets.py" line="356" />
             <source>no input could be processed: </source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="357" />
+            <location filename="../processing/detect_targets.py" line="360" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="373" />
+            <location filename="../processing/detect_targets.py" line="376" />
             <source>could not write a marker to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="386" />
+            <location filename="../processing/detect_targets.py" line="389" />
             <source>{v} validated, {r} for review; target CRS {crs}; audit {audit}</source>
             <translation type="unfinished" />
         </message>
