@@ -209,10 +209,11 @@ def run_ground(args):
     for name in names:
         scene = sg.scene_preset(name, size=args.size, seed=1)
         path = os.path.join(args.out, f"ground-{name}-{args.size}.tif")
-        t = time.perf_counter()
+        t_render = None  # not rendered: reused from an earlier run
         if not (args.reuse and os.path.exists(path)):
+            t = time.perf_counter()
             scene.render(path)
-        t_render = time.perf_counter() - t
+            t_render = time.perf_counter() - t
         import rasterio
         from rasterio.windows import Window
 
@@ -269,7 +270,7 @@ def print_ground(rows, textures):
     print("| scene | ground | band-pass std 4-30 px (first 1024² of the image) | render s | targets | shadowed |")
     print("| --- | --- | --- | --- | --- | --- |")
     for name, kind, band, tr, n, n_sh in textures:
-        print(f"| {name} | {kind} | {band:.1f} | {tr:.1f} | {n} | {n_sh} |")
+        print(f"| {name} | {kind} | {band:.1f} | {fmt(tr, 1)} | {n} | {n_sh} |")
 
 
 def main() -> int:
