@@ -25,7 +25,8 @@ MAX_SIGMA_PX = 0.5
 # A point-symmetric target must look like one: 1 - (asymmetric energy / energy) at its centre. Clean
 # targets score 0.997 or better even blurred, noisy and JPEG-compressed; a shadow edge across one
 # drops it (to 0.6 for an edge through the centre) and biases the plain centre by up to a pixel,
-# and by 0.1 px already at 0.98-0.99.
+# by 0.1 px already at 0.98-0.99 (rarely even at 0.997: a faint pole's shadow no model explains).
+# Noise lowers the symmetry too (0.993 at blur 1.5 px, noise 6, JPEG 70), so the bar stays at 0.99.
 MIN_SYMMETRY = 0.99
 # A centre fitted with a shadow edge (refine.shadowed_centre) is trusted when the model explains the
 # target almost entirely and its (inflated, see there) sigma is small: measured errors stay under

@@ -207,12 +207,16 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
 # A shadow fit is tried only for hits whose edges are there: a shadow edge costs some of the edge
 # score (it adds an edge of its own), so the bar sits below gate.MIN_EDGE_SCORE.
 SHADOW_EDGE = 0.6
+SHADOW_SCORE_MARGIN = 0.1
 
 
 def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams) -> Optional[Candidate]:
     """A coarse candidate verified and refined on ``grey`` (full resolution), or None if it fails."""
+    # A shadow across the target costs its plain score: a hit up to SHADOW_SCORE_MARGIN below the
+    # threshold is kept until the shadow model has had its say (its score is then measured without
+    # the shadow); what stays below the threshold is dropped.
     hit = verify(grey, plan, cand, search_margin(cand.footprint), params.min_threshold)
-    if hit is None or hit.score < params.min_threshold:
+    if hit is None or hit.score < params.min_threshold - SHADOW_SCORE_MARGIN:
         return None
     template = plan.templates[hit.template].image
     first = edge_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle)
@@ -228,6 +232,8 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
         edge = edge_score(clear, template, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
         hit.score = score if score is not None else hit.score
         hit.edge = edge if edge is not None else hit.edge
+    if hit.score < params.min_threshold:
+        return None
     hit.extent = extent_score(grey, template, plan.templates[hit.template].mask, hit.x, hit.y, hit.footprint, hit.angle)
     hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
     return hit

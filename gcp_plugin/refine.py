@@ -76,6 +76,11 @@ def small_solve(a: np.ndarray, b: np.ndarray) -> Optional[np.ndarray]:
     when ``a`` is singular. LAPACK through OpenBLAS can take milliseconds on a 7x7 system when its
     threads compete with the tile workers for the cores; the refinements solve thousands of them."""
     n = a.shape[0]
+    if n == 2 and np.ndim(b) == 1:
+        det = a[0, 0] * a[1, 1] - a[0, 1] * a[1, 0]
+        if abs(det) <= 1e-13 * max(1e-300, float(np.abs(a).max()) ** 2):
+            return None
+        return np.array([(a[1, 1] * b[0] - a[0, 1] * b[1]) / det, (a[0, 0] * b[1] - a[1, 0] * b[0]) / det])
     m = np.concatenate([np.array(a, dtype=np.float64), np.array(b, dtype=np.float64).reshape(n, -1)], axis=1)
     scale = float(np.abs(m[:, :n]).max()) or 1.0
     for k in range(n):
@@ -280,17 +285,18 @@ def _shadow_fit(model, p, iterations: int):
         p = q
         res, jac = model.jacobian(p)
         energy = float(res @ res)
-        if shift < 2e-4 or gain <= 1e-7 * max(energy, 1e-12):
+        if shift < 1e-3 or gain <= 1e-6 * max(energy, 1e-12):
             return p, res, energy, jac, True
     return p, res, energy, jac, False
 
 
-SHADOW_STARTS = 3  # the best grid starts of distinct angles that are each fitted, per model
-# Clean targets are symmetric to 0.997 or better even blurred, noisy and JPEG-compressed; below
-# SHADOW_TRY the shadow model is fitted, and taken when it explains at least SHADOW_GAIN more.
-SHADOW_TRY, SHADOW_GAIN = 0.995, 0.003
+SHADOW_STARTS = 2  # the best grid starts of distinct angles that are each fitted, per model
+# Clean targets are symmetric to 0.997 or better even blurred, noisy and JPEG-compressed (a faint
+# shadow edge costs a few thousandths and biases the plain centre by 0.1 px); below SHADOW_TRY the
+# shadow model is fitted, and taken when it explains at least SHADOW_SHARE of the asymmetry left.
+SHADOW_TRY, SHADOW_SHARE = 0.998, 0.5
 # The band model is fitted too when the single edge leaves the symmetry below this.
-BAND_TRY = 0.995
+BAND_TRY = 0.99
 # The formal standard error of the shadow fit is optimistic (neighbouring residuals are correlated
 # through the blur and the edge model is only approximate): measured errors run at about three times
 # it, so it is reported three times larger.
@@ -337,12 +343,19 @@ def _starts(model, c0, radius, band: Optional[float]):
     return starts
 
 
-def shadowed_centre(grey: np.ndarray, x: float, y: float, radius: float, iterations: int = 40) -> Refined:
-    """Centre of a point-symmetric target crossed by a straight shadow edge or band (see above)."""
+def shadowed_centre(grey: np.ndarray, x: float, y: float, radius: float, iterations: int = 25,
+                    plain: Optional[float] = None) -> Refined:
+    """Centre of a point-symmetric target crossed by a shadow edge or band (see above). ``plain`` is
+    the symmetry without a shadow: the band model is tried too unless one edge explains SHADOW_SHARE
+    of what that leaves (and reaches BAND_TRY)."""
+    goal = BAND_TRY if plain is None else max(BAND_TRY, 1.0 - (1.0 - SHADOW_SHARE) * (1.0 - max(plain, 0.0)))
     patch, ox, oy = _patch(grey, x, y, radius + 3)
     u, v = _disc_offsets(radius, half=True)
-    model = _ShadowModel(_Spline(patch), u, v, float(np.std(patch)) or 1.0)
+    img = _Spline(patch)
+    scale = float(np.std(patch)) or 1.0
+    model = _ShadowModel(img, u, v, scale)
     c0 = (x - ox, y - oy)
+    reach = max(1.5, 0.25 * radius)
 
     def symmetry_of(p):
         a, b = model.pairs(p)
@@ -353,12 +366,12 @@ def shadowed_centre(grey: np.ndarray, x: float, y: float, radius: float, iterati
     for band in (None, 1.0):
         for p in _starts(model, c0, radius, band):
             fit = _shadow_fit(model, p, iterations)
-            if np.hypot(fit[0][0] - c0[0], fit[0][1] - c0[1]) > max(1.5, 0.25 * radius) or fit[3] is None:
+            if np.hypot(fit[0][0] - c0[0], fit[0][1] - c0[1]) > reach or fit[3] is None:
                 continue
             # a band has one parameter more: it must buy a clearly better fit
             if best is None or fit[2] < (best[2] if best[0].size == fit[0].size else 0.8 * best[2]):
                 best = fit
-        if best is not None and symmetry_of(best[0]) >= BAND_TRY:
+        if best is not None and symmetry_of(best[0]) >= goal:
             break
     if best is None:
         return Refined(x, y, None, False)
@@ -644,7 +657,7 @@ def edge_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footp
 # The corners must carry a pattern to be checked: a deviation of at least this share of the
 # template's own (a checker's quadrants reach its corners; a plate or a ring's surround is flat).
 EXTENT_CONTRAST = 0.4
-EXTENT_REACH = 1.12  # the corners' part checked starts this far out, in disc radii
+EXTENT_REACH = 1.06  # the corners' part checked starts this far out, in disc radii
 
 
 def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarray], x: float, y: float,
@@ -678,7 +691,7 @@ def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarr
     yy, xx = np.mgrid[0:side, 0:side] + 0.5
     # the outer part of the corners only: next to the disc a look-alike of the disc's size still is there
     region &= np.hypot(xx - side / 2.0, yy - side / 2.0) > EXTENT_REACH * footprint / 2.0 + 1.0
-    if region.sum() < 12:
+    if region.sum() < 6:
         return None
     patch = cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (side, side), (x - 0.5, y - 0.5))
     a = patch[region].astype(np.float64)
@@ -741,9 +754,12 @@ def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
 
     if plan.point_symmetric(cand.template):
         res = symmetric_centre(grey, cand.x, cand.y, 0.35 * cand.footprint)
-        if shadows and res.converged and res.symmetry is not None and res.symmetry < SHADOW_TRY:
-            shaded = shadowed_centre(grey, res.x, res.y, 0.35 * cand.footprint)
-            if shaded.converged and shaded.symmetry > res.symmetry + SHADOW_GAIN:
+        # a plain fit that did not converge (a shadow pulls it away) leaves the shadow fit to start at the match
+        plain = res.symmetry if res.converged and res.symmetry is not None else -1.0
+        if shadows and plain < SHADOW_TRY:
+            start = (res.x, res.y) if res.converged else (cand.x, cand.y)
+            shaded = shadowed_centre(grey, start[0], start[1], 0.35 * cand.footprint, plain=plain)
+            if shaded.converged and 1.0 - shaded.symmetry <= (1.0 - SHADOW_SHARE) * (1.0 - max(plain, 0.0)):
                 res = shaded  # a shadow edge explains what breaks the symmetry
                 cand.shadow = True
                 cand.shadow_params = shaded.shadow
