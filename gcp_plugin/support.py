@@ -34,11 +34,12 @@ MIN_CENTRE_SYMMETRY = 0.6
 # An outline counts when the edge strength along it is at least this share of the strongest
 # outline's and this many times the crop's median edge strength (the ground's).
 OUTLINE_SHARE, OUTLINE_OVER_GROUND = 0.45, 3.0
+GROUND_RING = 0.85  # the ring of the crop beyond this share of its reach stands for the ground
 # Beyond the target's outline lies ground: edges weaker than this share of the target's own, or a
 # half-turn symmetry below GROUND_SYMMETRY (a pattern's inner outline has more pattern beyond it).
 GROUND_EDGE_SHARE, GROUND_SYMMETRY = 0.35, 0.6
 # A built-in kind is recognised at this NCC (over the support's disc) or better.
-MIN_KIND_NCC = 0.94
+MIN_KIND_NCC = 0.975
 # The support reaches this far (px, in all) past the outline, so the outline's edge is matched whole.
 OUTLINE_PAD = 3.0
 # Extent steps (px) and heading steps (deg) of the outline search.
@@ -150,7 +151,11 @@ def _extent(image: np.ndarray, cx: float, cy: float) -> Tuple[float, Optional[fl
     if half.size < 3:
         return reach, None, False
     grad = _gradient(image)
-    ground = max(1e-6, float(np.median(grad)))
+    # the ground's edge strength: the median over the crop's outer ring (where a margin of ground
+    # is, if there is one), not over the whole crop, which a large target fills with its own edges
+    yy, xx = np.mgrid[0:h, 0:w] + 0.5
+    ring = np.maximum(np.abs(xx - cx), np.abs(yy - cy)) > GROUND_RING * reach
+    ground = max(1e-6, float(np.median(grad[ring])) if ring.any() else float(np.median(grad)))
     headings = np.arange(0.0, 90.0, HEADING_STEP)
     square = _outline_strength(grad, cx, cy, half, headings, circle=False)
     circle = _outline_strength(grad, cx, cy, half, headings, circle=True)[:, 0]
