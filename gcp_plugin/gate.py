@@ -42,8 +42,12 @@ MIN_EDGE_SCORE = 0.7
 MIN_EXTENT_SCORE = 0.5
 
 
+# The pattern must not go on beyond the target's outline (refine.continuation_score).
+MAX_CONTINUATION_SCORE = 0.5
+
+
 def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bool = False,
-         extent_score=None) -> bool:
+         extent_score=None, continuation_score=None) -> bool:
     """Whether a verified hit is too weak, uncertain, asymmetric or blunt to validate."""
     return (
         score is None
@@ -53,6 +57,7 @@ def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bo
         or (symmetry is not None and symmetry < (MIN_SHADOW_SYMMETRY if shadow else MIN_SYMMETRY))
         or (edge_score is not None and edge_score < MIN_EDGE_SCORE)
         or (extent_score is not None and extent_score < MIN_EXTENT_SCORE)
+        or (continuation_score is not None and continuation_score > MAX_CONTINUATION_SCORE)
     )
 
 
@@ -189,7 +194,8 @@ def apply_gate(records: Sequence[Detection], georef=None, aoi: Optional[Aoi] = N
             reasons.append("out_of_crs_area")
         if aoi_ok is not None and not aoi_ok[i]:
             reasons.append("outside_aoi")
-        if weak(r.score, r.sigma_px, r.symmetry, r.edge_score, min_threshold, r.shadow_edge, r.extent_score):
+        if weak(r.score, r.sigma_px, r.symmetry, r.edge_score, min_threshold, r.shadow_edge, r.extent_score,
+                r.continuation_score):
             reasons.append("low_confidence")
         if r.ambiguous:
             reasons.append("ambiguous")

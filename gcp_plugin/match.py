@@ -363,6 +363,7 @@ class Candidate:
     edge: Optional[float] = None  # NCC of the band-passed pattern (refine.edge_score), after verification
     shadow: bool = False  # the centre comes from the shadowed-symmetry model (refine.shadowed_centre)
     extent: Optional[float] = None  # NCC over the target's corners (refine.extent_score)
+    continuation: Optional[float] = None  # the pattern beyond the target's outline (refine.continuation_score)
     shadow_params: Optional[np.ndarray] = None  # the fitted shadow (refine.shadowed_centre)
 
 

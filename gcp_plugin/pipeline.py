@@ -16,7 +16,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .errors import Cancelled, CrsError, GcpError, InputError
-from .gate import Aoi, apply_gate
+from .gate import MAX_CONTINUATION_SCORE, Aoi, apply_gate
 from .georef import Georef, TransformerCache, build_georef, crs_label, parse_crs
 from .io import (
     RasterInfo,
@@ -29,10 +29,20 @@ from .io import (
     read_tile,
     read_windows,
 )
-from .match import COARSE_KERNEL, SCALE_RATIO, Candidate, SearchPlan, build_plan, coarse_candidates, suppress
+from .match import COARSE_KERNEL, SCALE_RATIO, SCALE_TIE, Candidate, SearchPlan, build_plan, coarse_candidates, suppress
 from .projdata import ensure_proj_data
 from .records import VALIDATED, Detection
-from .refine import EDGE_REJECT, deshadowed, disc_score, edge_score, extent_score, refine, verify, verify_reach
+from .refine import (
+    EDGE_REJECT,
+    continuation_score,
+    deshadowed,
+    disc_score,
+    edge_score,
+    extent_score,
+    refine,
+    verify,
+    verify_reach,
+)
 from .support import prepare_templates
 from .targets import Template
 
@@ -234,9 +244,32 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
         hit.edge = edge if edge is not None else hit.edge
     if hit.score < params.min_threshold:
         return None
-    hit.extent = extent_score(grey, template, plan.templates[hit.template].mask, hit.x, hit.y, hit.footprint, hit.angle)
+    mask = plan.templates[hit.template].mask
+    hit.continuation = continuation_score(grey, template, mask, hit.x, hit.y, hit.footprint, hit.angle)
+    if hit.continuation is not None and hit.continuation > MAX_CONTINUATION_SCORE:
+        _grow(grey, template, mask, hit)
+    hit.extent = extent_score(grey, template, mask, hit.x, hit.y, hit.footprint, hit.angle)
     hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
     return hit
+
+
+GROW_FACTORS = (1.08, 1.16, 1.25, 1.35, 1.46)
+
+
+def _grow(grey, template, mask, hit: Candidate) -> None:
+    """A self-similar pattern (a checker, a cross) matches at every size inside itself: when it goes on
+    past the matched outline, try larger sizes that match as well, and keep the first whose outline
+    the pattern does not cross (the target's own size). Nothing changes when none does."""
+    for factor in GROW_FACTORS:
+        footprint = hit.footprint * factor
+        score = disc_score(grey, template, hit.x, hit.y, footprint, hit.angle)
+        if score is None or score < hit.score - 2 * SCALE_TIE:
+            return
+        continuation = continuation_score(grey, template, mask, hit.x, hit.y, footprint, hit.angle)
+        if continuation is None or continuation <= MAX_CONTINUATION_SCORE:
+            hit.scale, hit.footprint, hit.score, hit.continuation = hit.scale * factor, footprint, score, continuation
+            hit.edge = edge_score(grey, template, hit.x, hit.y, footprint, hit.angle)
+            return
 
 
 def _valid_share(valid: np.ndarray, x: float, y: float, footprint: float) -> float:
@@ -356,7 +389,8 @@ def _records(job: _FileJob, cands: List[Candidate], plan: Optional[SearchPlan], 
             file=job.path, pixel=(float(c.x), float(c.y)), score=float(c.score),
             scale=None if coded else float(c.scale / plan.factors[c.template]),
             template=params.coded if coded else plan.templates[c.template].name,
-            angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge, extent_score=c.extent, shadow_edge=c.shadow,
+            angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge, extent_score=c.extent,
+            continuation_score=c.continuation, shadow_edge=c.shadow,
             ambiguous=c.ambiguous,
             valid_fraction=c.valid_fraction, flood=c.flooded,
             marker_id=str(c.marker_id) if coded else None,

@@ -50,6 +50,9 @@ class Detection:
     edge_score: Optional[float] = None
     # NCC over the target's corners beyond the searched disc: the pattern reaches the target's outline
     extent_score: Optional[float] = None
+    # NCC just outside the target's outline with the template carried on: high for the inner part of a
+    # larger look-alike of the same pattern
+    continuation_score: Optional[float] = None
     # The centre was fitted with a straight shadow edge across the target (refine.shadowed_centre)
     shadow_edge: bool = False
     ambiguous: bool = False

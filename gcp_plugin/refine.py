@@ -705,6 +705,51 @@ def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarr
     return float(a @ b) / den if den > 0 else None
 
 
+# Beyond a target's outline lies its ground: a template drawn to its outline (a built-in model, a
+# render) whose pattern goes on past it in the image (its bars or quadrants continuing, NCC with
+# the template's border carried outwards) is the inner part of a larger look-alike of the same
+# pattern (a large cross for a square with a cross, a large bowtie for a checker).
+CONTINUATION_RING = 0.2  # the ring checked, as a share of the target's side (gate.MAX_CONTINUATION_SCORE)
+
+
+def continuation_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarray], x: float, y: float,
+                       footprint: float, angle: Optional[float]) -> Optional[float]:
+    """NCC, over a ring just outside the target's square, of the image with the template's border
+    carried outwards (see above); None for templates with a mask (a crop's support, whose border is
+    ground) or when the ring holds no pattern or leaves the image."""
+    import cv2
+
+    if mask is not None:
+        return None
+    th, tw = template.shape
+    scale = footprint / float(min(th, tw))
+    outer = footprint * (1.0 + 2.0 * CONTINUATION_RING)
+    side = int(math.ceil(outer * math.sqrt(2.0))) + 4
+    h, w = grey.shape
+    if x - side / 2.0 < 0 or y - side / 2.0 < 0 or x + side / 2.0 > w or y + side / 2.0 > h:
+        return None
+    mat = cv2.getRotationMatrix2D((tw / 2.0 - 0.5, th / 2.0 - 0.5), -(angle or 0.0), scale)
+    mat[0, 2] += side / 2.0 - tw / 2.0
+    mat[1, 2] += side / 2.0 - th / 2.0
+    src = template if scale >= 0.75 else cv2.GaussianBlur(template, (0, 0), round(0.5 / scale, 2))
+    model = cv2.warpAffine(src, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    yy, xx = np.mgrid[0:side, 0:side] + 0.5
+    a = math.radians(angle or 0.0)
+    dx, dy = xx - side / 2.0, yy - side / 2.0
+    cheb = np.maximum(np.abs(math.cos(a) * dx + math.sin(a) * dy), np.abs(-math.sin(a) * dx + math.cos(a) * dy))
+    region = (cheb > footprint / 2.0 + 1.0) & (cheb < outer / 2.0)
+    patch = cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (side, side), (x - 0.5, y - 0.5))
+    p = patch[region].astype(np.float64)
+    m = model[region].astype(np.float64)
+    p -= p.mean()
+    m -= m.mean()
+    mm = float(m @ m)
+    if mm < (EXTENT_CONTRAST ** 2) * m.size * float(np.var(template)):
+        return None  # the template's border is flat (a plate, a ring's surround): nothing carries on
+    den = math.sqrt(float(p @ p) * mm)
+    return float(p @ m) / den if den > 0 else None
+
+
 def _kernel(template: np.ndarray, size: int, angle: float, stretch: float) -> np.ndarray:
     """The template at ``angle``, ``size`` px across its disc, scaled by ``stretch`` inside it (so a
     scale between two integer sizes is matched exactly)."""

@@ -291,15 +291,6 @@ def find_support(image: np.ndarray) -> Support:
     return Support((cx, cy), side, heading, inside, kind, kind_side, angle, ncc, symmetry)
 
 
-def _turned(model: np.ndarray, angle: float) -> np.ndarray:
-    """``model`` turned clockwise by ``angle`` about its centre, same size (corners replicated)."""
-    import cv2
-
-    n = model.shape[0]
-    mat = cv2.getRotationMatrix2D((n / 2.0 - 0.5, n / 2.0 - 0.5), -angle, 1.0)
-    return cv2.warpAffine(model, mat, (n, n), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-
-
 def prepare_template(template: Template) -> Tuple[Template, dict]:
     """The template reduced to its target's support (or the built-in model it shows), and the audit
     note that says what was done. Built-in and metric templates are returned as they are."""
@@ -312,10 +303,12 @@ def prepare_template(template: Template) -> Tuple[Template, dict]:
             **sup.to_dict()}
     size = max(8, int(round(sup.side)))
     if sup.kind is not None:
+        # the model as drawn (its orientation is the one angles are reported in): the search turns it
         size = max(8, int(round(sup.kind_side)))
-        image = _turned(render_target(sup.kind, size), sup.kind_angle_deg)
-        mask = _square_mask(size, size, sup.kind_angle_deg)
-        note["used"] = f"built-in {sup.kind} model, {size} px, turned {sup.kind_angle_deg:.1f} deg"
+        image = render_target(sup.kind, size)
+        mask = None
+        note["used"] = f"built-in {sup.kind} model, {size} px (angles relative to it; the crop shows it turned " \
+                       f"{sup.kind_angle_deg:.1f} deg)"
     elif sup.cropped or abs(sup.centre[0] - template.image.shape[1] / 2.0) > 0.25 \
             or abs(sup.centre[1] - template.image.shape[0] / 2.0) > 0.25:
         image = cv2.getRectSubPix(template.image, (size, size), (sup.centre[0] - 0.5, sup.centre[1] - 0.5))

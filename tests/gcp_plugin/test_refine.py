@@ -161,3 +161,19 @@ def test_extent_score_tells_a_checker_from_a_bowtie_of_the_same_disc():
     # a template whose corners are flat (a plate) has nothing to tell there
     plate = np.pad(render_target("checkerboard", 24), 6, constant_values=235.0)
     assert extent_score(img, plate, None, 48.0, 48.0, 46.0, 0.0) is None
+
+
+def test_a_pattern_going_on_past_the_outline_is_a_larger_look_alike():
+    from gcp_detect.gcp_plugin.gate import MAX_CONTINUATION_SCORE
+    from gcp_detect.gcp_plugin.refine import continuation_score, extent_score
+
+    template = render_target("cross_square", 30)  # a black square with a white cross, bars 20 %
+    target = synthetic.render_array(128, 128, [Shape("cross_square", 64.0, 64.0, 30, 10.0)], seed=4)
+    # a white cross on dark ground whose bars are as wide: inside 30 px it is the same square
+    big = synthetic.render_array(128, 128, [Shape("cross", 64.0, 64.0, 30 * 0.2 / 0.14, 10.0)], seed=4)
+    assert continuation_score(target, template, None, 64.0, 64.0, 30.0, 10.0) < 0.3
+    assert continuation_score(big, template, None, 64.0, 64.0, 30.0, 10.0) > MAX_CONTINUATION_SCORE
+    corners = extent_score(big, template, None, 64.0, 64.0, 30.0, 10.0)
+    assert corners is None or corners > 0.5  # the corners cannot tell (dark in both)
+    # a crop's support ends in ground by construction: not checked
+    assert continuation_score(big, template, np.ones((30, 30), bool), 64.0, 64.0, 30.0, 10.0) is None

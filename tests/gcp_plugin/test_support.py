@@ -73,3 +73,16 @@ def test_a_different_pattern_is_not_taken_for_a_builtin():
     img, _ = _cut("checker", 30, 4, 70, 0.0, 0.0)  # a checker on a plate 79 % wide: not checkerboard_border
     note = prepare_template(Template("plate", img))[1]
     assert note["kind"] is None and note["used"].startswith("the crop's target support")
+
+
+def test_a_plate_on_bright_ground_is_the_outline_even_when_the_target_fills_the_crop():
+    # a crop 1.4x the plate on sand: the target's own edges fill most of it, so only the crop's outer
+    # ring tells how strong the ground's edges are (the whole crop's median would hide the plate)
+    from gcp_detect.gcp_plugin import synthetic_ground as sg
+
+    target = Shape("checker", 80.3, 79.6, 40.0, 1.5, border=7.6)
+    img = synthetic.render_array(160, 160, [target], seed=3, ground="sand", noise_sigma=2.5, blur_sigma=0.8)
+    cut = sg.cut_template(img, target, margin=1.4, shift=(1.6, -1.2))
+    sup = find_support(cut.image)
+    assert sup.cropped and 55.0 <= sup.side <= 59.5  # 40 + 2 x 7.6 = 55.2 and the pad: the plate
+    assert np.hypot(sup.centre[0] - cut.centre[0], sup.centre[1] - cut.centre[1]) < 0.15
