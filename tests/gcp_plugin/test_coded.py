@@ -1,4 +1,4 @@
-"""coded: ArUco/AprilTag markers, their IDs as GCP names, centres from the diagonals."""
+"""coded: ArUco/AprilTag markers, their IDs as GCP names, centres from the border lines and the diagonals."""
 
 import numpy as np
 import pytest
@@ -74,3 +74,167 @@ def test_the_same_code_twice_in_one_image_is_two_markers():
     for m, s in zip(found, sorted(shapes, key=lambda s: (int(s.kind.split(":")[1]), s.y))):
         assert np.hypot(m.x - s.x, m.y - s.y) < 0.2
         assert m.sigma_px is None or m.sigma_px < 0.5  # each marker's own estimates, never the other one's
+
+
+# ------------------------------------------------------------------- centres from the border lines
+
+def _render(width, height, shapes, blur=1.0, noise=2.0, jpeg=None, shadows=(), seed=0, ss=16):
+    """Markers on synthetic's textured ground, supersampled ss x ss (truth good to ~0.01 px), as the engine reads them.
+
+    ``shadows``: (x, y, angle_deg, reach) each darkens one side of a line through (x, y) as
+    render_orthophoto's shadows do (to 55 %, 1.5 px soft edge), within ``reach`` px of (x, y) only.
+    """
+    import cv2
+    from gcp_detect.gcp_plugin import synthetic
+
+    img = synthetic._background(np.arange(height), np.arange(width), seed)
+    synthetic._draw(img, 0, shapes, ss)
+    img = cv2.GaussianBlur(img, (0, 0), blur)
+    for x, y, angle, reach in shadows:
+        x0, y0, x1, y1 = (int(max(0, v)) for v in (x - reach, y - reach, min(width, x + reach), min(height, y + reach)))
+        img[y0:y1, x0:x1] *= synthetic._shade(y0, y1, x1, [(x, y, angle)])[:, x0:]
+    img = np.clip(img + np.random.default_rng(seed + 1).normal(0, noise, img.shape), 0, 255)
+    return (synthetic._jpeg(img[None], jpeg)[0] if jpeg else img).astype(np.float32)
+
+
+def _grid(sides, kind="aruco_4x4_50", seed=0, cols=4):
+    """Markers (black square of each side, px) one per cell, at any rotation: shapes and (width, height)."""
+    rng = np.random.default_rng(seed)
+    n_mod = {"aruco_4x4_50": 6, "apriltag_36h11": 8, "aruco_6x6_250": 8}[kind]
+    cell = int(2.2 * max(sides) * (n_mod + 2) / n_mod)
+    shapes = [Shape(f"{kind}:{3 * k + 1}", cell * (k % cols + 0.5) + rng.uniform(-2, 2),
+                    cell * (k // cols + 0.5) + rng.uniform(-2, 2), side * (n_mod + 2) / n_mod, rng.uniform(0, 360))
+              for k, side in enumerate(sides)]
+    return shapes, (cell * cols, cell * ((len(sides) + cols - 1) // cols))
+
+
+def _errors(found, shapes):
+    """Centre errors (px) of found markers against the truth; every marker found once with its own ID."""
+    ids = sorted(int(s.kind.split(":")[1]) for s in shapes)
+    assert sorted(m.marker_id for m in found) == ids  # no wrong ID, none missed, none twice
+    truth = {int(s.kind.split(":")[1]): s for s in shapes}
+    return np.array([np.hypot(m.x - truth[m.marker_id].x, m.y - truth[m.marker_id].y) for m in found])
+
+
+@pytest.fixture(scope="module")
+def blurred_set():
+    """12 markers of 28-48 px, blur 1.3 px, noise, JPEG 85: where cv2's corner diagonals are off by 0.2-0.5 px."""
+    shapes, (w, h) = _grid([28, 32, 36, 40, 44, 48] * 2, seed=5)
+    return shapes, _render(w, h, shapes, blur=1.3, noise=2.0, jpeg=85, seed=5)
+
+
+def test_edge_fit_centres_within_a_tenth_of_a_pixel(blurred_set):
+    from gcp_detect.gcp_plugin.coded import detect_markers
+
+    shapes, img = blurred_set
+    found = detect_markers(img, "aruco_4x4_50")
+    err = _errors(found, shapes)
+    assert all(m.edge_fit for m in found)
+    rmse = float(np.sqrt(np.mean(err ** 2)))
+    assert rmse <= 0.1 and err.max() < 0.2
+    before = _errors(detect_markers(img, "aruco_4x4_50", edges=False), shapes)
+    assert np.sqrt(np.mean(before ** 2)) > 0.2  # the set tells the two apart: cv2's corners alone (0.31 px) fail it
+
+
+def test_sigma_is_of_the_order_of_the_error(blurred_set):
+    from gcp_detect.gcp_plugin.coded import detect_markers
+
+    shapes, img = blurred_set
+    found = detect_markers(img, "aruco_4x4_50")
+    err = _errors(found, shapes)
+    sigma = np.array([m.sigma_px for m in found])
+    ratio = float(np.sqrt(np.mean(sigma ** 2)) / np.sqrt(np.mean(err ** 2)))
+    assert 0.3 < ratio < 3.0, ratio
+    assert np.mean(err > 3 * sigma) <= 0.1  # few markers beyond three of their own sigmas
+
+
+def test_edge_fit_under_perspective_and_other_dictionaries():
+    """A posed camera (30 deg oblique, markers off its axis: perspective) and AprilTag 36h11 / ArUco 6x6."""
+    import dataclasses
+
+    from gcp_detect.gcp_plugin import synthetic_frames as sf
+    from gcp_detect.gcp_plugin.coded import detect_markers
+
+    scene = sf.Scene("EPSG:32633", 210.0, (), seed=2)
+    pose = sf.TruePose(650000.0, 5000000.0, 250.0, 35.0, -60.0, 1.0, 1800.0, 480, 360)
+    yaw = sf.grid_yaw(scene.crs, pose.x, pose.y, pose.yaw_deg)
+    right, down, forward = sf.look_vectors(yaw, pose.pitch_deg, pose.roll_deg)
+    shapes, where = [], {}
+    for k, (u, v, kind) in enumerate([(110, 100, "aruco_4x4_50"), (360, 110, "apriltag_36h11"),
+                                      (120, 260, "aruco_6x6_250"), (350, 260, "aruco_4x4_50")]):
+        d = forward + (u - pose.width / 2) / pose.focal_px * right + (v - pose.height / 2) / pose.focal_px * down
+        t = (scene.ground_z - pose.z) / d[2]
+        shapes.append(sf.GroundShape(f"{kind}:{k + 3}", pose.x + t * d[0], pose.y + t * d[1], 1.25, 40.0 * k + 7))
+        where[(kind, k + 3)] = sf.project(pose, yaw, np.array([[shapes[-1].x, shapes[-1].y, scene.ground_z]]))[0]
+    scene = dataclasses.replace(scene, shapes=tuple(shapes))
+    img = sf.render(scene, pose, supersample=1, target_supersample=8, blur_sigma=1.0, noise_sigma=2.0)  # 33-38 px
+    errors = []
+    for kind in ("aruco_4x4_50", "apriltag_36h11", "aruco_6x6_250"):
+        found = detect_markers(img.astype(np.float32), kind)
+        assert sorted(m.marker_id for m in found) == sorted(i for kd, i in where if kd == kind)
+        for m in found:
+            assert m.edge_fit
+            errors.append(float(np.hypot(*(np.array([m.x, m.y]) - where[(kind, m.marker_id)]))))
+    assert np.sqrt(np.mean(np.square(errors))) <= 0.1 and max(errors) < 0.15
+
+
+def test_edge_fit_across_a_shadow_edge():
+    from gcp_detect.gcp_plugin.coded import detect_markers
+
+    shapes, (w, h) = _grid([32, 36, 40, 44, 36, 40, 44, 48], seed=8)
+    shadows = [(s.x + 4.0, s.y - 3.0, 30.0 + 47.0 * k, w / 8) for k, s in enumerate(shapes)]  # one edge across each, in its cell
+    img = _render(w, h, shapes, blur=1.0, jpeg=90, shadows=shadows, seed=8)
+    found = detect_markers(img, "aruco_4x4_50")
+    err = _errors(found, shapes)
+    assert np.sqrt(np.mean(err ** 2)) <= 0.06 and err.max() < 0.12  # cv2's corners: 0.10 px RMSE, 0.16 px worst here
+
+
+def test_fallback_keeps_cv2_corners_and_says_so():
+    """A marker whose quiet zone runs off the image keeps cv2's corners: edge_sides 0, the centre
+    exactly as before (edges=False), sigma at least FALLBACK_SIGMA_PX; the edge fit names its reason."""
+    from gcp_detect.gcp_plugin import coded
+
+    shapes = [Shape("aruco_4x4_50:11", 28.6, 70.3, 48 * 8 / 6, 3.0), Shape("aruco_4x4_50:12", 160.4, 70.8, 48 * 8 / 6, 0.0)]
+    img = _render(240, 140, shapes, blur=1.0, seed=3)
+    after = {m.marker_id: m for m in coded.detect_markers(img, "aruco_4x4_50")}
+    before = {m.marker_id: m for m in coded.detect_markers(img, "aruco_4x4_50", edges=False)}
+    assert sorted(after) == sorted(before) == [11, 12]
+    a, b = after[11], before[11]
+    assert a.edge_sides == 0 and not a.edge_fit and not b.edge_fit
+    assert (a.x, a.y) == (b.x, b.y) and np.array_equal(a.corners, b.corners)
+    assert a.sigma_px is not None and a.sigma_px >= coded.FALLBACK_SIGMA_PX
+    assert np.hypot(a.x - shapes[0].x, a.y - shapes[0].y) < 1.0
+    assert after[12].edge_sides == 4 and after[12].sigma_px < 0.05  # the other one, wholly inside, is refined
+    quad = dict(coded._detect(coded._to_uint8(img), "aruco_4x4_50", 7))[11]
+    with pytest.raises(coded.EdgeFitFailed, match="image edge"):
+        coded.refine_edges(img, quad, coded.marker_bits("aruco_4x4_50", 11))
+
+
+def test_a_side_without_its_quiet_zone_stays_near_cv2s_and_sigma_says_so():
+    """Dark ground over one side's quiet zone: three sides fitted, the fourth held near cv2's
+    (within CV2_SIDE_PX), the centre still good, and its sigma larger than with all four sides."""
+    from gcp_detect.gcp_plugin import coded
+
+    marker = Shape("aruco_4x4_50:12", 80.4, 70.8, 48 * 8 / 6, 0.0)
+    dark = Shape("dark_square", 80.4 + 40.0, 70.8, 30.0)  # over the right side's quiet zone and beyond
+    full = coded.detect_markers(_render(170, 140, [marker], blur=1.0, seed=3), "aruco_4x4_50")
+    part = coded.detect_markers(_render(170, 140, [marker, dark], blur=1.0, seed=3), "aruco_4x4_50")
+    assert [m.edge_sides for m in full] == [4] and [m.edge_sides for m in part] == [3]
+    assert part[0].sigma_px > 2 * full[0].sigma_px
+    assert np.hypot(part[0].x - marker.x, part[0].y - marker.y) < max(0.2, 3 * part[0].sigma_px)
+
+
+def test_marker_bits_follow_cv2_corner_order():
+    """Side k of the fit runs from cv2's corner k: the first data row of bits is next to side 0."""
+    from gcp_detect.gcp_plugin.coded import _inner_runs, marker_bits, render_marker
+
+    bits = marker_bits("aruco_4x4_50", 3)
+    img = render_marker("aruco_4x4_50", 3, 60, border_modules=0)
+    assert np.array_equal(bits, img[5::10, 5::10] > 127)
+    assert not bits[0].any() and not bits[:, 0].any() and not bits[-1].any() and not bits[:, -1].any()
+    n = bits.shape[0]
+    for k, row in enumerate((bits[1], bits[:, n - 2], bits[n - 2, ::-1], bits[::-1, 1])):  # along side k from corner k
+        white = np.zeros(n, dtype=bool)
+        for a, b in _inner_runs(bits, k):
+            white[a:b] = True
+        assert np.array_equal(white[1:n - 1], row[1:n - 1])
