@@ -7,7 +7,8 @@ and the default is the border-line refinement (``coded.refine_edges``). Two kind
 - ``ortho``: orthophoto-like scenes drawn by ``synthetic`` (its textured ground, markers as
   ``Shape("aruco_4x4_50:7", ...)``), one marker per cell, any rotation; blur, noise, JPEG,
   affine foreshortening, a shadow edge across every marker (the ``render_orthophoto`` shadow: 45 %
-  darker, 1.5 px soft edge) and other dictionaries;
+  darker, 1.5 px soft edge), a pole's shadow across every marker, ``synthetic_ground``'s grass,
+  gravel, sand and asphalt around the markers, and other dictionaries;
 - ``frame``: crops of posed 5472 x 3648 frames (f = 3650 px) rendered by ray casting through the
   ``synthetic_frames`` camera model and ground (``look_vectors``, ``ground_value``, ``project``),
   each crop around one marker placed anywhere in the frame at any heading; nadir and oblique
@@ -68,8 +69,10 @@ def _finish(img: np.ndarray, blur: float, noise: float, jpeg, seed: int) -> np.n
 
 
 def ortho(side_px: float, blur: float = 1.0, noise: float = 2.0, jpeg=None, shadow: bool = False, aspect: float = 1.0,
-          kind: str = "aruco_4x4_50", n: int = 24, seed: int = 0, ss: int = 20):
-    """One orthophoto-like image of ``n`` markers and their truth [(id, x, y)]."""
+          kind: str = "aruco_4x4_50", n: int = 24, seed: int = 0, ss: int = 20, ground: str = "plain", pole: bool = False):
+    """One orthophoto-like image of ``n`` markers: (image, truth [(id, x, y)], shapes). ``ground``: a
+    ``synthetic_ground`` texture; ``pole``: a pole's shadow (a soft band a third of the side wide)
+    across every marker."""
     rng = np.random.default_rng(seed)
     size = side_px * (_modules(kind) + 2) / _modules(kind)
     cell = int(math.ceil(size * 2.0)) + 12
@@ -86,8 +89,18 @@ def ortho(side_px: float, blur: float = 1.0, noise: float = 2.0, jpeg=None, shad
         # a shadow edge through the marker, anywhere within a third of its side of the centre
         shadows.append((x + rng.uniform(-side_px / 3, side_px / 3), y + rng.uniform(-side_px / 3, side_px / 3),
                         rng.uniform(0, 360), k))
-    block = synthetic._background(np.arange(height), np.arange(width), seed)
+    if ground == "plain":
+        block = synthetic._background(np.arange(height), np.arange(width), seed)
+    else:
+        from gcp_detect.gcp_plugin import synthetic_ground as sg
+
+        block = sg.ground_rows(sg.make_ground(ground, width, height, seed), 0, height, width).astype(np.float64)
     synthetic._draw(block, 0, shapes, ss)
+    if pole:
+        from gcp_detect.gcp_plugin import synthetic_ground as sg
+
+        poles = [sg.pole_shadow((sx, sy), angle, side_px / 3.0, 3.0 * side_px) for sx, sy, angle, _ in shadows]
+        block *= sg.shade_rows(0, height, width, poles)
     if shadow:  # synthetic._shade's soft half-plane, confined to the marker's own cell
         yy, xx = np.mgrid[0:height, 0:width] + 0.5
         for sx, sy, angle, k in shadows:
@@ -96,7 +109,7 @@ def ortho(side_px: float, blur: float = 1.0, noise: float = 2.0, jpeg=None, shad
             a = math.radians(angle)
             d = (xx[sub] - sx) * math.sin(a) - (yy[sub] - sy) * math.cos(a)
             block[sub] *= 1.0 - 0.45 / (1.0 + np.exp(-np.clip(d / 1.5, -50.0, 50.0)))
-    return _finish(block, blur, noise, jpeg, seed), truth, None
+    return _finish(block, blur, noise, jpeg, seed), truth, shapes
 
 
 def _crop(scene, pose, yaw, x0, y0, w, h, ss):
@@ -235,6 +248,9 @@ def conditions(n: int, ss: int, cache: str, only: str = ""):
     yield o("ortho 28 px, blur 1.0, JPEG 90", 28, blur=1.0, jpeg=90, seed=5)
     yield o("ortho 36 px, shadow edge across", 36, blur=1.0, shadow=True, seed=6)
     yield o("ortho 28 px, shadow edge, JPEG 80", 28, blur=1.2, shadow=True, jpeg=80, seed=7)
+    yield o("ortho 36 px, pole shadow across, JPEG 85", 36, blur=1.0, pole=True, jpeg=85, seed=16)
+    for k, ground in enumerate(("grass", "gravel", "sand", "asphalt")):
+        yield o(f"ortho 36 px on {ground}, blur 1.0, JPEG 85", 36, blur=1.0, jpeg=85, ground=ground, seed=20 + k)
     yield o("ortho 36 px, foreshortened 0.8", 36, blur=1.0, aspect=0.8, seed=8)
     yield o("ortho 36 px, aruco_6x6_250", 36, blur=1.0, kind="aruco_6x6_250", seed=9)
     yield o("ortho 48 px, apriltag_36h11", 48, blur=1.0, kind="apriltag_36h11", seed=10)
