@@ -253,14 +253,16 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     return hit
 
 
-GROW_FACTORS = (1.08, 1.16, 1.25, 1.35, 1.46)
+GROW_STEP, GROW_MAX = 1.08, 3.0  # growth of self-similar matches: steps, and how far at most
 
 
 def _grow(grey, template, mask, hit: Candidate) -> None:
     """A self-similar pattern (a checker, a cross) matches at every size inside itself: when it goes on
     past the matched outline, try larger sizes that match as well, and keep the first whose outline
     the pattern does not cross (the target's own size). Nothing changes when none does."""
-    for factor in GROW_FACTORS:
+    factor = 1.0
+    while factor * GROW_STEP <= GROW_MAX:
+        factor *= GROW_STEP
         footprint = hit.footprint * factor
         score = disc_score(grey, template, hit.x, hit.y, footprint, hit.angle)
         if score is None or score < hit.score - 2 * SCALE_TIE:
