@@ -265,7 +265,7 @@ def _grow(grey, template, mask, hit: Candidate) -> None:
         factor *= GROW_STEP
         footprint = hit.footprint * factor
         score = disc_score(grey, template, hit.x, hit.y, footprint, hit.angle)
-        if score is None or score < hit.score - 2 * SCALE_TIE:
+        if score is None or score < hit.score - SCALE_TIE:
             return
         continuation = continuation_score(grey, template, mask, hit.x, hit.y, footprint, hit.angle)
         if continuation is None or continuation <= MAX_CONTINUATION_SCORE:
