@@ -771,8 +771,7 @@ def _gate_reasons(c, min_threshold: float) -> List[str]:
     from .gate import weak
 
     reasons = []
-    if weak(c.score, c.sigma_px, c.symmetry, c.edge, min_threshold, bool(getattr(c, "shadow", False)),
-            getattr(c, "extent", None), getattr(c, "continuation", None)):
+    if weak(c.score, c.sigma_px, c.symmetry, c.edge, min_threshold, c.shadow, c.extent, c.continuation):
         reasons.append("low_confidence")
     if c.ambiguous:
         reasons.append("ambiguous")
@@ -811,8 +810,7 @@ def _records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, cands, a
             scale=(float(c.footprint / exp) if (exp and not coded) else None),
             template=params.coded if coded else (plan.templates[c.template].name if plan else ""),
             angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge,
-            extent_score=getattr(c, "extent", None), continuation_score=getattr(c, "continuation", None),
-            shadow_edge=bool(getattr(c, "shadow", False)), ambiguous=c.ambiguous,
+            extent_score=c.extent, continuation_score=c.continuation, shadow_edge=c.shadow, ambiguous=c.ambiguous,
             valid_fraction=c.valid_fraction, flood=bool(getattr(c, "flooded", False)),
             marker_id=str(c.marker_id) if coded else None, target_crs=label,
         )

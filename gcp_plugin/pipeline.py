@@ -232,16 +232,16 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     first = edge_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle)
     if first is not None and first < EDGE_REJECT:
         return None  # texture of the pattern's coarse shape without its edges: not worth a review row
-    # only a hit that could be validated is worth a shadow fit
+    # a shadow fit only where the target's edges are there
     refine(grey, plan, hit, shadows=first is None or first >= SHADOW_EDGE)
-    hit.edge = edge_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle)
+    edge = None
     if hit.shadow:
         # a shadow the centre was fitted with costs the plain scores: measure them with it divided out
         clear, ox, oy = deshadowed(grey, hit.x, hit.y, 0.75 * hit.footprint + 8, hit.shadow_params)
         score = disc_score(clear, template, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
         edge = edge_score(clear, template, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
         hit.score = score if score is not None else hit.score
-        hit.edge = edge if edge is not None else hit.edge
+    hit.edge = edge if edge is not None else edge_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle)
     if hit.score < params.min_threshold:
         return None
     mask = plan.templates[hit.template].mask

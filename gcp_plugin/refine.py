@@ -204,10 +204,6 @@ def _shadow_terms(dx, dy, p):
     return 1.0 - depth * cover, np.array(rows)
 
 
-def _shadow_factor(px, py, p):
-    return _shadow_terms(px - p[0], py - p[1], p)[0]
-
-
 class _ShadowModel:
     """Residuals of the shadowed-symmetry model over the half-disc pairs, caching the image samples
     (they depend on the centre only; the shadow factors depend on the offsets from it only)."""
@@ -394,14 +390,11 @@ def deshadowed(grey: np.ndarray, x: float, y: float, reach: float, shadow: np.nd
 def disc_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footprint: float,
                angle: Optional[float]) -> Optional[float]:
     """NCC of the template (turned, scaled to ``footprint``) with the image over the disc at (x, y)."""
-    import cv2
-
     size = max(8, int(round(footprint)))
-    h, w = grey.shape
-    if x - size / 2.0 < 0 or y - size / 2.0 < 0 or x + size / 2.0 > w or y + size / 2.0 > h:
+    patch = _square_about(grey, x, y, size)
+    if patch is None:
         return None
     kern = _kernel(template, size, angle or 0.0, footprint / size)
-    patch = cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (size, size), (x - 0.5, y - 0.5))
     disc = kern != 0
     a = patch[disc].astype(np.float64)
     a -= a.mean()
@@ -618,6 +611,50 @@ def _band_pass(img: np.ndarray, sigma: float) -> np.ndarray:
     return cv2.GaussianBlur(img, (0, 0), sigma) - cv2.GaussianBlur(img, (0, 0), EDGE_RATIO * sigma)
 
 
+def _posed(template: np.ndarray, footprint: float, angle: Optional[float], side: int, border: int) -> np.ndarray:
+    """``template`` turned by ``angle`` and scaled so its shorter side is ``footprint`` px, centred on a
+    ``side`` px square (outside it: ``border``, an OpenCV border mode)."""
+    import cv2
+
+    th, tw = template.shape
+    scale = footprint / float(min(th, tw))
+    src = template if scale >= 0.75 else cv2.GaussianBlur(template, (0, 0), round(0.5 / scale, 2))
+    mat = _pose_matrix(template.shape, scale, angle, side)
+    return cv2.warpAffine(src, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=border)
+
+
+def _pose_matrix(shape, scale: float, angle: Optional[float], side: int) -> np.ndarray:
+    import cv2
+
+    th, tw = shape
+    mat = cv2.getRotationMatrix2D((tw / 2.0 - 0.5, th / 2.0 - 0.5), -(angle or 0.0), scale)
+    mat[0, 2] += side / 2.0 - tw / 2.0
+    mat[1, 2] += side / 2.0 - th / 2.0
+    return mat
+
+
+def _square_about(grey: np.ndarray, x: float, y: float, side: int) -> Optional[np.ndarray]:
+    """The ``side`` px square of ``grey`` centred on (x, y) (sub-pixel), or None if it leaves ``grey``."""
+    import cv2
+
+    h, w = grey.shape
+    if x - side / 2.0 < 0 or y - side / 2.0 < 0 or x + side / 2.0 > w or y + side / 2.0 > h:
+        return None
+    return cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (side, side), (x - 0.5, y - 0.5))
+
+
+def _ncc(a: np.ndarray, b: np.ndarray, flat_below: float = 0.0) -> Optional[float]:
+    """NCC of two sample vectors; None when ``b`` varies less than ``flat_below`` (its sum of squared
+    deviations) or either is constant."""
+    a = a.astype(np.float64) - a.mean()
+    b = b.astype(np.float64) - b.mean()
+    bb = float(b @ b)
+    if bb < flat_below:
+        return None
+    den = math.sqrt(float(a @ a) * bb)
+    return float(a @ b) / den if den > 0 else None
+
+
 def edge_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footprint: float,
                angle: Optional[float]) -> Optional[float]:
     """NCC between the band-passed image and the band-passed template (turned by ``angle``, scaled to
@@ -637,21 +674,12 @@ def edge_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footp
         return None
     pad = int(min(math.ceil(3.0 * EDGE_RATIO * sigma), math.floor(room)))
     side = size + 2 * pad
-    patch = cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (side, side), (x - 0.5, y - 0.5))
-    th, tw = template.shape
-    scale = footprint / float(min(th, tw))
-    src = template if scale >= 0.75 else cv2.GaussianBlur(template, (0, 0), round(0.5 / scale, 2))
-    mat = cv2.getRotationMatrix2D((tw / 2.0 - 0.5, th / 2.0 - 0.5), -(angle or 0.0), scale)
-    mat[0, 2] += side / 2.0 - tw / 2.0
-    mat[1, 2] += side / 2.0 - th / 2.0
-    kern = cv2.warpAffine(src, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    patch = _square_about(grey, x, y, side)
+    kern = _posed(template, footprint, angle, side, cv2.BORDER_REPLICATE)
     disc = _disc(size)
-    a = _band_pass(patch, sigma)[pad:pad + size, pad:pad + size][disc].astype(np.float64)
-    b = _band_pass(kern, sigma)[pad:pad + size, pad:pad + size][disc].astype(np.float64)
-    a -= a.mean()
-    b -= b.mean()
-    den = math.sqrt(float(a @ a) * float(b @ b))
-    return float(a @ b) / den if den > 0 else None
+    a = _band_pass(patch, sigma)[pad:pad + size, pad:pad + size][disc]
+    b = _band_pass(kern, sigma)[pad:pad + size, pad:pad + size][disc]
+    return _ncc(a, b)
 
 
 # The corners must carry a pattern to be checked: a deviation of at least this share of the
@@ -671,19 +699,13 @@ def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarr
     the image."""
     import cv2
 
-
     th, tw = template.shape
-    base = float(min(th, tw))
-    scale = footprint / base
     side = int(math.ceil(footprint * math.sqrt(2.0))) + 4
-    h, w = grey.shape
-    if x - side / 2.0 < 0 or y - side / 2.0 < 0 or x + side / 2.0 > w or y + side / 2.0 > h:
+    patch = _square_about(grey, x, y, side)
+    if patch is None:
         return None
-    mat = cv2.getRotationMatrix2D((tw / 2.0 - 0.5, th / 2.0 - 0.5), -(angle or 0.0), scale)
-    mat[0, 2] += side / 2.0 - tw / 2.0
-    mat[1, 2] += side / 2.0 - th / 2.0
-    src = template if scale >= 0.75 else cv2.GaussianBlur(template, (0, 0), round(0.5 / scale, 2))
-    model = cv2.warpAffine(src, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT)
+    model = _posed(template, footprint, angle, side, cv2.BORDER_CONSTANT)
+    mat = _pose_matrix(template.shape, footprint / float(min(th, tw)), angle, side)
     inside = np.ones((th, tw), np.uint8) if mask is None else mask.astype(np.uint8)
     # shrink the target's area by a pixel so no sample straddles its outline
     inside = cv2.erode(inside, np.ones((3, 3), np.uint8), borderType=cv2.BORDER_CONSTANT, borderValue=0)
@@ -693,16 +715,13 @@ def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarr
     region &= np.hypot(xx - side / 2.0, yy - side / 2.0) > EXTENT_REACH * footprint / 2.0 + 1.0
     if region.sum() < 6:
         return None
-    patch = cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (side, side), (x - 0.5, y - 0.5))
-    a = patch[region].astype(np.float64)
-    b = model[region].astype(np.float64)
-    a -= a.mean()
-    b -= b.mean()
-    bb = float(b @ b)
-    if bb < (EXTENT_CONTRAST ** 2) * b.size * float(np.var(template)):
-        return None  # the corners are (nearly) flat in the template, e.g. a plate: nothing to tell
-    den = math.sqrt(float(a @ a) * bb)
-    return float(a @ b) / den if den > 0 else None
+    # None when the corners are (nearly) flat in the template, e.g. a plate: nothing to tell
+    return _ncc(patch[region], model[region], _flat_below(template, int(region.sum())))
+
+
+def _flat_below(template: np.ndarray, n: int) -> float:
+    """The squared deviation, over ``n`` samples, below which a part of ``template`` counts as flat."""
+    return (EXTENT_CONTRAST ** 2) * n * float(np.var(template))
 
 
 # Beyond a target's outline lies its ground: a template drawn to its outline (a built-in model, a
@@ -721,33 +740,19 @@ def continuation_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np
 
     if mask is not None:
         return None
-    th, tw = template.shape
-    scale = footprint / float(min(th, tw))
     outer = footprint * (1.0 + 2.0 * CONTINUATION_RING)
     side = int(math.ceil(outer * math.sqrt(2.0))) + 4
-    h, w = grey.shape
-    if x - side / 2.0 < 0 or y - side / 2.0 < 0 or x + side / 2.0 > w or y + side / 2.0 > h:
+    patch = _square_about(grey, x, y, side)
+    if patch is None:
         return None
-    mat = cv2.getRotationMatrix2D((tw / 2.0 - 0.5, th / 2.0 - 0.5), -(angle or 0.0), scale)
-    mat[0, 2] += side / 2.0 - tw / 2.0
-    mat[1, 2] += side / 2.0 - th / 2.0
-    src = template if scale >= 0.75 else cv2.GaussianBlur(template, (0, 0), round(0.5 / scale, 2))
-    model = cv2.warpAffine(src, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    model = _posed(template, footprint, angle, side, cv2.BORDER_REPLICATE)
     yy, xx = np.mgrid[0:side, 0:side] + 0.5
     a = math.radians(angle or 0.0)
     dx, dy = xx - side / 2.0, yy - side / 2.0
     cheb = np.maximum(np.abs(math.cos(a) * dx + math.sin(a) * dy), np.abs(-math.sin(a) * dx + math.cos(a) * dy))
     region = (cheb > footprint / 2.0 + 1.0) & (cheb < outer / 2.0)
-    patch = cv2.getRectSubPix(np.ascontiguousarray(grey, dtype=np.float32), (side, side), (x - 0.5, y - 0.5))
-    p = patch[region].astype(np.float64)
-    m = model[region].astype(np.float64)
-    p -= p.mean()
-    m -= m.mean()
-    mm = float(m @ m)
-    if mm < (EXTENT_CONTRAST ** 2) * m.size * float(np.var(template)):
-        return None  # the template's border is flat (a plate, a ring's surround): nothing carries on
-    den = math.sqrt(float(p @ p) * mm)
-    return float(p @ m) / den if den > 0 else None
+    # None when the template's border is flat (a plate, a ring's surround): nothing carries on
+    return _ncc(patch[region], model[region], _flat_below(template, int(region.sum())))
 
 
 def _kernel(template: np.ndarray, size: int, angle: float, stretch: float) -> np.ndarray:

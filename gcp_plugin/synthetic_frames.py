@@ -78,6 +78,18 @@ class PoseError:
     droll_deg: float = 0.0
 
 
+def random_pose_errors(n: int, seed: int, horizontal_m: float = 3.0) -> List[PoseError]:
+    """``n`` tag errors as a consumer GNSS and IMU make them: ``horizontal_m`` off in a random direction,
+    up to 2 m in height, 2 deg in yaw and 1 deg in pitch and roll (deterministic from ``seed``)."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for _ in range(n):
+        a = rng.uniform(0, 2 * math.pi)
+        out.append(PoseError(horizontal_m * math.cos(a), horizontal_m * math.sin(a), float(rng.uniform(-2, 2)),
+                             float(rng.uniform(-2, 2)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1))))
+    return out
+
+
 @dataclass
 class Frame:
     """A rendered frame: its file, poses, and the truth of every GCP whose target lies wholly inside."""

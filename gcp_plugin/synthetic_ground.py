@@ -378,13 +378,21 @@ def _road(out, g: Ground, road: Road, k: int, lo: int, hi: int, width: int) -> N
         sub[:] = sub * (1 - cc) + tex * cc
 
 
+def _clip(bbox, lo: int, hi: int, width: int) -> Optional[Tuple[int, int, int, int]]:
+    """Rows and columns (r0, r1, c0, c1) of rows lo..hi of a raster ``width`` wide that a bounding box
+    (x0, y0, x1, y1) touches, or None."""
+    x0, y0, x1, y1 = bbox
+    r0, r1 = max(lo, int(math.floor(y0))), min(hi, int(math.ceil(y1)) + 1)
+    c0, c1 = max(0, int(math.floor(x0))), min(width, int(math.ceil(x1)) + 1)
+    return None if r0 >= r1 or c0 >= c1 else (r0, r1, c0, c1)
+
+
 def _paint(out, g: Ground, items: Sequence[Paint], lo: int, hi: int, width: int) -> None:
     for p in items:
-        x0, y0, x1, y1 = p.bbox()
-        r0, r1 = max(lo, int(math.floor(y0))), min(hi, int(math.ceil(y1)) + 1)
-        c0, c1 = max(0, int(math.floor(x0))), min(width, int(math.ceil(x1)) + 1)
-        if r0 >= r1 or c0 >= c1:
+        win = _clip(p.bbox(), lo, hi, width)
+        if win is None:
             continue
+        r0, r1, c0, c1 = win
         rows, cols = np.arange(r0, r1), np.arange(c0, c1)
         cov = p.coverage(cols[None, :] + 0.5, rows[:, None] + 0.5)
         sub = out[r0 - lo:r1 - lo, c0:c1]
@@ -463,11 +471,10 @@ def shade_rows(r0: int, r1: int, width: int, shadows: Sequence[Shadow]) -> np.nd
     """Brightness factors of rows r0..r1 under ``shadows`` (1 in the sun)."""
     out = np.ones((r1 - r0, width))
     for sh in shadows:
-        x0, y0, x1, y1 = sh.bbox()
-        a, b = max(r0, int(math.floor(y0))), min(r1, int(math.ceil(y1)) + 1)
-        c0, c1 = max(0, int(math.floor(x0))), min(width, int(math.ceil(x1)) + 1)
-        if a >= b or c0 >= c1:
+        win = _clip(sh.bbox(), r0, r1, width)
+        if win is None:
             continue
+        a, b, c0, c1 = win
         sub = out[a - r0:b - r0, c0:c1]
         np.minimum(sub, sh.shade(np.arange(c0, c1)[None, :] + 0.5, np.arange(a, b)[:, None] + 0.5), out=sub)
     return out

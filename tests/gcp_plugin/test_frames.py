@@ -20,16 +20,6 @@ CRS = "EPSG:32633"
 CENTRE = (650000.0, 5000000.0)
 
 
-def _errors(n, seed, horizontal=3.0):
-    rng = np.random.default_rng(seed)
-    out = []
-    for _ in range(n):
-        a = rng.uniform(0, 2 * math.pi)
-        out.append(sf.PoseError(horizontal * math.cos(a), horizontal * math.sin(a), float(rng.uniform(-2, 2)),
-                                float(rng.uniform(-2, 2)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1))))
-    return out
-
-
 @pytest.fixture(scope="module")
 def block(tmp_path_factory):
     """Six frames (nadir and pitch -80, GNSS errors of 3 m), six GCPs, a decoy target, distractors."""
@@ -39,7 +29,7 @@ def block(tmp_path_factory):
     poses = sf.flight(scene, CENTRE, 40.0, 1400.0, 1000, 700, rows=2, cols=3, step_m=(8.0, 8.0),
                       pitches=(-90.0, -80.0), seed=11)
     frames = [sf.write_frame(str(d / f"DJI_{k:04d}.JPG"), scene, p, e)
-              for k, (p, e) in enumerate(zip(poses, _errors(len(poses), 11)))]
+              for k, (p, e) in enumerate(zip(poses, sf.random_pose_errors(len(poses), 11)))]
     sf.write_survey(str(d / "gcps.csv"), scene)
     return d, scene, frames
 
@@ -242,7 +232,7 @@ def test_coded_targets_tied_by_id_and_checked_by_position(tmp_path):
     poses = sf.flight(scene, CENTRE, 30.0, 1400.0, 1000, 700, rows=2, cols=2, step_m=(4.0, 4.0),
                       pitches=(-90.0, -80.0), seed=3)
     frames = [sf.write_frame(str(tmp_path / f"DJI_{k:04d}.JPG"), scene, p, e)
-              for k, (p, e) in enumerate(zip(poses, _errors(len(poses), 3)))]
+              for k, (p, e) in enumerate(zip(poses, sf.random_pose_errors(len(poses), 3)))]
     sf.write_survey(str(tmp_path / "gcps.csv"), scene)
     survey = read_survey(str(tmp_path / "gcps.csv"), CRS)
     result = run_frames([str(tmp_path)], [], survey, FramesParams(coded="aruco_4x4_50", target_size_m=1.0))

@@ -27,16 +27,6 @@ CUT_OFFSET = (2, -1)  # px: the cut's centre is this far from the target's centr
 TOL_PX = 0.5
 
 
-def _errors(n, seed, horizontal=3.0):
-    rng = np.random.default_rng(seed)
-    out = []
-    for _ in range(n):
-        a = rng.uniform(0, 2 * math.pi)
-        out.append(sf.PoseError(horizontal * math.cos(a), horizontal * math.sin(a), float(rng.uniform(-2, 2)),
-                                float(rng.uniform(-2, 2)), float(rng.uniform(-1, 1)), float(rng.uniform(-1, 1))))
-    return out
-
-
 def cut_template(frame: sf.Frame, scene: sf.Scene, path: str, side_factor: float = CUT_SIDE,
                  offset=CUT_OFFSET) -> dict:
     """Cut a square PNG from ``frame`` around the GCP nearest its centre, ``offset`` px off; returns
@@ -68,7 +58,7 @@ def runs(tmp_path_factory):
     poses = sf.flight(scene, CENTRE, 40.0, 1400.0, 1000, 700, rows=2, cols=3, step_m=(8.0, 8.0),
                       pitches=(-90.0, -80.0), seed=11)
     frames = [sf.write_frame(str(d / f"DJI_{k:04d}.JPG"), scene, p, e)
-              for k, (p, e) in enumerate(zip(poses, _errors(len(poses), 11)))]
+              for k, (p, e) in enumerate(zip(poses, sf.random_pose_errors(len(poses), 11)))]
     sf.write_survey(str(d / "gcps.csv"), scene)
     cut = cut_template(frames[0], scene, str(d.parent / "handcut.png"))  # outside the frames folder
     survey = read_survey(str(d / "gcps.csv"), CRS, "orthometric")
