@@ -244,6 +244,13 @@ class SearchPlan:
     def largest_footprint(self) -> float:
         return max(s.full_size for s in self.searches)
 
+    def footprint_range(self, template: int) -> Tuple[float, float]:
+        """The smallest and largest footprint (px) searched for ``template``, widened by what the
+        verification's scale scan reaches (half a SCALE_RATIO step either way)."""
+        sizes = [s.full_size for s in self.searches if s.template == template]
+        reach = math.sqrt(SCALE_RATIO)
+        return min(sizes) / reach, max(sizes) * reach
+
     def point_symmetric(self, template: int) -> bool:
         return self.orders[template] in (0, 2, 4)
 

@@ -234,7 +234,7 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
         return None  # texture of the pattern's coarse shape without its edges: not worth a review row
     # a shadow fit only where the target's edges are there
     refine(grey, plan, hit, shadows=first is None or first >= SHADOW_EDGE)
-    edge = None
+    edge = clear = None
     if hit.shadow:
         # a shadow the centre was fitted with costs the plain scores: measure them with it divided out
         clear, ox, oy = deshadowed(grey, hit.x, hit.y, 0.75 * hit.footprint + 8, hit.shadow_params)
@@ -248,12 +248,23 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     hit.continuation = continuation_score(grey, template, mask, hit.x, hit.y, hit.footprint, hit.angle)
     if hit.continuation is not None and hit.continuation > MAX_CONTINUATION_SCORE:
         _grow(grey, template, mask, hit)
-    hit.extent = extent_score(grey, template, mask, hit.x, hit.y, hit.footprint, hit.angle)
+    # SCALES says how large the targets are: a match of another size (a dash matched as a tiny
+    # checker, the inner part of a larger look-alike) is not one of them
+    smallest, largest = plan.footprint_range(hit.template)
+    if not smallest <= hit.footprint <= largest:
+        return None
+    if clear is not None:  # the corners' pattern too, with the fitted shadow divided out
+        hit.extent = extent_score(clear, template, mask, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
+    else:
+        hit.extent = extent_score(grey, template, mask, hit.x, hit.y, hit.footprint, hit.angle)
     hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
     return hit
 
 
 GROW_STEP, GROW_MAX = 1.08, 3.0  # growth of self-similar matches: steps, and how far at most
+# The score a growth step may lose: SCALE_TIE, and more on a small target, whose disc gains a ring of
+# blurred outline and a pixel of rounding at every step (0.04 from 11.5 to 13.5 px on a 13.5 px checker).
+GROW_TIE_PX = 0.5
 
 
 def _grow(grey, template, mask, hit: Candidate) -> None:
@@ -265,7 +276,7 @@ def _grow(grey, template, mask, hit: Candidate) -> None:
         factor *= GROW_STEP
         footprint = hit.footprint * factor
         score = disc_score(grey, template, hit.x, hit.y, footprint, hit.angle)
-        if score is None or score < hit.score - SCALE_TIE:
+        if score is None or score < hit.score - SCALE_TIE - GROW_TIE_PX / footprint:
             return
         continuation = continuation_score(grey, template, mask, hit.x, hit.y, footprint, hit.angle)
         if continuation is None or continuation <= MAX_CONTINUATION_SCORE:

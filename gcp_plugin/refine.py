@@ -686,6 +686,7 @@ def edge_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footp
 # template's own (a checker's quadrants reach its corners; a plate or a ring's surround is flat).
 EXTENT_CONTRAST = 0.4
 EXTENT_REACH = 1.06  # the corners' part checked starts this far out, in disc radii
+EXTENT_BLUR = 0.8  # px, the blur the corners' model is given
 
 
 def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarray], x: float, y: float,
@@ -704,19 +705,38 @@ def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarr
     patch = _square_about(grey, x, y, side)
     if patch is None:
         return None
-    model = _posed(template, footprint, angle, side, cv2.BORDER_CONSTANT)
+    # blurred as an orthophoto is (resampling, optics): a corner's tip is next to the outline on two
+    # sides, and its contrast in the image is what blur leaves of it
+    model = cv2.GaussianBlur(_posed(template, footprint, angle, side, cv2.BORDER_CONSTANT), (0, 0), EXTENT_BLUR)
     mat = _pose_matrix(template.shape, footprint / float(min(th, tw)), angle, side)
     inside = np.ones((th, tw), np.uint8) if mask is None else mask.astype(np.uint8)
-    # shrink the target's area by a pixel so no sample straddles its outline
-    inside = cv2.erode(inside, np.ones((3, 3), np.uint8), borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    # the target's area, less the image pixels its outline cuts (measured in the image: a small
+    # template's pixel is larger than the image's, and a small target's corners are all there is)
     region = cv2.warpAffine(inside * 255, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT) > 250
     yy, xx = np.mgrid[0:side, 0:side] + 0.5
     # the outer part of the corners only: next to the disc a look-alike of the disc's size still is there
-    region &= np.hypot(xx - side / 2.0, yy - side / 2.0) > EXTENT_REACH * footprint / 2.0 + 1.0
+    radius = np.hypot(xx - side / 2.0, yy - side / 2.0)
+    disc = region & (radius < footprint / 2.0 - 0.5)
+    region &= radius > EXTENT_REACH * footprint / 2.0 + 0.5
     if region.sum() < 6:
         return None
     # None when the corners are (nearly) flat in the template, e.g. a plate: nothing to tell
-    return _ncc(patch[region], model[region], _flat_below(template, int(region.sum())))
+    ncc = _ncc(patch[region], model[region], _flat_below(template, int(region.sum())))
+    if ncc is None:
+        return None
+    # NCC is blind to gain: ground that happens to be a little darker by the dark corners than by
+    # the light ones correlates as well as paint does. The target's corners are painted as its disc
+    # is: their contrast, measured in the disc's, counts too (a share, at most 1).
+    gain = _gain(patch[region], model[region]) / max(_gain(patch[disc], model[disc]), 1e-6)
+    return min(ncc, max(-1.0, min(1.0, gain)))
+
+
+def _gain(a: np.ndarray, b: np.ndarray) -> float:
+    """Least-squares slope of ``a`` on ``b`` (both sample vectors)."""
+    a = a.astype(np.float64) - a.mean()
+    b = b.astype(np.float64) - b.mean()
+    bb = float(b @ b)
+    return float(a @ b) / bb if bb > 0 else 0.0
 
 
 def _flat_below(template: np.ndarray, n: int) -> float:

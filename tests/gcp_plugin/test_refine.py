@@ -163,6 +163,36 @@ def test_extent_score_tells_a_checker_from_a_bowtie_of_the_same_disc():
     assert extent_score(img, plate, None, 48.0, 48.0, 46.0, 0.0) is None
 
 
+@pytest.mark.parametrize("side, footprint", [(40.0, 36.0), (22.0, 20.0)])
+def test_extent_score_weighs_the_corners_contrast_against_the_disc(side, footprint):
+    """Ground a few grey levels darker by a bowtie's dark triangles than by its light ones correlates
+    with a checker's corners as well as paint does; its contrast is a tenth of the disc's."""
+    from gcp_detect.gcp_plugin.gate import MIN_EXTENT_SCORE
+    from gcp_detect.gcp_plugin.refine import disc_score, extent_score
+
+    template = render_target("checkerboard", 32)
+    yy, xx = np.mgrid[0:96, 0:96] + 0.5
+    dx, dy = xx - 48.0, yy - 48.0
+    h = side / 2.0
+    inside = (np.abs(dx) < h) & (np.abs(dy) < h)
+    ground = np.where(np.abs(dx) > np.abs(dy), 100.0, 112.0)  # darker left and right, by the dark triangles
+    bowtie = np.where(inside, np.where(np.abs(dx) > np.abs(dy), 30.0, 230.0), ground)
+    bowtie = (bowtie + np.random.default_rng(5).normal(0, 1.0, bowtie.shape)).astype(np.float32)
+    # the checker turned 45 degrees has its dark quadrants on the bowtie's dark triangles
+    angle = max((45.0, 135.0), key=lambda a: disc_score(bowtie, template, 48.0, 48.0, footprint, a))
+    assert disc_score(bowtie, template, 48.0, 48.0, footprint, angle) > 0.95
+    score = extent_score(bowtie, template, None, 48.0, 48.0, footprint, angle)
+    assert score is not None and score < MIN_EXTENT_SCORE
+    # NCC alone is fooled: the corners' shape agrees (the contrast taken as the disc's)
+    from gcp_detect.gcp_plugin import refine as refine_module
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(refine_module, "_gain", lambda a, b: 1.0)
+        assert extent_score(bowtie, template, None, 48.0, 48.0, footprint, angle) > MIN_EXTENT_SCORE
+    # a real checker of that size on a plate passes
+    img = synthetic.render_array(96, 96, [Shape("checker", 48.0, 48.0, footprint, 0.0, border=4.0)], seed=2)
+    assert extent_score(img, template, None, 48.0, 48.0, footprint, 0.0) > 0.8
+
+
 def test_a_pattern_going_on_past_the_outline_is_a_larger_look_alike():
     from gcp_detect.gcp_plugin.gate import MAX_CONTINUATION_SCORE
     from gcp_detect.gcp_plugin.refine import continuation_score, extent_score
