@@ -134,10 +134,11 @@ GROUND_SCENES = (
 GROUND_SCALES = "0.6:1.6"
 
 
-def ground_scales(scene) -> str:
-    """SCALES as a user sets them for the scene's size band around the template: 0.6:1.6, wider if needed."""
+def ground_scales(scene, mid=None) -> str:
+    """SCALES as a user sets them for the scene's size band around the template's target (``mid`` px,
+    default the band's middle): 0.6:1.6, wider if needed."""
     lo, hi = scene.size_band_px
-    mid = scene.mid_size_px
+    mid = scene.mid_size_px if mid is None else mid
     a = min(0.6, math.floor(20 * 0.95 * lo / mid) / 20)
     b = max(1.6, math.ceil(20 * 1.05 * hi / mid) / 20)
     return f"{a:g}:{b:g}"
@@ -145,7 +146,8 @@ KIND_TEMPLATE = {"checker": "checkerboard"}  # scene kind -> built-in target nam
 
 
 def ground_templates(scene, path):
-    """(label, template image) of the three template sources for one rendered preset scene."""
+    """(label, template image, SCALES) of the three template sources for one rendered preset scene:
+    SCALES relative to the target each template holds (a cut holds the target it was cut from)."""
     mid = scene.mid_size_px
     kind = scene.kind
     builtin = render_target(KIND_TEMPLATE.get(kind, kind), int(round(mid)))
@@ -155,9 +157,9 @@ def ground_templates(scene, path):
     pick = next(t for t, tr in zip(scene.targets, scene.truth) if not tr.shadowed)
     cut = sg.random_cut(path, pick, seed=scene.seed * 1000 + zlib.crc32(scene.name.encode()) % 1000)  # a margin and shift per scene
     return [
-        (f"built-in {KIND_TEMPLATE.get(kind, kind)} {int(round(mid))} px", builtin),
-        (f"clean, flat margin {level:.0f} ({clean.shape[0]} px)", clean),
-        (f"cut {cut.side} px, off ({cut.offset[0]:+.1f}, {cut.offset[1]:+.1f})", cut.image),
+        (f"built-in {KIND_TEMPLATE.get(kind, kind)} {int(round(mid))} px", builtin, ground_scales(scene)),
+        (f"clean, flat margin {level:.0f} ({clean.shape[0]} px)", clean, ground_scales(scene)),
+        (f"cut {cut.side} px, off ({cut.offset[0]:+.1f}, {cut.offset[1]:+.1f})", cut.image, ground_scales(scene, pick.size)),
     ]
 
 
@@ -222,9 +224,8 @@ def run_ground(args):
             g = src.read(window=Window(0, 0, w, w)).astype(np.float64)
             g = 0.299 * g[0] + 0.587 * g[1] + 0.114 * g[2]
         textures.append((name, scene.ground.kind, sg.band_std(g), t_render, len(scene.targets), int(scene.shadowed.sum())))
-        for label, tpl in ground_templates(scene, path):
+        for label, tpl, scales in ground_templates(scene, path):
             t = time.perf_counter()
-            scales = ground_scales(scene)
             res = run_detection([path], [make_template("target", tpl)], DetectParams(scales=parse_scales(scales)),
                                 hash_inputs=False)
             t_engine = time.perf_counter() - t

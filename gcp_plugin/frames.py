@@ -771,7 +771,8 @@ def _gate_reasons(c, min_threshold: float) -> List[str]:
     from .gate import weak
 
     reasons = []
-    if weak(c.score, c.sigma_px, c.symmetry, c.edge, min_threshold, c.shadow, c.extent, c.continuation):
+    if weak(c.score, c.sigma_px, c.symmetry, c.edge, min_threshold, c.shadow, c.extent, c.continuation,
+            None if c.marker_id is not None else c.footprint):
         reasons.append("low_confidence")
     if c.ambiguous:
         reasons.append("ambiguous")
@@ -811,6 +812,7 @@ def _records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, cands, a
             template=params.coded if coded else (plan.templates[c.template].name if plan else ""),
             angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge,
             extent_score=c.extent, continuation_score=c.continuation, shadow_edge=c.shadow, ambiguous=c.ambiguous,
+            footprint_px=None if coded else float(c.footprint),
             valid_fraction=c.valid_fraction, flood=bool(getattr(c, "flooded", False)),
             marker_id=str(c.marker_id) if coded else None, target_crs=label,
         )

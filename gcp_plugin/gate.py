@@ -30,8 +30,8 @@ MAX_SIGMA_PX = 0.5
 MIN_SYMMETRY = 0.99
 # A centre fitted with a shadow edge (refine.shadowed_centre) is trusted when the model explains the
 # target almost entirely and its (inflated, see there) sigma is small: measured errors stay under
-# 0.07 px then.
-MIN_SHADOW_SYMMETRY, MAX_SHADOW_SIGMA_PX = 0.995, 0.075
+# 0.08 px then (on the ordinary-ground benchmark; at a symmetry of 0.995 one was 0.125 px off).
+MIN_SHADOW_SYMMETRY, MAX_SHADOW_SIGMA_PX = 0.996, 0.075
 # The target's own edges must be there: NCC of the band-passed pattern (refine.edge_score). Texture
 # that happens to share the pattern's coarse shape (a saddle of grass clumps looks like a checker)
 # has no sharp edges where the pattern has them.
@@ -46,12 +46,21 @@ MIN_EXTENT_SCORE = 0.5
 MAX_CONTINUATION_SCORE = 0.5
 
 
+# A target under SMALL_FOOTPRINT_PX across has few pixels to tell it from paint and texture (the gap
+# between two road dashes on grass scores 0.85 as a 13 px checker, with its edges, corners and
+# symmetry all just passing); such a hit needs a score of MIN_SMALL_SCORE. Small targets that are
+# there score 0.9 and more, blurred, noisy and JPEG-compressed (benchmarks/accuracy.py --only ground).
+SMALL_FOOTPRINT_PX, MIN_SMALL_SCORE = 16.0, 0.88
+
+
 def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bool = False,
-         extent_score=None, continuation_score=None) -> bool:
+         extent_score=None, continuation_score=None, footprint_px=None) -> bool:
     """Whether a verified hit is too weak, uncertain, asymmetric or blunt to validate."""
+    small = footprint_px is not None and footprint_px < SMALL_FOOTPRINT_PX
     return (
         score is None
         or score < min_threshold + LOW_CONFIDENCE_MARGIN
+        or (small and score < MIN_SMALL_SCORE)
         or sigma_px is None
         or sigma_px > (MAX_SHADOW_SIGMA_PX if shadow else MAX_SIGMA_PX)
         or (symmetry is not None and symmetry < (MIN_SHADOW_SYMMETRY if shadow else MIN_SYMMETRY))
@@ -195,7 +204,7 @@ def apply_gate(records: Sequence[Detection], georef=None, aoi: Optional[Aoi] = N
         if aoi_ok is not None and not aoi_ok[i]:
             reasons.append("outside_aoi")
         if weak(r.score, r.sigma_px, r.symmetry, r.edge_score, min_threshold, r.shadow_edge, r.extent_score,
-                r.continuation_score):
+                r.continuation_score, r.footprint_px):
             reasons.append("low_confidence")
         if r.ambiguous:
             reasons.append("ambiguous")

@@ -238,9 +238,17 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     if hit.shadow:
         # a shadow the centre was fitted with costs the plain scores: measure them with it divided out
         clear, ox, oy = deshadowed(grey, hit.x, hit.y, 0.75 * hit.footprint + 8, hit.shadow_params)
+        # The model is fitted near the centre (see refine): divided out further away, where a bent or
+        # banded shadow may go on otherwise, it can cost more than the shadow did. A shadow only
+        # changes brightness, so the target scores at least what either measurement shows.
         score = disc_score(clear, template, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
         edge = edge_score(clear, template, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
-        hit.score = score if score is not None else hit.score
+        hit.score = max(score, hit.score) if score is not None else hit.score
+        if edge is not None and first is not None:
+            edge = max(edge, first)
+    smallest, largest = plan.footprint_range(hit.template)
+    if not hit.shadow and _extend(grey, template, hit, largest):
+        edge = None  # measured again at the size found
     hit.edge = edge if edge is not None else edge_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle)
     if hit.score < params.min_threshold:
         return None
@@ -250,13 +258,13 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
         _grow(grey, template, mask, hit)
     # SCALES says how large the targets are: a match of another size (a dash matched as a tiny
     # checker, the inner part of a larger look-alike) is not one of them
-    smallest, largest = plan.footprint_range(hit.template)
     if not smallest <= hit.footprint <= largest:
         return None
-    if clear is not None:  # the corners' pattern too, with the fitted shadow divided out
-        hit.extent = extent_score(clear, template, mask, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
-    else:
-        hit.extent = extent_score(grey, template, mask, hit.x, hit.y, hit.footprint, hit.angle)
+    hit.extent = extent_score(grey, template, mask, hit.x, hit.y, hit.footprint, hit.angle)
+    if clear is not None:  # the corners' pattern too, with the fitted shadow divided out (as above)
+        clear_extent = extent_score(clear, template, mask, hit.x - ox, hit.y - oy, hit.footprint, hit.angle)
+        if clear_extent is not None and hit.extent is not None:
+            hit.extent = max(hit.extent, clear_extent)
     hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
     return hit
 
@@ -265,6 +273,33 @@ GROW_STEP, GROW_MAX = 1.08, 3.0  # growth of self-similar matches: steps, and ho
 # The score a growth step may lose: SCALE_TIE, and more on a small target, whose disc gains a ring of
 # blurred outline and a pixel of rounding at every step (0.04 from 11.5 to 13.5 px on a 13.5 px checker).
 GROW_TIE_PX = 0.5
+
+
+# A step of _extend may cost this much of the best score, far less than verification's SCALE_TIE:
+# a ring of plate or ground beyond a checker costs it 0.005-0.01 per 8 % step, so only a pattern
+# that truly goes on (a bowtie matched at 0.8 of its size keeps 0.999) is carried further.
+EXTEND_TIE = 0.003
+
+
+def _extend(grey, template, hit: Candidate, largest: float) -> bool:
+    """Verification's rule (of near-equal scores the largest scale), carried on past its scan, which
+    reaches 1.15x the coarse scale: a self-similar pattern (a checker, a bowtie of triangles) matches
+    at every size inside itself, and its own size is where the score gives way. A look-alike larger
+    than the target is then measured (extent, continuation) at its own size. True when it grew."""
+    best = disc_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle)
+    if best is None:
+        return False
+    footprint = hit.footprint
+    while footprint * GROW_STEP <= largest:
+        score = disc_score(grey, template, hit.x, hit.y, footprint * GROW_STEP, hit.angle)
+        if score is None or score < best - EXTEND_TIE:
+            break
+        footprint *= GROW_STEP
+        best = max(best, score)
+    if footprint == hit.footprint:
+        return False
+    hit.scale, hit.footprint = hit.scale * footprint / hit.footprint, footprint
+    return True
 
 
 def _grow(grey, template, mask, hit: Candidate) -> None:
@@ -404,7 +439,7 @@ def _records(job: _FileJob, cands: List[Candidate], plan: Optional[SearchPlan], 
             template=params.coded if coded else plan.templates[c.template].name,
             angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge, extent_score=c.extent,
             continuation_score=c.continuation, shadow_edge=c.shadow,
-            ambiguous=c.ambiguous,
+            footprint_px=None if coded else float(c.footprint), ambiguous=c.ambiguous,
             valid_fraction=c.valid_fraction, flood=c.flooded,
             marker_id=str(c.marker_id) if coded else None,
             gcp_name=gcp_name(c.marker_id, params.gcp_pattern, params.id_mapping) if coded else None,

@@ -55,6 +55,8 @@ class Detection:
     continuation_score: Optional[float] = None
     # The centre was fitted with a straight shadow edge across the target (refine.shadowed_centre)
     shadow_edge: bool = False
+    # Side of the matched target in the image, px (None for coded markers and markers an operator added)
+    footprint_px: Optional[float] = None
     ambiguous: bool = False
     valid_fraction: Optional[float] = None
     flood: bool = False  # the tile held more look-alikes than were verified (a warning, never a reason)

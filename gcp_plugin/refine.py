@@ -713,6 +713,11 @@ def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarr
     # the target's area, less the image pixels its outline cuts (measured in the image: a small
     # template's pixel is larger than the image's, and a small target's corners are all there is)
     region = cv2.warpAffine(inside * 255, mat, (side, side), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT) > 250
+    if mask is not None:
+        # a crop's support is found to a pixel or so (support.py), and its outline is blurred with
+        # the ground of the place it was cut from, which no other target shares: two pixels more
+        region = cv2.erode(region.astype(np.uint8), np.ones((5, 5), np.uint8), borderType=cv2.BORDER_CONSTANT,
+                           borderValue=0) > 0
     yy, xx = np.mgrid[0:side, 0:side] + 0.5
     # the outer part of the corners only: next to the disc a look-alike of the disc's size still is there
     radius = np.hypot(xx - side / 2.0, yy - side / 2.0)

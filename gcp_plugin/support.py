@@ -313,9 +313,11 @@ def prepare_template(template: Template) -> Tuple[Template, dict]:
             or abs(sup.centre[1] - template.image.shape[0] / 2.0) > 0.25:
         image = cv2.getRectSubPix(template.image, (size, size), (sup.centre[0] - 0.5, sup.centre[1] - 0.5))
         # the outline (without the pad past it) at its heading; a circle's has no corners to check
-        mask = None if sup.heading_deg is None else _square_mask(size, sup.side - OUTLINE_PAD, sup.heading_deg)
-        if sup.heading_deg is None and sup.cropped:
+        # (an empty mask: the crop's corners are the ground of the place it was cut from)
+        if sup.heading_deg is None:
             mask = np.zeros((size, size), dtype=bool)
+        else:
+            mask = _square_mask(size, sup.side - OUTLINE_PAD, sup.heading_deg)
         note["used"] = f"the crop's target support, {size} px around its centre"
     else:
         note["used"] = "the whole template"
