@@ -40,6 +40,7 @@ from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
+from .control import is_control
 from .errors import CrsError, InputError
 from .records import REASONS, REVIEW, VALIDATED, Detection
 from .survey import Survey, SurveyPoint
@@ -84,8 +85,9 @@ class Association:
 
     @property
     def exportable(self) -> List[Match]:
-        """The control the exports write: matches whose detection is validated."""
-        return [m for m in self.matches if m.validated]
+        """The control the exports write: matches whose detection is control (:func:`control.is_control`:
+        in a run, where no operator has decided yet, the validated ones)."""
+        return [m for m in self.matches if is_control(m.detection.status)]
 
     def to_dict(self) -> dict:
         """A JSON-ready summary for the audit log (unknown values are None, never 0)."""

@@ -10,8 +10,9 @@ from dataclasses import dataclass, field
 from typing import Dict, Iterable, List, Optional, Sequence
 
 from .atomic import atomic_open
+from .control import is_control
 from .errors import InputError, OutputError
-from .records import VALIDATED, Detection
+from .records import Detection
 
 CSV_FIELDS = (
     "image_path", "pixel_x", "pixel_y", "projected_x", "projected_y", "target_crs",
@@ -168,10 +169,10 @@ def _crs(crs):
 
 
 def _control(matches: Sequence, fmt: str) -> List:
-    """The matches to export, in the order given; anything not validated is refused."""
+    """The matches to export, in the order given; anything that is not control is refused."""
     rows = list(matches)
     for m in rows:
-        if m.detection.status != VALIDATED:
+        if not is_control(m.detection.status):
             raise OutputError(
                 f"{fmt}: marker {m.point.name} in {m.detection.file} is {m.detection.status} "
                 f"({m.detection.reason}); export only validated control (Association.exportable)"

@@ -1,12 +1,13 @@
 """gcp:accuracyreport — the page an auditor reads: RMSE, NSSDA 95 %, a table, chips and residual vectors."""
 
 from qgis.core import (
+    QgsProcessingException,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterString,
 )
 
-from .base import SOURCE_POINT, GcpAlgorithm, engine_errors
+from .base import SOURCE_POINT, GcpAlgorithm, engine_errors, marker_layer, same_layer
 from .features import control_from_layers, operator_control
 
 
@@ -22,8 +23,11 @@ class AccuracyReportAlgorithm(GcpAlgorithm):
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS's name)
-        self.add(QgsProcessingParameterFeatureSource("VALIDATED", self.tr("Validated markers"), [SOURCE_POINT]),
-                 "The VALIDATED layer of Detect GCP targets (run with surveyed GCPs).")
+        # Optional only so that no layer is pre-selected (the active layer may be REVIEW): it is required.
+        self.add(QgsProcessingParameterFeatureSource("VALIDATED", self.tr("Validated markers"), [SOURCE_POINT],
+                                                     optional=True),
+                 "The VALIDATED layer of Detect GCP targets (run with surveyed GCPs); required. A layer holding "
+                 "review rows nobody accepted (such as REVIEW) is refused.")
         self.add(QgsProcessingParameterFeatureSource("REVIEW", self.tr("Reviewed markers"), [SOURCE_POINT],
                                                      optional=True),
                  "The edited REVIEW layer: markers ticked 'accept' are included.")
@@ -35,11 +39,14 @@ class AccuracyReportAlgorithm(GcpAlgorithm):
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS's name)
         from ..gcp_plugin.report import write_report
 
-        validated = self.parameterAsSource(parameters, "VALIDATED", context)
-        review = self.parameterAsSource(parameters, "REVIEW", context)
+        validated, validated_label = marker_layer(self, parameters, "VALIDATED", context)
+        review, review_label = marker_layer(self, parameters, "REVIEW", context, required=False)
+        if review is not None and same_layer(self, parameters, context, "VALIDATED", "REVIEW"):
+            raise QgsProcessingException(self.tr("{label} is given as VALIDATED and as REVIEW; give each layer once")
+                                         .format(label=validated_label))
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
         with engine_errors():
-            matches, _, crs = control_from_layers(validated, review, feedback)
+            matches, _, crs = control_from_layers(validated, review, feedback, (validated_label, review_label))
             report = write_report(out, operator_control(matches, crs), self.parameterAsString(parameters, "TITLE", context))
         stats = report.get("stats", {})
         feedback.pushInfo(self.tr("{n} points, RMSE radial {r} m, NSSDA 95 % {a} m").format(

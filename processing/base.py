@@ -150,6 +150,31 @@ class GcpAlgorithm(QgsProcessingAlgorithm):
         return param
 
 
+def marker_layer(alg, parameters, key, context, required=True):
+    """(source, label) of a marker layer parameter (VALIDATED, REVIEW, OBSERVATIONS): the feature source and
+    "layer 'name' (KEY)" for messages; (None, None) when an optional one is not given. A missing required
+    layer is refused by name: these parameters are optional only so that no layer is pre-selected."""
+    if parameters.get(key) in (None, ""):
+        if required:
+            raise QgsProcessingException(tr(
+                "{key}: no layer given; choose the VALIDATED (or OBSERVATIONS) layer of a detection run").format(key=key))
+        return None, None
+    source = alg.parameterAsSource(parameters, key, context)
+    if source is None:
+        raise QgsProcessingException(alg.invalidSourceError(parameters, key))
+    layer = alg.parameterAsVectorLayer(parameters, key, context)
+    name = (layer.name() if layer is not None else "") or source.sourceName() or key
+    label = tr("layer '{name}' ({key})").format(name=name, key=key)
+    return source, label
+
+
+def same_layer(alg, parameters, context, first, second) -> bool:
+    """Whether two layer parameters name one and the same layer (by its data source)."""
+    a = alg.parameterAsVectorLayer(parameters, first, context)
+    b = alg.parameterAsVectorLayer(parameters, second, context)
+    return a is not None and b is not None and a.source() == b.source()
+
+
 def crs_text(crs) -> str:
     """A QgsCoordinateReferenceSystem as the engine takes it: its EPSG code, else its WKT."""
     return crs.authid() if crs.authid().upper().startswith("EPSG:") else crs.toWkt()

@@ -12,7 +12,7 @@ from qgis.core import (
 )
 
 from ..gcp_plugin.pipeline import EXPORT_FORMATS, export_paths, write_control_exports
-from .base import SOURCE_POINT, GcpAlgorithm, engine_errors
+from .base import SOURCE_POINT, GcpAlgorithm, engine_errors, marker_layer, same_layer
 from .features import control_from_layers, frame_control_from_layers, is_frame_layer, operator_control
 
 FORMAT_LABELS = ["OpenDroneMap gcp_list.txt", "Agisoft Metashape (reference + marker projections)",
@@ -37,8 +37,11 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS's name)
-        self.add(QgsProcessingParameterFeatureSource("VALIDATED", self.tr("Validated markers"), [SOURCE_POINT]),
-                 "The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames.")
+        # Optional only so that no layer is pre-selected (the active layer may be REVIEW): it is required.
+        self.add(QgsProcessingParameterFeatureSource("VALIDATED", self.tr("Validated markers"), [SOURCE_POINT],
+                                                     optional=True),
+                 "The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames; "
+                 "required. A layer holding review rows nobody accepted (such as REVIEW) is refused.")
         self.add(QgsProcessingParameterFeatureSource("REVIEW", self.tr("Reviewed markers"), [SOURCE_POINT],
                                                      optional=True),
                  "The REVIEW layer after the operator's edits: markers ticked 'accept' are exported (for raw frames "
@@ -57,14 +60,15 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS's name)
         from ..gcp_plugin.audit import export_entry, library_versions, write_audit
 
-        validated = self.parameterAsSource(parameters, "VALIDATED", context)
-        review = self.parameterAsSource(parameters, "REVIEW", context)
+        validated, validated_label = marker_layer(self, parameters, "VALIDATED", context)
+        review, review_label = marker_layer(self, parameters, "REVIEW", context, required=False)
         fmt = EXPORT_FORMATS[self.parameterAsEnum(parameters, "FORMAT", context)]
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
         audit_path = self.parameterAsFileOutput(parameters, "AUDIT_JSON", context)
         project = self.parameterAsString(parameters, "PROJECT_ID", context) or "gcp"
-        if validated is None:
-            raise QgsProcessingException(self.invalidSourceError(parameters, "VALIDATED"))
+        if review is not None and same_layer(self, parameters, context, "VALIDATED", "REVIEW"):
+            raise QgsProcessingException(self.tr("{label} is given as VALIDATED and as REVIEW; give each layer once")
+                                         .format(label=validated_label))
         frames = is_frame_layer(validated)
         if review is not None and is_frame_layer(review) != frames:
             raise QgsProcessingException(self.tr(
@@ -73,7 +77,7 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
         # Raw frames: the pixel attributes are the control; orthophotos: moved points go back through the geotransform.
         read_control = frame_control_from_layers if frames else control_from_layers
         with engine_errors():
-            matches, decisions, crs = read_control(validated, review, feedback)
+            matches, decisions, crs = read_control(validated, review, feedback, (validated_label, review_label))
             if fmt in ("metashape", "pix4d"):
                 os.makedirs(out, exist_ok=True)
                 paths = export_paths(out, project, fmt)

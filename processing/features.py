@@ -118,17 +118,40 @@ def _attr(feat, name):
     return None if value is None or (hasattr(value, "isNull") and value.isNull()) or str(value) == "NULL" else value
 
 
-def control_from_layers(validated, review, feedback):
-    """The operator's control: validated markers plus review markers ticked ``accept``.
+def control_rows(source, label, role):
+    """The rows of ``source`` that are control, by the engine's one rule (:mod:`gcp_plugin.control`):
+    validated and not rejected, or review with accept ticked. ``role`` is ``"validated"`` (a review row
+    nobody accepted refuses the layer) or ``"review"`` (it is skipped). Raises InputError naming
+    ``label`` for a layer without status/accept, a status or accept it cannot read, or the wrong layer."""
+    from ..gcp_plugin.control import Row, select_control
+
+    rows = [Row(feat.id(), _attr(feat, "status"), _attr(feat, "accept"), _attr(feat, "reason"),
+                _attr(feat, "gcp_name"), feat) for feat in source.getFeatures()]
+    return select_control(label, source.fields().names(), rows, role)
+
+
+def _report_left_out(selection, label, feedback):
+    if selection.not_accepted:
+        feedback.pushInfo(f"{label}: {len(selection.not_accepted)} review rows not accepted; not exported")
+    for row in selection.rejected:
+        feedback.pushInfo(f"{label}: feature {row.key} ({row.name or 'no GCP'}) is validated but accept is "
+                          f"unticked (rejected by the operator); not exported")
+
+
+def control_from_layers(validated, review, feedback, labels=("VALIDATED", "REVIEW")):
+    """The operator's control: the control rows (:func:`control_rows`) of VALIDATED and REVIEW.
 
     A marker whose point was moved in QGIS gets its pixel position back through the raster's
     inverse geotransform and its residual re-measured against its surveyed point. Returns the
     matches (for the export writers), the operator decisions (for the audit) and the CRS label.
+    ``labels`` name the two layers in messages. One GCP twice in one raster is refused.
     """
     import datetime
     import getpass
 
     from ..gcp_plugin.associate import tie
+    from ..gcp_plugin.control import AS_REVIEW, AS_VALIDATED
+    from ..gcp_plugin.errors import InputError
     from ..gcp_plugin.georef import TransformerCache, build_georef, parse_crs
     from ..gcp_plugin.io import raster_info
     from ..gcp_plugin.records import VALIDATED, Detection
@@ -138,22 +161,33 @@ def control_from_layers(validated, review, feedback):
     label = crs_text(crs)
     cache = TransformerCache()
     georefs = {}
-    matches, decisions = [], []
+    matches, decisions, seen = [], [], {}
     who = getpass.getuser()
     when = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    sources = [(validated, False)] + ([(review, True)] if review is not None else [])
-    for source, needs_accept in sources:
-        for feat in source.getFeatures():
-            accepted = bool(_attr(feat, "accept"))
-            if needs_accept and not accepted:
-                continue
+    selections = [(control_rows(validated, labels[0], AS_VALIDATED), labels[0])]
+    if review is not None:
+        selections.append((control_rows(review, labels[1], AS_REVIEW), labels[1]))
+    for selection, layer_label in selections:
+        _report_left_out(selection, layer_label, feedback)
+        for row in selection.taken:
+            feat, accepted = row.item, row.accept
             name, sx, sy = _attr(feat, "gcp_name"), _attr(feat, "survey_x"), _attr(feat, "survey_y")
             path = _attr(feat, "file")
-            pixel = (float(_attr(feat, "pixel_x")), float(_attr(feat, "pixel_y")))
+            px, py = _attr(feat, "pixel_x"), _attr(feat, "pixel_y")
+            if px is None or py is None or not path:
+                feedback.reportError(f"{layer_label}: feature {feat.id()}: no file or pixel position; not exported")
+                continue
+            pixel = (float(px), float(py))
             if name is None or sx is None or sy is None or feat.geometry().isEmpty():
                 feedback.reportError(f"{path} pixel ({pixel[0]:.1f}, {pixel[1]:.1f}): no surveyed point tied to "
                                      f"this marker; not exported")
                 continue
+            where = f"{layer_label}, feature {feat.id()}"
+            key = (str(path), str(name))
+            if key in seen:
+                raise InputError(f"GCP {name} is taken twice in {path} ({seen[key]} and {where}): untick accept on "
+                                 f"one row or give each layer once; nothing was written")
+            seen[key] = where
             point = feat.geometry().asPoint()
             before = (_attr(feat, "projected_x"), _attr(feat, "projected_y"))
             moved = 0.0 if None in before else float(((point.x() - before[0]) ** 2 + (point.y() - before[1]) ** 2) ** 0.5)
@@ -172,7 +206,7 @@ def control_from_layers(validated, review, feedback):
             match = tie(SurveyPoint(str(name), float(sx), float(sy), None if sz is None else float(sz), 0), det)
             matches.append(match)
             decisions.append({
-                "file": path, "gcp_name": str(name), "was": _attr(feat, "status"), "reason": _attr(feat, "reason"),
+                "file": path, "gcp_name": str(name), "was": row.status, "reason": _attr(feat, "reason"),
                 "accept": accepted, "note": _attr(feat, "note"), "moved_m": moved, "pixel": list(pixel),
                 "residual_m": match.residual_m, "by": who, "at": when,
             })
@@ -341,13 +375,14 @@ def _key(xyz):
     return tuple(None if v is None else round(float(v), 6) for v in xyz)
 
 
-def frame_control_from_layers(observations, review, feedback):
+def frame_control_from_layers(observations, review, feedback, labels=("OBSERVATIONS", "REVIEW")):
     """The operator's control from the OBSERVATIONS and REVIEW layers of gcp:detectframes.
 
     Exported: every OBSERVATIONS row; a REVIEW row only when ``accept`` is ticked (correcting its
     pixel_x/pixel_y alone does not export it, as for orthophoto markers: nothing from review is
-    exported without the operator's decision). The pixel attributes are authoritative: the geometry (a display position from
-    the raw pose) is never read. The surveyed position is the row's survey_x/y/z; a row without
+    exported without the operator's decision); in both layers only the control rows of
+    :func:`control_rows` (the engine's one rule). The pixel attributes are authoritative: the geometry (a
+    display position from the raw pose) is never read. The surveyed position is the row's survey_x/y/z; a row without
     one (an unassigned detection the operator named) takes that of the other rows of its GCP.
     Refused (InputError): one GCP twice in one frame, rows of one GCP with different surveyed
     positions, or two GCPs with one position (a row renamed but not re-surveyed). Returns the
@@ -359,30 +394,32 @@ def frame_control_from_layers(observations, review, feedback):
     import os
 
     from ..gcp_plugin.associate import Match
+    from ..gcp_plugin.control import AS_REVIEW, AS_VALIDATED
     from ..gcp_plugin.errors import InputError
     from ..gcp_plugin.records import VALIDATED, Detection
     from ..gcp_plugin.survey import SurveyPoint
 
-    rows = [(feat, False) for feat in observations.getFeatures()]
+    selections = [(control_rows(observations, labels[0], AS_VALIDATED), labels[0])]
     if review is not None:
-        rows += [(feat, True) for feat in review.getFeatures()]
+        selections.append((control_rows(review, labels[1], AS_REVIEW), labels[1]))
+    for selection, layer_label in selections:
+        _report_left_out(selection, layer_label, feedback)
+    every = [row.item for selection, _ in selections for row in selection.taken + selection.not_accepted
+             + selection.rejected]
     everywhere = {}  # GCP name -> the surveyed positions its rows carry (all rows: to fill a row without one)
-    for feat, _ in rows:
+    for feat in every:
         name, sx, sy = _attr(feat, "gcp_name"), _attr(feat, "survey_x"), _attr(feat, "survey_y")
         if name is not None and sx is not None and sy is not None:
             everywhere.setdefault(str(name), set()).add(_key((sx, sy, _attr(feat, "survey_z"))))
     chosen = []  # (feat, name, position, accept, corrected) of the rows to export
-    for feat, from_review in rows:
+    for row in (row for selection, _ in selections for row in selection.taken):
+        feat, accept = row.item, row.accept
         image = _attr(feat, "image")
-        accept = _attr(feat, "accept")
-        accept = None if accept is None else bool(accept)
         px, py = _attr(feat, "pixel_x"), _attr(feat, "pixel_y")
         dx, dy = _attr(feat, "detected_x"), _attr(feat, "detected_y")
         corrected = None
         if None not in (px, py, dx, dy):
             corrected = math.hypot(float(px) - float(dx), float(py) - float(dy))
-        if from_review and not accept:
-            continue
         where = f"{image} pixel ({px}, {py})"
         name = _attr(feat, "gcp_name")
         if px is None or py is None or not image or name is None:

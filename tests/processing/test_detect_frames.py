@@ -238,6 +238,12 @@ def test_review_loop_through_export_markers(frames_run, block, tmp_path):
 
     res, _ = frames_run
     obs, review = res["OBSERVATIONS"], res["REVIEW"]
+    # REVIEW given as the validated observations is refused whole, naming it, and nothing is written
+    with pytest.raises(QgsProcessingException, match=r"layer '.*' \(VALIDATED\) is given as the validated markers "
+                                                     r"but holds \d+ review rows? nobody accepted"):
+        processing.run("gcp:exportmarkers", {"VALIDATED": review, "FORMAT": 0, "OUTPUT": str(tmp_path / "wrong.txt"),
+                                             "AUDIT_JSON": str(tmp_path / "wrong.json")})
+    assert not list(tmp_path.glob("wrong*"))
     frame = block.frames[SHADOWED[0]]
     shadowed_image = os.path.basename(frame.path)
     (row,) = [f for f in review.getFeatures()
