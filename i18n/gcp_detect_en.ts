@@ -4,67 +4,72 @@
     <context>
         <name>AccuracyReportAlgorithm</name>
         <message>
-            <location filename="../processing/accuracy_report.py" line="15" />
+            <location filename="../processing/accuracy_report.py" line="16" />
             <source>Accuracy report</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="16" />
+            <location filename="../processing/accuracy_report.py" line="17" />
             <source>Control</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="18" />
+            <location filename="../processing/accuracy_report.py" line="19" />
             <source>HTML report of the control's accuracy against the survey: RMSE x, y and radial, mean and max error, the NSSDA 95 % horizontal accuracy (1.7308 x RMSE_r), a per-point table, an image chip with a crosshair for every marker and a residual vector plot (PNGs beside the HTML).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="25" />
+            <location filename="../processing/accuracy_report.py" line="27" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="26" />
-            <source>The VALIDATED layer of Detect GCP targets (run with surveyed GCPs).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/accuracy_report.py" line="27" />
-            <source>Reviewed markers</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
             <location filename="../processing/accuracy_report.py" line="29" />
-            <source>The edited REVIEW layer: markers ticked 'accept' are included.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/accuracy_report.py" line="30" />
-            <source>Title</source>
+            <source>The VALIDATED layer of Detect GCP targets (run with surveyed GCPs); required. A layer holding review rows nobody accepted (such as REVIEW) is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/accuracy_report.py" line="31" />
-            <source>Title of the report page.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/accuracy_report.py" line="32" />
-            <source>HTML files (*.html)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/accuracy_report.py" line="32" />
-            <source>Report</source>
+            <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/accuracy_report.py" line="33" />
+            <source>The edited REVIEW layer: markers ticked 'accept' are included.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/accuracy_report.py" line="34" />
+            <source>Title</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/accuracy_report.py" line="35" />
+            <source>Title of the report page.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/accuracy_report.py" line="36" />
+            <source>HTML files (*.html)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/accuracy_report.py" line="36" />
+            <source>Report</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/accuracy_report.py" line="37" />
             <source>The HTML file; its PNGs are written beside it.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/accuracy_report.py" line="45" />
+            <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/accuracy_report.py" line="52" />
             <source>{n} points, RMSE radial {r} m, NSSDA 95 % {a} m</source>
             <translation type="unfinished" />
         </message>
@@ -994,82 +999,87 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="40" />
+            <location filename="../processing/export_markers.py" line="41" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="41" />
-            <source>The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames.</source>
+            <location filename="../processing/export_markers.py" line="43" />
+            <source>The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames; required. A layer holding review rows nobody accepted (such as REVIEW) is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="42" />
+            <location filename="../processing/export_markers.py" line="45" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="44" />
+            <location filename="../processing/export_markers.py" line="47" />
             <source>The REVIEW layer after the operator's edits: markers ticked 'accept' are exported (for raw frames with their pixel_x / pixel_y as corrected).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="46" />
+            <location filename="../processing/export_markers.py" line="49" />
             <source>Format</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="48" />
+            <location filename="../processing/export_markers.py" line="51" />
             <source>The photogrammetry engine to write for.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="49" />
+            <location filename="../processing/export_markers.py" line="52" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="50" />
+            <location filename="../processing/export_markers.py" line="53" />
             <source>Prefix of the file names when OUTPUT is a folder.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="51" />
+            <location filename="../processing/export_markers.py" line="54" />
             <source>Output file, or folder for two-file formats</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="52" />
+            <location filename="../processing/export_markers.py" line="55" />
             <source>The file to write (ODM, .points); Metashape and Pix4D write two files into this folder.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="53" />
+            <location filename="../processing/export_markers.py" line="56" />
             <source>Export audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="54" />
+            <location filename="../processing/export_markers.py" line="57" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="55" />
+            <location filename="../processing/export_markers.py" line="58" />
             <source>What was exported, from which decisions, with the files' SHA-256.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="70" />
+            <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/export_markers.py" line="74" />
             <source>VALIDATED and REVIEW come from different runs: one is a raw-frames layer, the other an orthophoto layer; give the two layers of one run</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="99" />
+            <location filename="../processing/export_markers.py" line="103" />
             <source>no marker to export</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="100" />
+            <location filename="../processing/export_markers.py" line="104" />
             <source>{n} markers written as {fmt}</source>
             <translation type="unfinished" />
         </message>
@@ -1097,22 +1107,32 @@
             <translation type="unfinished" />
         </message>
         <message>
+            <location filename="../processing/base.py" line="159" />
+            <source>{key}: no layer given; choose the VALIDATED (or OBSERVATIONS) layer of a detection run</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <location filename="../processing/base.py" line="167" />
+            <source>layer '{name}' ({key})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/base.py" line="192" />
             <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="181" />
+            <location filename="../processing/base.py" line="206" />
             <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="185" />
+            <location filename="../processing/base.py" line="210" />
             <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="189" />
+            <location filename="../processing/base.py" line="214" />
             <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>
