@@ -7,12 +7,15 @@ from qgis.core import (
     QgsProcessingParameterString,
 )
 
-from .base import SOURCE_POINT, GcpAlgorithm, engine_errors, marker_layer, same_layer
+from .base import SOURCE_POINT, GcpAlgorithm, engine_errors, make_folders, marker_layer, same_layer
 from .features import control_from_layers, operator_control
 
 
 class AccuracyReportAlgorithm(GcpAlgorithm):
     ALG_ID = "accuracyreport"
+    ICON = "accuracyreport.svg"
+    LISTS_REASONS = True
+    TAGS = ("accuracy", "RMSE", "NSSDA", "report", "residuals", "audit")
     NAME = "Accuracy report"
     GROUP = "Control"
     GROUP_ID = "control"
@@ -47,6 +50,7 @@ class AccuracyReportAlgorithm(GcpAlgorithm):
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
         with engine_errors():
             matches, _, crs = control_from_layers(validated, review, feedback, (validated_label, review_label))
+            make_folders(out)
             report = write_report(out, operator_control(matches, crs), self.parameterAsString(parameters, "TITLE", context))
         stats = report.get("stats", {})
         feedback.pushInfo(self.tr("{n} points, RMSE radial {r} m, NSSDA 95 % {a} m").format(

@@ -6,6 +6,7 @@ Enums are always fully scoped (Qt6 / QGIS 4 ready). QGIS 3.36 moved the Processi
 
 import contextlib
 import os
+import re
 
 from qgis.core import (
     Qgis,
@@ -14,6 +15,7 @@ from qgis.core import (
     QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingParameterDefinition,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterFile,
     QgsProcessingParameterNumber,
     QgsWkbTypes,
@@ -47,10 +49,30 @@ else:  # QGIS 3.22 - 3.34
 FAST_INSERT = QgsFeatureSink.Flag.FastInsert
 
 HELP_URL = "https://github.com/gcp-detect/gcp_detect#readme"
+ICONS = os.path.join(os.path.dirname(os.path.dirname(__file__)), "resources", "icons")
+# Search words of every algorithm (the toolbox searches names and tags), beside each one's own TAGS.
+TAGS = ("gcp", "ground control", "ground control point", "GCP Detect", "photogrammetry", "orthophoto", "drone",
+        "uav", "survey", "target", "marker", "OpenDroneMap", "ODM", "Metashape", "Pix4D")
 
 
 def tr(text: str, context: str = "GcpDetect") -> str:
     return QCoreApplication.translate(context, text)
+
+
+def opencv_pip_command(numpy_version=None) -> str:
+    """The pip command that adds OpenCV to a QGIS Python without touching its numpy (QGIS's GDAL bindings
+    are built against it: a wheel that pulls numpy 2 into a numpy 1 QGIS breaks QGIS itself). numpy 1.x:
+    an OpenCV release built for it (4.8 to 4.10) and numpy kept at its version; numpy 2.x: 4.10 or newer."""
+    major = None
+    if numpy_version:
+        with contextlib.suppress(ValueError):
+            major = int(str(numpy_version).split(".")[0])
+    if major is not None and major >= 2:
+        opencv = "opencv-python-headless>=4.10"
+    else:
+        opencv = "opencv-python-headless>=4.8,<4.11"
+    keep = f"numpy=={numpy_version}" if numpy_version and major is not None else "numpy<2"
+    return f'python -m pip install "{opencv}" "{keep}"'
 
 
 def require_opencv() -> None:
@@ -58,11 +80,17 @@ def require_opencv() -> None:
     try:
         import cv2  # noqa: F401
     except ImportError:
+        try:
+            import numpy
+
+            version = numpy.__version__
+        except ImportError:
+            version = None
         raise QgsProcessingException(
             tr(
                 "GCP Detect needs OpenCV in QGIS's Python. Debian/Ubuntu: apt install python3-opencv; "
-                "Windows (OSGeo4W shell) or macOS: python -m pip install opencv-python-headless"
-            )
+                "Windows (OSGeo4W shell) or macOS: {command} (pinned to keep the numpy QGIS was built with)"
+            ).format(command=opencv_pip_command(version))
         ) from None
 
 
@@ -87,6 +115,30 @@ def progress_for(feedback):
     return progress
 
 
+def make_folders(*paths) -> None:
+    """Create the folders of output files that do not exist yet (right before writing them), or say why not."""
+    for path in paths:
+        folder = os.path.dirname(os.path.abspath(path)) if path else ""
+        if folder and not os.path.isdir(folder):
+            try:
+                os.makedirs(folder, exist_ok=True)
+            except OSError as exc:
+                raise QgsProcessingException(tr("{path}: output folder {folder} cannot be created ({error})").format(
+                    path=path, folder=folder, error=exc.strerror)) from None
+
+
+def make_sink_folders(alg, parameters, context, *keys) -> None:
+    """:func:`make_folders` for feature sink outputs written to files (a GeoPackage in a new folder)."""
+    for key in keys:
+        if parameters.get(key) in (None, ""):
+            continue
+        dest = alg.parameterAsOutputLayer(parameters, key, context)
+        path = (dest or "").split("|")[0]
+        if path and "://" not in path and not path.startswith(("memory:", "ogr:", "postgres:", "spatialite:")) \
+                and os.path.splitext(path)[1]:
+            make_folders(path)
+
+
 def advanced(param):
     param.setFlags(param.flags() | FLAG_ADVANCED)
     return param
@@ -108,14 +160,56 @@ def raster_path(layer) -> str:
     return path
 
 
+def enum_parameter(name, description, options, default=None, allow_multiple=False, optional=False):
+    """An enum parameter whose values are the option strings themselves (``TARGET_TYPE=cross``), as
+    qgis_process, scripts and saved models give them: inserting an option renumbers nothing. The options
+    are codes (never translated); their meanings go into the parameter's help."""
+    return QgsProcessingParameterEnum(name, description, list(options), allow_multiple, default, optional, True)
+
+
+def _enum_texts(value):
+    """An enum value as given (a string, an index, a list of them, "a,b"), as a list of stripped strings."""
+    if value is None:
+        return []
+    items = value if isinstance(value, (list, tuple)) else str(value).split(",")
+    texts = []
+    for item in items:
+        if isinstance(item, float) and item.is_integer():
+            item = int(item)
+        text = str(item).strip()
+        if text:
+            texts.append(text)
+    return texts
+
+
+def reasons_help() -> str:
+    """Every review reason code with its meaning, from the engine's one list (records.REASONS), as HTML."""
+    import html
+
+    from ..gcp_plugin.records import REASONS
+
+    items = "".join(f"<li><b>{code}</b>: {html.escape(text)}</li>" for code, text in REASONS.items())
+    return "<br><br><b>{title}</b> {where}<ul>{items}</ul>".format(
+        title=tr("Review reasons"), where=tr("(the field reason of a review row)"), items=items)
+
+
 class GcpAlgorithm(QgsProcessingAlgorithm):
-    """Shared naming, help and instance creation; subclasses define ``ALG_ID``, ``NAME``, ``HELP``."""
+    """Shared naming, help and instance creation; subclasses define ``ALG_ID``, ``NAME``, ``HELP``.
+
+    Enum parameters take their option strings (see :func:`enum_parameter`). ``LEGACY_ENUMS`` maps a
+    parameter name to its options in the order released with indices (0.1.0): an index given there
+    (``TARGET_TYPE=3``, a saved model's value) still means the option it meant then.
+    """
 
     ALG_ID = ""
     NAME = ""
     GROUP = "Detection"
     GROUP_ID = "detection"
     HELP = ""
+    TAGS = ()  # search words of the toolbox, beside the shared ones
+    ICON = "gcp_detect.svg"
+    LEGACY_ENUMS = {}
+    LISTS_REASONS = False  # the help ends with every review reason (the engine's one list)
 
     def tr(self, text):
         return QCoreApplication.translate(type(self).__name__, text)
@@ -136,10 +230,91 @@ class GcpAlgorithm(QgsProcessingAlgorithm):
         return self.GROUP_ID
 
     def shortHelpString(self):  # noqa: N802 (QGIS's name)
-        return self.tr(self.HELP)
+        return self.tr(self.HELP) + (reasons_help() if self.LISTS_REASONS else "")
 
     def helpUrl(self):  # noqa: N802 (QGIS's name)
         return HELP_URL
+
+    def tags(self):
+        return list(dict.fromkeys(TAGS + tuple(self.TAGS)))
+
+    def svgIconPath(self):  # noqa: N802 (QGIS's name)
+        return os.path.join(ICONS, self.ICON)
+
+    def icon(self):
+        from qgis.PyQt.QtGui import QIcon
+
+        return QIcon(self.svgIconPath())
+
+    def _enum_options(self, definition, value):
+        """The option strings of ``value`` for the static-string enum ``definition``; raises naming the
+        parameter when one is not an option (nor a released index of it)."""
+        options = definition.options()
+        legacy = self.LEGACY_ENUMS.get(definition.name(), ())
+        out = []
+        for text in _enum_texts(value):
+            lowered = {o.lower(): o for o in options}
+            if text in options:
+                out.append(text)
+            elif text.lower() in lowered:
+                out.append(lowered[text.lower()])
+            elif re.fullmatch(r"\d+", text) and int(text) < len(legacy) and legacy[int(text)] in options:
+                out.append(legacy[int(text)])
+            else:
+                raise QgsProcessingException(tr("{name}: '{value}' is not one of {options}").format(
+                    name=definition.name(), value=text, options=", ".join(options)))
+        if len(out) > 1 and not definition.allowMultiple():
+            raise QgsProcessingException(tr("{name}: one value expected, got {value}").format(
+                name=definition.name(), value=", ".join(out)))
+        return out
+
+    def _static_enum(self, name):
+        definition = self.parameterDefinition(name)
+        if not isinstance(definition, QgsProcessingParameterEnum) or not definition.usesStaticStrings():
+            raise KeyError(name)
+        return definition
+
+    def enum_value(self, parameters, name, context) -> str:
+        """The option string of the enum ``name`` (its default when not given)."""
+        definition = self._static_enum(name)
+        value = parameters.get(name)
+        if value is None or value == "" or value == []:
+            value = definition.defaultValue()
+        elif not isinstance(value, (str, int, float, list, tuple)):  # a property (model, batch expression)
+            value = self.parameterAsString(parameters, name, context)
+        found = self._enum_options(definition, value)
+        return found[0] if found else ""
+
+    def enum_values(self, parameters, name, context) -> list:
+        """The option strings of the multiple-choice enum ``name``, in the order given."""
+        definition = self._static_enum(name)
+        value = parameters.get(name)
+        if value is None:
+            value = definition.defaultValue()
+        elif not isinstance(value, (str, int, float, list, tuple)):
+            value = self.parameterAsString(parameters, name, context)
+        return list(dict.fromkeys(self._enum_options(definition, value)))
+
+    def value_problem(self, definition, value, context):
+        """None when ``value`` is acceptable for ``definition``, else the message: QGIS's check, except that
+        static-string enums also take released indices and any case, and name their options when refused."""
+        if isinstance(definition, QgsProcessingParameterEnum) and definition.usesStaticStrings() and \
+                isinstance(value, (str, int, float, list, tuple)) and value not in ("", []):
+            try:
+                self._enum_options(definition, value)
+            except QgsProcessingException as exc:
+                return str(exc)
+            return None
+        if definition.checkValueIsAcceptable(value, context):
+            return None
+        return tr("Incorrect parameter value for {name}").format(name=definition.name())
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802 (QGIS's name)
+        for definition in self.parameterDefinitions():
+            problem = self.value_problem(definition, parameters.get(definition.name()), context)
+            if problem:
+                return False, problem
+        return True, ""
 
     def add(self, param, help_text: str, is_advanced: bool = False):
         """Add a parameter with its help string (shown as a tooltip and in the help panel)."""

@@ -17,7 +17,6 @@ from qgis.core import (
     QgsProcessingOutputString,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterCrs,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
@@ -53,21 +52,26 @@ from .base import (
     GcpAlgorithm,
     crs_text,
     engine_errors,
+    enum_parameter,
+    make_sink_folders,
     progress_for,
     require_opencv,
     survey_layer,
 )
-from .detect_targets import FIELD_ANY, FIELD_NUMERIC, HEIGHT_KINDS, TARGET_LABELS, TARGET_TYPES
+from .detect_targets import (
+    FIELD_ANY,
+    FIELD_NUMERIC,
+    HEIGHT_KINDS,
+    HEIGHT_OPTIONS,
+    LEGACY_HEIGHTS,
+    LEGACY_TARGET_TYPES,
+    TARGET_TYPES,
+)
 from .features import frame_feature, frame_fields, missing_frame_feature, missing_frame_fields
-from .styles import StylePostProcessor
+from .styles import StylePostProcessor, layer_name
 
 _DEFAULTS = FramesParams()
 _UNCERTAINTY = PoseUncertainty()
-# Option order is frozen (models and scripts store the index): EXPORT_LABELS follows FRAME_EXPORTS.
-EXPORT_LABELS = ["OpenDroneMap gcp_list.txt (one line per observation)",
-                 "Agisoft Metashape (reference + marker projections)", "Pix4D (GCPs + image marks)"]
-ALTITUDE_LABELS = ["auto: relative altitude + take-off height, else absolute",
-                   "relative: XMP RelativeAltitude + take-off height", "absolute: XMP AbsoluteAltitude or EXIF GPSAltitude"]
 # Output name -> (export format, the engine's kind of file)
 EXPORT_OUTPUTS = {
     "ODM_GCP_LIST": ("odm", "odm"),
@@ -86,7 +90,13 @@ def _values(value):
 
 class DetectFramesAlgorithm(GcpAlgorithm):
     ALG_ID = "detectframes"
+    ICON = "detectframes.svg"
+    LISTS_REASONS = True
+    TAGS = ("raw frames", "images", "EXIF", "XMP", "DJI", "camera pose", "gcp_list.txt", "observations")
     NAME = "Detect GCPs in raw frames"
+    # the index order released in 0.1.0 (an old script's or model's index still means the same option)
+    LEGACY_ENUMS = {"TARGET_TYPE": LEGACY_TARGET_TYPES, "HEIGHTS": LEGACY_HEIGHTS,
+                    "ALTITUDE": ("auto", "relative", "absolute"), "EXPORTS": ("odm", "metashape", "pix4d")}
     HELP = (
         "Finds every surveyed GCP in every raw drone frame (JPEG, TIFF) that sees it, without an orthophoto: "
         "each frame's camera pose is read from its EXIF GPS and DJI XMP tags, every GCP is projected into it and "
@@ -127,10 +137,8 @@ class DetectFramesAlgorithm(GcpAlgorithm):
             "CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).",
         )
         self.add(
-            QgsProcessingParameterEnum("HEIGHTS", self.tr("Survey heights are"),
-                                       [self.tr("not declared"), self.tr("ellipsoidal"), self.tr("orthometric")],
-                                       defaultValue=0),
-            "Carried, unchanged in value and labelled, into every export.",
+            enum_parameter("HEIGHTS", self.tr("Survey heights are"), HEIGHT_OPTIONS, "undeclared"),
+            "undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.",
         )
         self.add(
             QgsProcessingParameterFeatureSource("GCPS_LAYER", self.tr("Surveyed GCPs (point layer)"), [SOURCE_POINT],
@@ -155,10 +163,10 @@ class DetectFramesAlgorithm(GcpAlgorithm):
             "the target size below is still needed.",
         )
         self.add(
-            QgsProcessingParameterEnum("TARGET_TYPE", self.tr("Built-in target type"),
-                                       [self.tr(x) for x in TARGET_LABELS], defaultValue=0),
-            "The built-in target searched when no template is given; the coded types (ArUco, AprilTag) read each "
-            "marker's ID as the GCP name.",
+            enum_parameter("TARGET_TYPE", self.tr("Built-in target type"), TARGET_TYPES, "checkerboard"),
+            "The built-in target searched when no template is given: checkerboard, checkerboard_border, "
+            "cross_square, cross, ring; the coded types (aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, "
+            "aruco_original, apriltag_36h11) read each marker's ID as the GCP name. Give the name (TARGET_TYPE=cross).",
         )
         self.add(
             QgsProcessingParameterNumber("TARGET_SIZE", self.tr("Target size (m)"), NUMBER_DOUBLE, optional=True,
@@ -180,10 +188,10 @@ class DetectFramesAlgorithm(GcpAlgorithm):
             "Find targets at any heading in the image; off searches axis-aligned targets only.",
         )
         self.add(
-            QgsProcessingParameterEnum("ALTITUDE", self.tr("Camera height from"), [self.tr(x) for x in ALTITUDE_LABELS],
-                                       defaultValue=0),
+            enum_parameter("ALTITUDE", self.tr("Camera height from"), ALTITUDE_MODES, "auto"),
             "auto prefers DJI's RelativeAltitude plus the take-off height (absolute altitudes are often in another "
-            "vertical datum than the survey); absolute uses XMP AbsoluteAltitude, else EXIF GPSAltitude.",
+            "vertical datum than the survey); relative uses XMP RelativeAltitude plus the take-off height; absolute "
+            "uses XMP AbsoluteAltitude, else EXIF GPSAltitude.",
         )
         self.add(
             QgsProcessingParameterNumber("TAKEOFF_HEIGHT", self.tr("Take-off height (m)"), NUMBER_DOUBLE,
@@ -243,10 +251,11 @@ class DetectFramesAlgorithm(GcpAlgorithm):
             "Prefix of every file written into the output folder, and written into the audit log.", True,
         )
         self.add(
-            QgsProcessingParameterEnum("EXPORTS", self.tr("Exports"), [self.tr(x) for x in EXPORT_LABELS],
-                                       allowMultiple=True, defaultValue=[0], optional=True),
-            "Control files written with the run, from the validated observations. Skipped, with a warning, when "
-            "no observation is validated (review the run and use Export markers).",
+            enum_parameter("EXPORTS", self.tr("Exports"), FRAME_EXPORTS, ["odm"], allow_multiple=True, optional=True),
+            "Control files written with the run, from the validated observations: odm (OpenDroneMap gcp_list.txt, "
+            "one line per observation), metashape (reference + marker projections), pix4d (GCPs + image marks); "
+            "several allowed (EXPORTS=odm,pix4d). Skipped, with a warning, when no observation is validated (review "
+            "the run and use Export markers).",
         )
         self.add(
             QgsProcessingParameterFeatureSink("OBSERVATIONS", self.tr("Observations"), SOURCE_POINT),
@@ -286,8 +295,9 @@ class DetectFramesAlgorithm(GcpAlgorithm):
             return False, self.tr("no frame given: give FRAMES (files) or FRAMES_FOLDER")
         for definition in self.parameterDefinitions():
             name = definition.name()
-            if name != "FRAMES" and not definition.checkValueIsAcceptable(parameters.get(name), context):
-                return False, self.tr("Incorrect parameter value for {name}").format(name=name)
+            problem = None if name == "FRAMES" else self.value_problem(definition, parameters.get(name), context)
+            if problem:
+                return False, problem
         return True, ""
 
     def _frames(self, parameters, context):
@@ -325,7 +335,7 @@ class DetectFramesAlgorithm(GcpAlgorithm):
                 vertical_m=self.parameterAsDouble(parameters, "VERTICAL_M", context),
                 yaw_deg=self.parameterAsDouble(parameters, "YAW_DEG", context),
                 tilt_deg=self.parameterAsDouble(parameters, "TILT_DEG", context)),
-            altitude=ALTITUDE_MODES[self.parameterAsEnum(parameters, "ALTITUDE", context)],
+            altitude=self.enum_value(parameters, "ALTITUDE", context),
             takeoff_z=takeoff, target_size_m=size,
             min_threshold=self.parameterAsDouble(parameters, "MIN_THRESHOLD", context),
             k_sigma=self.parameterAsDouble(parameters, "K_SIGMA", context),
@@ -335,7 +345,7 @@ class DetectFramesAlgorithm(GcpAlgorithm):
             local_crs=local_crs,
         )
         template = self.parameterAsFile(parameters, "TEMPLATE", context)
-        kind = TARGET_TYPES[self.parameterAsEnum(parameters, "TARGET_TYPE", context)]
+        kind = self.enum_value(parameters, "TARGET_TYPE", context)
         if kind in CODED_TYPES and not template:
             mapping = self.parameterAsFile(parameters, "ID_MAPPING", context)
             params.coded = kind
@@ -353,7 +363,7 @@ class DetectFramesAlgorithm(GcpAlgorithm):
 
     def _survey(self, parameters, context, feedback):
         gcps = self.parameterAsFile(parameters, "GCPS", context)
-        heights = HEIGHT_KINDS[self.parameterAsEnum(parameters, "HEIGHTS", context)]
+        heights = HEIGHT_KINDS[self.enum_value(parameters, "HEIGHTS", context)]
         survey = survey_layer(self, parameters, context, feedback, gcps, heights)
         if survey is not None:
             return survey
@@ -368,7 +378,7 @@ class DetectFramesAlgorithm(GcpAlgorithm):
         sources = self._frames(parameters, context)
         out_dir = self.parameterAsFileOutput(parameters, "OUTPUT_FOLDER", context)
         project_id = self.parameterAsString(parameters, "PROJECT_ID", context) or "gcp"
-        formats = [FRAME_EXPORTS[i] for i in self.parameterAsEnums(parameters, "EXPORTS", context)]
+        formats = self.enum_values(parameters, "EXPORTS", context)
         with engine_errors():
             paths = frame_output_paths(out_dir, project_id)  # checks the project id before the run
             params, templates = self._params(parameters, context)
@@ -392,7 +402,9 @@ class DetectFramesAlgorithm(GcpAlgorithm):
 
         crs = QgsCoordinateReferenceSystem(result.crs) if result.crs.startswith("EPSG:") else \
             QgsCoordinateReferenceSystem.fromWkt(result.crs)
-        outputs = self._layers(parameters, context, result, paths, crs)
+        make_sink_folders(self, parameters, context, "OBSERVATIONS", "REVIEW", "MISSING")
+        outputs = self._layers(parameters, context, result, paths, crs,
+                               lambda title: layer_name(title, project_id, sources))
         try:
             os.makedirs(out_dir, exist_ok=True)
         except OSError as exc:
@@ -413,13 +425,14 @@ class DetectFramesAlgorithm(GcpAlgorithm):
                        REVIEW_COUNT=len(result.review), SKIPPED_FRAMES=len(skipped), LOCAL_CRS_USED=result.crs)
         return outputs
 
-    def _layers(self, parameters, context, result, paths, crs):
+    def _layers(self, parameters, context, result, paths, crs, name):
         """OBSERVATIONS, REVIEW and MISSING, each whole or not at all."""
         points = result.local_survey.by_name()
         outputs = {}
         fields = frame_fields()
-        for key, records, qml in (("OBSERVATIONS", result.exported, "validated.qml"),
-                                  ("REVIEW", result.review, "frames_review.qml")):
+        for key, records, qml, title in (
+                ("OBSERVATIONS", result.exported, "validated.qml", self.tr("Observations")),
+                ("REVIEW", result.review, "frames_review.qml", self.tr("Observations for review"))):
             sink, dest_id = self.parameterAsSink(parameters, key, context, fields, WKB_POINT, crs)
             if sink is None:
                 raise QgsProcessingException(self.invalidSinkError(parameters, key))
@@ -431,7 +444,7 @@ class DetectFramesAlgorithm(GcpAlgorithm):
                     raise QgsProcessingException(self.tr("could not write a row to {key}: {error}").format(
                         key=key, error=sink.lastError()))
             outputs[key] = dest_id
-            StylePostProcessor.attach(context, dest_id, qml)
+            StylePostProcessor.attach(context, dest_id, qml, name(title))
         missing = [m for m in result.missing if m.get("image_path") is None]
         outputs["MISSING_COUNT"] = len(missing)
         fields = missing_frame_fields()
@@ -445,5 +458,5 @@ class DetectFramesAlgorithm(GcpAlgorithm):
                 sink.addFeature(missing_frame_feature(m, points[m["gcp_name"]], predicted.get(m["gcp_name"], 0),
                                                       fields), FAST_INSERT)
             outputs["MISSING"] = dest_id
-            StylePostProcessor.attach(context, dest_id, "missing.qml")
+            StylePostProcessor.attach(context, dest_id, "missing.qml", name(self.tr("Surveyed GCPs not observed")))
         return outputs

@@ -14,7 +14,6 @@ from qgis.core import (
     QgsProcessingOutputString,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterCrs,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
@@ -41,21 +40,27 @@ from .base import (
     GcpAlgorithm,
     crs_text,
     engine_errors,
+    enum_parameter,
+    make_folders,
+    make_sink_folders,
     progress_for,
     raster_path,
     require_opencv,
     survey_layer,
 )
 from .features import FIELD_TYPES, aoi_from_source, detection_fields, to_feature
-from .styles import StylePostProcessor
+from .styles import StylePostProcessor, layer_name
 
 _DEFAULTS = DetectParams()
-# Option order is frozen: models and scripts store the index. Add new types at the end only.
+# Enum values are the option strings (TARGET_TYPE=cross). The index order released in 0.1.0 is kept in
+# LEGACY_ENUMS only, so that an index from an old script or model still means what it meant.
 TARGET_TYPES = list(BUILTIN_TARGETS) + list(CODED_TYPES)
-TARGET_LABELS = [f"{k}: {BUILTIN_TARGETS[k][1]}" for k in BUILTIN_TARGETS] + [
-    f"{k}: coded target, ID read as the GCP name" for k in CODED_TYPES]
 SIZE_UNITS = ["px", "m"]
-HEIGHT_KINDS = [None, "ellipsoidal", "orthometric"]  # HEIGHTS option order
+HEIGHT_OPTIONS = ["undeclared", "ellipsoidal", "orthometric"]
+HEIGHT_KINDS = {"undeclared": None, "ellipsoidal": "ellipsoidal", "orthometric": "orthometric"}
+LEGACY_TARGET_TYPES = ("checkerboard", "checkerboard_border", "cross_square", "cross", "ring", "aruco_4x4_50",
+                       "aruco_4x4_100", "aruco_5x5_100", "aruco_6x6_250", "aruco_original", "apriltag_36h11")
+LEGACY_HEIGHTS = ("undeclared", "ellipsoidal", "orthometric")
 if hasattr(Qgis, "ProcessingFieldParameterDataType"):  # QGIS >= 3.36
     FIELD_NUMERIC = Qgis.ProcessingFieldParameterDataType.Numeric
     FIELD_ANY = Qgis.ProcessingFieldParameterDataType.Any
@@ -73,13 +78,17 @@ def _raw_inputs(value):
 
 class DetectTargetsAlgorithm(GcpAlgorithm):
     ALG_ID = "detecttargets"
+    ICON = "detecttargets.svg"
+    LISTS_REASONS = True
+    TAGS = ("detect", "find", "template matching", "checkerboard", "ArUco", "AprilTag", "residual")
     NAME = "Detect GCP targets"
+    LEGACY_ENUMS = {"TARGET_TYPE": LEGACY_TARGET_TYPES, "TARGET_SIZE_UNIT": ("px", "m"), "HEIGHTS": LEGACY_HEIGHTS}
     HELP = (
         "Finds ground control point targets in georeferenced orthophotos by normalised cross-correlation "
         "with a template image, tile by tile (memory stays bounded), and ties every hit to map coordinates "
         "in one projected target CRS.<br><br>"
         "<b>VALIDATED</b> holds markers that passed every check; <b>REVIEW</b> holds every doubtful hit "
-        "with a reason (no_georeference, nodata, out_of_crs_area, outside_aoi, low_confidence, ambiguous). "
+        "with a reason (all listed below). The loaded layers are named after the project id and the input. "
         "A template cut from imagery with ground around the target is reduced to the target itself (and "
         "replaced by the built-in model when it shows a built-in kind); the audit says what was used. "
         "The audit JSON records parameters, input hashes, library versions and every detection; the CSV "
@@ -100,10 +109,12 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             "images (each is matched). When given it wins over the built-in target type.",
         )
         self.add(
-            QgsProcessingParameterEnum("TARGET_TYPE", self.tr("Built-in target type"),
-                                       [self.tr(x) for x in TARGET_LABELS], defaultValue=0),
-            "A built-in target searched when no template is given (no crop needed); the coded types (ArUco, "
-            "AprilTag 36h11) read each marker's ID and name the GCP after it.",
+            enum_parameter("TARGET_TYPE", self.tr("Built-in target type"), TARGET_TYPES, "checkerboard"),
+            "A built-in target searched when no template is given (no crop needed): checkerboard (2x2, dark "
+            "top-left), checkerboard_border (inside a light border), cross_square (black square, white cross), "
+            "cross (white cross on dark ground), ring (bull's-eye); or a coded type that reads each marker's ID "
+            "and names the GCP after it: aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, aruco_original, "
+            "apriltag_36h11. On the command line and in models give the name (TARGET_TYPE=cross).",
         )
         self.add(
             QgsProcessingParameterNumber("TARGET_SIZE", self.tr("Built-in target size"), NUMBER_DOUBLE,
@@ -111,9 +122,8 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             "Side of the built-in target, in the unit below: metres use each raster's ground sample distance.",
         )
         self.add(
-            QgsProcessingParameterEnum("TARGET_SIZE_UNIT", self.tr("Target size unit"), [self.tr("pixels"), self.tr("metres")],
-                                       defaultValue=0),
-            "Unit of the built-in target size.",
+            enum_parameter("TARGET_SIZE_UNIT", self.tr("Target size unit"), SIZE_UNITS, "px"),
+            "Unit of the built-in target size: px (pixels) or m (metres on the ground).",
         )
         self.add(
             QgsProcessingParameterString("GCP_PATTERN", self.tr("GCP name of a coded marker"), "GCP{id}"),
@@ -194,9 +204,8 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             "CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).",
         )
         self.add(
-            QgsProcessingParameterEnum("HEIGHTS", self.tr("Survey heights are"),
-                                       [self.tr("not declared"), self.tr("ellipsoidal"), self.tr("orthometric")], defaultValue=0),
-            "Carried, unchanged in value and labelled, into every export.",
+            enum_parameter("HEIGHTS", self.tr("Survey heights are"), HEIGHT_OPTIONS, "undeclared"),
+            "undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.",
         )
         self.add(
             QgsProcessingParameterNumber("MATCH_RADIUS_M", self.tr("Match radius (m)"), NUMBER_DOUBLE, 1.0,
@@ -260,8 +269,8 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             if name == "INPUT":
                 if not _raw_inputs(parameters.get(name)):
                     return False, self.tr("no input raster given")
-            elif not definition.checkValueIsAcceptable(parameters.get(name), context):
-                return False, self.tr("Incorrect parameter value for {name}").format(name=name)
+            elif self.value_problem(definition, parameters.get(name), context):
+                return False, self.value_problem(definition, parameters.get(name), context)
         return True, ""
 
     def _input_paths(self, parameters, context):
@@ -300,7 +309,7 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
         csv_path = self.parameterAsFileOutput(parameters, "CSV", context)
         project_id = self.parameterAsString(parameters, "PROJECT_ID", context) or "gcp"
         gcps = self.parameterAsFile(parameters, "GCPS", context)
-        heights = HEIGHT_KINDS[self.parameterAsEnum(parameters, "HEIGHTS", context)]
+        heights = HEIGHT_KINDS[self.enum_value(parameters, "HEIGHTS", context)]
         survey = survey_layer(self, parameters, context, feedback, gcps, heights)
 
         with engine_errors():
@@ -318,9 +327,9 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             params.check()
             size = None
             if parameters.get("TARGET_SIZE") not in (None, ""):
-                unit = SIZE_UNITS[self.parameterAsEnum(parameters, "TARGET_SIZE_UNIT", context)]
+                unit = self.enum_value(parameters, "TARGET_SIZE_UNIT", context)
                 size = f"{self.parameterAsDouble(parameters, 'TARGET_SIZE', context)}{unit}"
-            kind = TARGET_TYPES[self.parameterAsEnum(parameters, "TARGET_TYPE", context)]
+            kind = self.enum_value(parameters, "TARGET_TYPE", context)
             if kind in CODED_TYPES and not template_src:
                 mapping = self.parameterAsFile(parameters, "ID_MAPPING", context)
                 params.coded = kind
@@ -365,6 +374,7 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
                 else QgsCoordinateReferenceSystem.fromWkt(result.target_crs)
         fields = detection_fields()
         outputs = {}
+        make_sink_folders(self, parameters, context, "VALIDATED", "REVIEW", "MISSING")
         for key, records in (("VALIDATED", result.exported), ("REVIEW", result.review)):
             sink, dest_id = self.parameterAsSink(parameters, key, context, fields, WKB_POINT, sink_crs)
             if sink is None:
@@ -376,10 +386,16 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
                         self.tr("could not write a marker to {key}: {error}").format(key=key, error=sink.lastError())
                     )
             outputs[key] = dest_id
-            StylePostProcessor.attach(context, dest_id, "validated.qml" if key == "VALIDATED" else "review.qml")
+            title = self.tr("Validated markers") if key == "VALIDATED" else self.tr("Markers for review")
+            StylePostProcessor.attach(context, dest_id, "validated.qml" if key == "VALIDATED" else "review.qml",
+                                      layer_name(title, project_id, paths))
 
         if result.association is not None:
             outputs.update(self._missing(parameters, context, result, sink_crs))
+            if outputs.get("MISSING"):
+                StylePostProcessor.attach(context, outputs["MISSING"], "missing.qml",
+                                          layer_name(self.tr("Surveyed GCPs not found"), project_id, paths))
+        make_folders(audit_path, csv_path)
         with engine_errors():
             write_outputs(
                 result, project_id, audit_path, csv_path=csv_path, review_path=None,

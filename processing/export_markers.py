@@ -5,23 +5,31 @@ import os
 
 from qgis.core import (
     QgsProcessingException,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterString,
 )
 
 from ..gcp_plugin.pipeline import EXPORT_FORMATS, export_paths, write_control_exports
-from .base import SOURCE_POINT, GcpAlgorithm, engine_errors, marker_layer, same_layer
+from .base import (
+    SOURCE_POINT,
+    GcpAlgorithm,
+    engine_errors,
+    enum_parameter,
+    make_folders,
+    marker_layer,
+    same_layer,
+)
 from .features import control_from_layers, frame_control_from_layers, is_frame_layer, operator_control
-
-FORMAT_LABELS = ["OpenDroneMap gcp_list.txt", "Agisoft Metashape (reference + marker projections)",
-                 "Pix4D (GCPs + image marks)", "QGIS Georeferencer .points"]  # frozen order = EXPORT_FORMATS
 
 
 class ExportMarkersAlgorithm(GcpAlgorithm):
     ALG_ID = "exportmarkers"
+    ICON = "exportmarkers.svg"
+    LISTS_REASONS = True
+    TAGS = ("export", "gcp_list.txt", "control", "review", "accept", "Georeferencer", ".points")
     NAME = "Export markers"
+    LEGACY_ENUMS = {"FORMAT": ("odm", "metashape", "pix4d", "points")}  # the index order released in 0.1.0
     GROUP = "Control"
     GROUP_ID = "control"
     HELP = (
@@ -46,9 +54,10 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
                                                      optional=True),
                  "The REVIEW layer after the operator's edits: markers ticked 'accept' are exported (for raw frames "
                  "with their pixel_x / pixel_y as corrected).")
-        self.add(QgsProcessingParameterEnum("FORMAT", self.tr("Format"), [self.tr(f) for f in FORMAT_LABELS],
-                                            defaultValue=0),
-                 "The photogrammetry engine to write for.")
+        self.add(enum_parameter("FORMAT", self.tr("Format"), EXPORT_FORMATS, "odm"),
+                 "The photogrammetry engine to write for: odm (OpenDroneMap gcp_list.txt), metashape (Agisoft "
+                 "Metashape reference + marker projections), pix4d (Pix4D GCPs + image marks) or points (QGIS "
+                 "Georeferencer .points).")
         self.add(QgsProcessingParameterString("PROJECT_ID", self.tr("Project id"), "gcp"),
                  "Prefix of the file names when OUTPUT is a folder.", True)
         self.add(QgsProcessingParameterFileDestination("OUTPUT", self.tr("Output file, or folder for two-file formats")),
@@ -62,7 +71,7 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
 
         validated, validated_label = marker_layer(self, parameters, "VALIDATED", context)
         review, review_label = marker_layer(self, parameters, "REVIEW", context, required=False)
-        fmt = EXPORT_FORMATS[self.parameterAsEnum(parameters, "FORMAT", context)]
+        fmt = self.enum_value(parameters, "FORMAT", context)
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
         audit_path = self.parameterAsFileOutput(parameters, "AUDIT_JSON", context)
         project = self.parameterAsString(parameters, "PROJECT_ID", context) or "gcp"
@@ -79,10 +88,11 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
         with engine_errors():
             matches, decisions, crs = read_control(validated, review, feedback, (validated_label, review_label))
             if fmt in ("metashape", "pix4d"):
-                os.makedirs(out, exist_ok=True)
+                make_folders(os.path.join(out, "x"))
                 paths = export_paths(out, project, fmt)
             else:
                 paths = {fmt: out}
+            make_folders(*paths.values(), audit_path)
             written = write_control_exports(operator_control(matches, crs), fmt, paths)
             entries = [export_entry(kind, w.path, w.rows, audit_path) for kind, w in written]
             for _, w in written:

@@ -28,9 +28,28 @@ class StylePostProcessor(QgsProcessingLayerPostProcessorInterface):
         layer.triggerRepaint()
 
     @classmethod
-    def attach(cls, context, dest_id: str, qml_name: str) -> None:
-        """Style layer ``dest_id`` with ``qml_name`` when Processing loads it into the project."""
+    def attach(cls, context, dest_id: str, qml_name: str, name: str = "") -> None:
+        """Style layer ``dest_id`` with ``qml_name`` when Processing loads it into the project, under ``name``
+        when given (a layer written to a named file keeps the file's name where QGIS prefers it)."""
         if dest_id and context.willLoadLayerOnCompletion(dest_id):
             proc = cls(qml_name)
             _alive.append(proc)
-            context.layerToLoadOnCompletionDetails(dest_id).setPostProcessor(proc)
+            details = context.layerToLoadOnCompletionDetails(dest_id)
+            details.setPostProcessor(proc)
+            if name:
+                details.name = name
+
+
+def run_label(project_id: str, inputs) -> str:
+    """What tells two runs' layers apart: the project id and the first input's name (+ how many more)."""
+    names = [os.path.splitext(os.path.basename(str(p).rstrip("/\\")))[0] for p in inputs if p]
+    label = names[0] if names else ""
+    if len(names) > 1:
+        label += f" +{len(names) - 1}"
+    return " ".join(part for part in (project_id, label) if part)
+
+
+def layer_name(title: str, project_id: str, inputs) -> str:
+    """A loaded layer's name: its output's title and the run, e.g. "Validated markers (gcp ortho_0412 +2)"."""
+    run = run_label(project_id, inputs)
+    return f"{title} ({run})" if run else title

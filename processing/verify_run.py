@@ -14,6 +14,8 @@ from .base import FILE_BEHAVIOR_FILE, NUMBER_DOUBLE, GcpAlgorithm
 
 class VerifyRunAlgorithm(GcpAlgorithm):
     ALG_ID = "verifyrun"
+    ICON = "verifyrun.svg"
+    TAGS = ("verify", "audit", "quality control", "check")
     NAME = "Verify detection run"
     GROUP = "Quality control"
     GROUP_ID = "qualitycontrol"

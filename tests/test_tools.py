@@ -39,10 +39,10 @@ def test_extract_strings_writes_a_ts_with_names_help_and_options(tmp_path):
     assert any(s.startswith("Reads the audit JSON of a detection run") for s in msgs["VerifyRunAlgorithm"])  # HELP
     # parameter labels (self.tr) and help texts (second argument of self.add)
     assert "Residual budget (m)" in msgs["VerifyRunAlgorithm"]
-    assert "Which built-in target to draw." in msgs["MakeTargetAlgorithm"]
-    assert "The photogrammetry engine to write for." in msgs["ExportMarkersAlgorithm"]
-    # enum options from a module-level list
-    assert "OpenDroneMap gcp_list.txt" in msgs["ExportMarkersAlgorithm"]
+    assert any(s.startswith("Which built-in target to draw: checkerboard") for s in msgs["MakeTargetAlgorithm"])
+    assert any(s.startswith("The photogrammetry engine to write for: odm") for s in msgs["ExportMarkersAlgorithm"])
+    # enum options are values (static strings, TARGET_TYPE=cross): never translated
+    assert not {"odm", "cross", "checkerboard", "px", "auto"} & set(sum(msgs.values(), []))
     # module-level tr() of processing.base
     assert "an input raster layer could not be loaded" in msgs["GcpDetect"]
     # every message has a location and an unfinished translation
@@ -54,6 +54,8 @@ def test_extracted_contexts_are_the_runtime_contexts(gcp_provider):
     """GcpAlgorithm.tr translates in type(self).__name__: the .ts must use the same names."""
     msgs = _tool("extract_strings").extract()
     for alg in gcp_provider.algorithms():
+        if alg.groupId() == "models":  # the shipped models: their names are the models' own
+            continue
         context = type(alg).__name__
         assert context in msgs, context
         assert alg.displayName() in msgs[context]

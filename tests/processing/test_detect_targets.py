@@ -186,8 +186,65 @@ def test_coded_targets_through_processing(gcp_provider, tmp_path):
     markers = [Shape(f"apriltag_36h11:{i}", 150.0 + 300 * i, 200.0, 120, 30.0 * i) for i in range(3)]
     path = str(tmp_path / "coded.tif")
     synthetic.render_orthophoto(path, 1000, 400, markers, seed=4)
-    res = run({"INPUT": [path], "TARGET_TYPE": TARGET_TYPES.index("apriltag_36h11"), "GCP_PATTERN": "T{id}",
+    assert TARGET_TYPES.index("apriltag_36h11") == 10  # the released index, as old scripts give it
+    res = run({"INPUT": [path], "TARGET_TYPE": 10, "GCP_PATTERN": "T{id}",
                "VALIDATED": "TEMPORARY_OUTPUT", "REVIEW": "TEMPORARY_OUTPUT",
                "AUDIT_JSON": str(tmp_path / "a.json"), "CSV": str(tmp_path / "a.csv")})
     names = sorted(f["gcp_name"] for f in res["VALIDATED"].getFeatures())
     assert names == ["T0", "T1", "T2"]
+
+
+@pytest.mark.parametrize("suffix", [".png", ".tif"])
+def test_make_target_in_print_size_and_dpi(gcp_provider, tmp_path, suffix):
+    """60 mm at 254 DPI is 600 px (+ 5 mm margins, 50 px each), the DPI is in the file, and a folder that does
+    not exist yet is created."""
+    import struct
+    import warnings
+
+    import cv2
+    import rasterio
+    import rasterio.errors
+
+    import processing
+
+    out = tmp_path / "new" / f"target{suffix}"
+    res = processing.run("gcp:maketarget", {"TARGET_TYPE": "cross", "PRINT_SIZE": 60, "PRINT_MARGIN": 5,
+                                            "PRINT_UNIT": "mm", "DPI": 254, "OUTPUT": str(out)})
+    assert res["SIZE_PX_USED"] == 600
+    img = cv2.imread(str(out), cv2.IMREAD_UNCHANGED)
+    assert img.shape == (700, 700)
+    if suffix == ".png":  # the pHYs chunk: pixels per metre, unit 1 (metre)
+        data = out.read_bytes()
+        at = data.index(b"pHYs")
+        assert data.index(b"IDAT") > at
+        assert struct.unpack(">IIB", data[at + 4:at + 13]) == (10000, 10000, 1)  # 254 DPI = 10000 px/m
+    else:
+        with warnings.catch_warnings():  # a print image has no georeference
+            warnings.simplefilter("ignore", rasterio.errors.NotGeoreferencedWarning)
+            with rasterio.open(out) as ds:
+                tags = ds.tags()
+        assert float(tags["TIFFTAG_XRESOLUTION"]) == 254 and tags["TIFFTAG_RESOLUTIONUNIT"].startswith("2")
+
+
+def test_make_target_print_size_in_inches(gcp_provider, tmp_path):
+    import processing
+
+    res = processing.run("gcp:maketarget", {"PRINT_SIZE": 2, "PRINT_UNIT": "in", "DPI": 100,
+                                            "OUTPUT": str(tmp_path / "t.png")})
+    assert res["SIZE_PX_USED"] == 200
+
+
+def test_loaded_layers_carry_the_run_in_their_names(gcp_provider, scenes, tmp_path, qgis_iface):
+    """Two runs' layers can be told apart: each name has the project id and the input's name."""
+    from qgis.core import QgsProject
+
+    import processing
+
+    params = base_params(scenes["utm"], scenes["template"], tmp_path, PROJECT_ID="blockA")
+    res = processing.runAndLoadResults("gcp:detecttargets", params)
+    project = QgsProject.instance()
+    try:
+        names = {k: project.mapLayer(res[k]).name() for k in ("VALIDATED", "REVIEW")}
+        assert names == {"VALIDATED": "Validated markers (blockA utm)", "REVIEW": "Markers for review (blockA utm)"}
+    finally:
+        project.removeAllMapLayers()

@@ -24,3 +24,16 @@ def test_load_and_unload(qgis_iface, no_session_provider):
     plugin.unload()
     assert no_session_provider.providerById("gcp") is None
     assert no_session_provider.algorithmById("gcp:detecttargets") is None
+
+
+def test_the_plugin_adds_the_models_to_the_toolbox(qgis_iface, no_session_provider):
+    import gcp_detect
+
+    plugin = gcp_detect.classFactory(qgis_iface)
+    plugin.initGui()
+    try:
+        model = no_session_provider.algorithmById("gcp:detectandverify")
+        assert model is not None and model.displayName() == "Detect and verify GCP targets"
+        assert model.validate() == (True, [])
+    finally:
+        plugin.unload()

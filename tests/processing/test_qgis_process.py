@@ -79,3 +79,50 @@ def test_model_fails_when_verification_fails(qgis_process_runner, scenes, tmp_pa
     )
     assert proc.returncode != 0
     assert "no marker was exported" in proc.stdout + proc.stderr
+
+
+@pytest.fixture(scope="module")
+def crosses(tmp_path_factory):
+    """Three turned white crosses (40 px) on a 640 px EPSG:32633 orthophoto."""
+    from gcp_detect.gcp_plugin import synthetic
+    from gcp_detect.gcp_plugin.synthetic import Shape
+
+    path = tmp_path_factory.mktemp("crosses") / "crosses.tif"
+    shapes = [Shape("cross", 150.3, 160.7, 40, 20.0), Shape("cross", 480.6, 170.2, 40),
+              Shape("cross", 300.5, 470.4, 40, -35.0)]
+    synthetic.render_orthophoto(str(path), 640, 640, shapes, seed=3, crs="EPSG:32633")
+    return str(path)
+
+
+@pytest.mark.parametrize("value", ["cross", "3"])
+def test_target_type_by_name_or_released_index(qgis_process_runner, crosses, tmp_path, value):
+    """TARGET_TYPE=cross (the option string); 3, its index in 0.1.0, still means cross. The outputs go into
+    folders that do not exist yet: they are created."""
+    out = tmp_path / "new" / "run"
+    proc, payload = qgis_process_runner.run(
+        "gcp:detecttargets", INPUT=crosses, TARGET_TYPE=value, TARGET_SIZE=40, VALIDATED=out / "v.gpkg",
+        REVIEW=out / "r.gpkg", AUDIT_JSON=out / "a.json", CSV=out / "a.csv")
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert payload["results"]["VALIDATED_COUNT"] == 3
+    audit = json.loads((out / "a.json").read_text())
+    assert [t["name"] for t in audit["parameters"]["templates"]] == ["cross"]
+
+
+def test_an_unknown_target_type_names_the_options(qgis_process_runner, crosses, tmp_path):
+    proc, _ = qgis_process_runner.run(
+        "gcp:detecttargets", INPUT=crosses, TARGET_TYPE="crosss", VALIDATED=tmp_path / "v.gpkg",
+        REVIEW=tmp_path / "r.gpkg", AUDIT_JSON=tmp_path / "a.json", CSV=tmp_path / "a.csv")
+    assert proc.returncode != 0
+    assert "TARGET_TYPE: 'crosss' is not one of checkerboard, checkerboard_border, cross_square, cross, ring" in \
+        proc.stdout + proc.stderr
+    assert "Traceback" not in proc.stdout + proc.stderr and not (tmp_path / "a.json").exists()
+
+
+def test_the_model_from_the_toolbox_by_id(qgis_process_runner, crosses, tmp_path):
+    """The shipped model is an algorithm of the provider (gcp:detectandverify) and takes enum names."""
+    proc, payload = qgis_process_runner.run(
+        "gcp:detectandverify", INPUT=crosses, TARGET_TYPE="cross", TARGET_SIZE=40, TARGET_SIZE_UNIT="px",
+        **{"detect:VALIDATED": tmp_path / "v.gpkg", "detect:REVIEW": tmp_path / "r.gpkg",
+           "detect:AUDIT_JSON": tmp_path / "a.json", "detect:CSV": tmp_path / "a.csv"})
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    assert payload["results"]["verify:SUMMARY"].startswith("OK: 3 validated markers in EPSG:32633")
