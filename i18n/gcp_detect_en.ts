@@ -77,7 +77,7 @@
     <context>
         <name>DetectFramesAlgorithm</name>
         <message>
-            <location filename="../processing/base.py" line="206" />
+            <location filename="../processing/base.py" line="208" />
             <source>Detection</source>
             <translation type="unfinished" />
         </message>
@@ -506,7 +506,7 @@
     <context>
         <name>DetectTargetsAlgorithm</name>
         <message>
-            <location filename="../processing/base.py" line="206" />
+            <location filename="../processing/base.py" line="208" />
             <source>Detection</source>
             <translation type="unfinished" />
         </message>
@@ -993,82 +993,82 @@
     <context>
         <name>GcpDetect</name>
         <message>
-            <location filename="../processing/base.py" line="90" />
+            <location filename="../processing/base.py" line="92" />
             <source>GCP Detect needs OpenCV in QGIS's Python. Debian/Ubuntu: apt install python3-opencv; Windows (OSGeo4W shell) or macOS: {command} (pinned to keep the numpy QGIS was built with)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="126" />
+            <location filename="../processing/base.py" line="128" />
             <source>{path}: output folder {folder} cannot be created ({error})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="150" />
+            <location filename="../processing/base.py" line="152" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="153" />
+            <location filename="../processing/base.py" line="155" />
             <source>{name}: not a file-based raster (provider {provider}); save it as GeoTIFF first</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="159" />
+            <location filename="../processing/base.py" line="161" />
             <source>{path}: raster file not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="193" />
+            <location filename="../processing/base.py" line="195" />
             <source>(the field reason of a review row)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="193" />
+            <location filename="../processing/base.py" line="195" />
             <source>Review reasons</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="264" />
+            <location filename="../processing/base.py" line="266" />
             <source>{name}: '{value}' is not one of {options}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="267" />
+            <location filename="../processing/base.py" line="269" />
             <source>{name}: one value expected, got {value}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="310" />
+            <location filename="../processing/base.py" line="312" />
             <source>Incorrect parameter value for {name}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="334" />
+            <location filename="../processing/base.py" line="336" />
             <source>{key}: no layer given; choose the VALIDATED (or OBSERVATIONS) layer of a detection run</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="342" />
+            <location filename="../processing/base.py" line="344" />
             <source>layer '{name}' ({key})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="367" />
+            <location filename="../processing/base.py" line="369" />
             <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="381" />
+            <location filename="../processing/base.py" line="383" />
             <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="385" />
+            <location filename="../processing/base.py" line="387" />
             <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="389" />
+            <location filename="../processing/base.py" line="391" />
             <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>
@@ -1096,122 +1096,122 @@
     <context>
         <name>MakeTargetAlgorithm</name>
         <message>
-            <location filename="../processing/make_target.py" line="46" />
+            <location filename="../processing/make_target.py" line="54" />
             <source>Make target image</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="47" />
+            <location filename="../processing/make_target.py" line="55" />
             <source>Targets</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="52" />
+            <location filename="../processing/make_target.py" line="60" />
             <source>Renders one of the built-in GCP targets as an 8-bit grey image: to print and lay out in the field, or to use as the TEMPLATE of Detect GCP targets. The target centre is the image centre.&lt;br&gt;&lt;br&gt;Size it in pixels (SIZE_PX, MARGIN_PX), or as printed: PRINT_SIZE and PRINT_MARGIN in PRINT_UNIT (mm, cm, in) at DPI dots per inch give the pixels (e.g. 600 mm at 300 DPI: 7087 px). The DPI is written into the PNG (pHYs) or TIFF (resolution tags), so the image prints at its size.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="62" />
+            <location filename="../processing/make_target.py" line="70" />
             <source>Target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="63" />
+            <location filename="../processing/make_target.py" line="71" />
             <source>Which built-in target to draw: checkerboard (2x2, dark top-left), checkerboard_border (inside a light border), cross_square (black square, white cross), cross (white cross on dark ground), ring (bull's-eye).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="67" />
+            <location filename="../processing/make_target.py" line="75" />
             <source>Target side (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="69" />
+            <location filename="../processing/make_target.py" line="77" />
             <source>Side of the target in pixels; a print size below wins over it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="72" />
+            <location filename="../processing/make_target.py" line="80" />
             <source>Light margin (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="74" />
+            <location filename="../processing/make_target.py" line="82" />
             <source>Light margin drawn around the target on every side; a print margin below wins over it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="77" />
+            <location filename="../processing/make_target.py" line="85" />
             <source>Printed target side</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="79" />
+            <location filename="../processing/make_target.py" line="87" />
             <source>Side of the target as printed, in the print unit; with the DPI it gives the side in pixels.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="82" />
+            <location filename="../processing/make_target.py" line="90" />
             <source>Printed light margin</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="84" />
+            <location filename="../processing/make_target.py" line="92" />
             <source>Light margin as printed, in the print unit, on every side.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="86" />
+            <location filename="../processing/make_target.py" line="94" />
             <source>Print unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="87" />
+            <location filename="../processing/make_target.py" line="95" />
             <source>Unit of the print size and margin: mm, cm or in.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="89" />
+            <location filename="../processing/make_target.py" line="97" />
             <source>Print resolution (DPI)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="91" />
+            <location filename="../processing/make_target.py" line="99" />
             <source>Dots per inch of the print: turns the print size into pixels, and is written into the image.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="94" />
+            <location filename="../processing/make_target.py" line="102" />
             <source>Target image</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="95" />
+            <location filename="../processing/make_target.py" line="103" />
             <source>PNG (*.png);;TIFF (*.tif *.tiff)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="96" />
+            <location filename="../processing/make_target.py" line="104" />
             <source>The image file to write (PNG or TIFF); its folder is created when missing.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="98" />
+            <location filename="../processing/make_target.py" line="106" />
             <source>Target side written (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="114" />
+            <location filename="../processing/make_target.py" line="122" />
             <source>PRINT_SIZE at {dpi:g} DPI is {size} px; choose a size or DPI giving 8 to 20000 px</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="132" />
+            <location filename="../processing/make_target.py" line="140" />
             <source>{path}: the image could not be encoded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="138" />
+            <location filename="../processing/make_target.py" line="146" />
             <source>{kind}, {size} px ({printed:.1f} {unit} at {dpi:g} DPI), written to {path}</source>
             <translation type="unfinished" />
         </message>

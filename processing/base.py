@@ -32,6 +32,7 @@ if hasattr(Qgis, "ProcessingSourceType"):  # QGIS >= 3.36
     NUMBER_INTEGER = Qgis.ProcessingNumberParameterType.Integer
     NUMBER_DOUBLE = Qgis.ProcessingNumberParameterType.Double
     FLAG_ADVANCED = Qgis.ProcessingParameterFlag.Advanced
+    FLAG_OPTIONAL = Qgis.ProcessingParameterFlag.Optional
     FILE_BEHAVIOR_FILE = Qgis.ProcessingFileParameterBehavior.File
     FILE_BEHAVIOR_FOLDER = Qgis.ProcessingFileParameterBehavior.Folder
     WKB_POINT = Qgis.WkbType.Point
@@ -43,6 +44,7 @@ else:  # QGIS 3.22 - 3.34
     NUMBER_INTEGER = QgsProcessingParameterNumber.Type.Integer
     NUMBER_DOUBLE = QgsProcessingParameterNumber.Type.Double
     FLAG_ADVANCED = QgsProcessingParameterDefinition.Flag.FlagAdvanced
+    FLAG_OPTIONAL = QgsProcessingParameterDefinition.Flag.FlagOptional
     FILE_BEHAVIOR_FILE = QgsProcessingParameterFile.Behavior.File
     FILE_BEHAVIOR_FOLDER = QgsProcessingParameterFile.Behavior.Folder
     WKB_POINT = QgsWkbTypes.Type.Point
@@ -62,13 +64,13 @@ def tr(text: str, context: str = "GcpDetect") -> str:
 def opencv_pip_command(numpy_version=None) -> str:
     """The pip command that adds OpenCV to a QGIS Python without touching its numpy (QGIS's GDAL bindings
     are built against it: a wheel that pulls numpy 2 into a numpy 1 QGIS breaks QGIS itself). numpy 1.x:
-    an OpenCV release built for it (4.8 to 4.10) and numpy kept at its version; numpy 2.x: 4.10 or newer."""
+    an OpenCV release built for it (4.8 to 4.10) and numpy kept at its version; numpy 2.x: 4.10 to 4.x (OpenCV 5 is not supported)."""
     major = None
     if numpy_version:
         with contextlib.suppress(ValueError):
             major = int(str(numpy_version).split(".")[0])
     if major is not None and major >= 2:
-        opencv = "opencv-python-headless>=4.10"
+        opencv = "opencv-python-headless>=4.10,<5"
     else:
         opencv = "opencv-python-headless>=4.8,<4.11"
     keep = f"numpy=={numpy_version}" if numpy_version and major is not None else "numpy<2"

@@ -32,13 +32,21 @@ def print_pixels(size: float, unit: str, dpi: float) -> int:
 
 
 def png_with_dpi(data: bytes, dpi: float) -> bytes:
-    """A PNG with a pHYs chunk (pixels per metre) right after IHDR, so that a printer or layout program
-    prints it at ``dpi``."""
+    """A PNG with one pHYs chunk (pixels per metre) right after IHDR, so that a printer or layout program
+    prints it at ``dpi``; a pHYs chunk the encoder wrote is replaced."""
     ppm = int(round(dpi / 0.0254))
     body = b"pHYs" + struct.pack(">IIB", ppm, ppm, 1)
-    chunk = struct.pack(">I", 9) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
-    end_of_ihdr = 8 + 4 + 4 + 13 + 4  # signature, length, type, IHDR data, CRC
-    return data[:end_of_ihdr] + chunk + data[end_of_ihdr:]
+    phys = struct.pack(">I", 9) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
+    out, at = [data[:8]], 8  # the signature, then chunks: length, type, data, CRC
+    while at < len(data):
+        (length,) = struct.unpack(">I", data[at:at + 4])
+        kind, end = data[at + 4:at + 8], at + 12 + length
+        if kind != b"pHYs":
+            out.append(data[at:end])
+        if kind == b"IHDR":
+            out.append(phys)
+        at = end
+    return b"".join(out)
 
 
 class MakeTargetAlgorithm(GcpAlgorithm):

@@ -182,11 +182,12 @@ def test_one_layer_given_twice_is_refused(gcp_provider, run, tmp_path):
 def test_the_validated_input_preselects_no_layer(gcp_provider, alg):
     """Optional, without a default: the dialog's layer box starts empty instead of on the active layer
     (which may be REVIEW); leaving it empty is refused by name."""
-    from qgis.core import QgsApplication, QgsProcessingParameterDefinition
+    from gcp_detect.processing.base import FLAG_OPTIONAL
+    from qgis.core import QgsApplication
 
     param = QgsApplication.processingRegistry().algorithmById(alg).parameterDefinition("VALIDATED")
     assert param.defaultValue() is None
-    assert param.flags() & QgsProcessingParameterDefinition.Flag.FlagOptional
+    assert param.flags() & FLAG_OPTIONAL
 
 
 @pytest.mark.parametrize("alg", ["gcp:exportmarkers", "gcp:accuracyreport"])

@@ -103,7 +103,7 @@ def test_help_lists_every_review_reason(gcp_provider, alg_id):
 @pytest.mark.parametrize("numpy_version, command", [
     ("1.24.2", 'python -m pip install "opencv-python-headless>=4.8,<4.11" "numpy==1.24.2"'),
     ("1.26.4", 'python -m pip install "opencv-python-headless>=4.8,<4.11" "numpy==1.26.4"'),
-    ("2.2.6", 'python -m pip install "opencv-python-headless>=4.10" "numpy==2.2.6"'),
+    ("2.2.6", 'python -m pip install "opencv-python-headless>=4.10,<5" "numpy==2.2.6"'),
     (None, 'python -m pip install "opencv-python-headless>=4.8,<4.11" "numpy<2"'),
 ])
 def test_opencv_advice_keeps_the_numpy_of_qgis(numpy_version, command):
