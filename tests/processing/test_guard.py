@@ -196,3 +196,46 @@ def test_no_validated_layer_is_refused_by_name(gcp_provider, alg, tmp_path):
     if alg == "gcp:exportmarkers":
         params["AUDIT_JSON"] = str(tmp_path / "e.json")
     refused(alg, params, "VALIDATED: no layer given")
+
+
+WIDGET_SCRIPT = """
+import sys
+sys.path.insert(0, sys.argv[1])
+from qgis.core import QgsApplication, QgsProcessingContext, QgsProject, QgsVectorLayer
+app = QgsApplication([], True)
+app.initQgis()
+from qgis.gui import QgsGui, QgsProcessingGui
+from gcp_detect.processing.provider import GcpProvider
+provider = GcpProvider()
+QgsApplication.processingRegistry().addProvider(provider)
+review = QgsVectorLayer("Point?crs=EPSG:32633&field=status:string&field=accept:boolean", "Markers for review", "memory")
+QgsProject.instance().addMapLayer(review)
+for alg_id in ("gcp:accuracyreport", "gcp:exportmarkers"):
+    param = QgsApplication.processingRegistry().algorithmById(alg_id).parameterDefinition("VALIDATED")
+    wrapper = QgsGui.processingGuiRegistry().createParameterWidgetWrapper(param, QgsProcessingGui.WidgetType.Standard)
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    widget = wrapper.createWrappedWidget(context)
+    wrapper.setParameterValue(param.defaultValueForGui(), context)
+    print(alg_id, repr(wrapper.parameterValue()))
+QgsProject.instance().removeAllMapLayers()
+"""
+
+
+def test_the_dialogs_start_without_a_validated_layer(tmp_path):
+    """The algorithm dialog's widget (a GUI application, in its own process): with only a REVIEW layer in
+    the project, VALIDATED stays empty instead of taking it."""
+    import os
+    import subprocess
+    import sys
+
+    from .conftest import ROOT
+
+    script = tmp_path / "widget.py"
+    script.write_text(WIDGET_SCRIPT, encoding="utf-8")
+    env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
+    proc = subprocess.run([sys.executable, str(script), os.path.join(ROOT, "build", "pkgroot")], env=env,
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    lines = [line for line in proc.stdout.splitlines() if line.startswith("gcp:")]
+    assert lines == ["gcp:accuracyreport None", "gcp:exportmarkers None"], proc.stdout
