@@ -228,15 +228,29 @@ def target_pattern(kind: str):
         raise TemplateError(f"unknown target type '{kind}'; choose one of {', '.join(BUILTIN_TARGETS)}") from None
 
 
+SUPERSAMPLED_SIDE = 4096  # at most this many samples across the target: print sizes stay fast
+BAND_SAMPLES = 1 << 22  # the pattern is evaluated in bands of rows of at most this many samples
+
+
 def render_target(kind: str, size_px: int, supersample: int = 8) -> np.ndarray:
-    """The built-in target ``kind`` as a float32 image of ``size_px`` square (0-255 levels)."""
+    """The built-in target ``kind`` as a float32 image of ``size_px`` square (0-255 levels).
+
+    Each pixel is the mean of ``supersample``² samples; for large (print) sizes fewer, so that at most
+    :data:`SUPERSAMPLED_SIDE` samples span the target (at least 2 per pixel). Rows are drawn in bands, so
+    memory stays bounded at any size (a 600 mm target at 300 DPI is 7087 px)."""
     if size_px < 2:
         raise TemplateError(f"target size {size_px} px is too small to draw")
     pattern = target_pattern(kind)
-    offs = (np.arange(size_px * supersample) + 0.5) / (size_px * supersample) - 0.5
-    vv, uu = np.meshgrid(offs, offs, indexing="ij")
-    fine = pattern(uu, vv)
-    refl = fine.reshape(size_px, supersample, size_px, supersample).mean(axis=(1, 3))
+    if size_px * supersample > SUPERSAMPLED_SIDE:
+        supersample = max(2, min(supersample, SUPERSAMPLED_SIDE // size_px))
+    n = size_px * supersample
+    offs = (np.arange(n) + 0.5) / n - 0.5
+    refl = np.empty((size_px, size_px), np.float64)
+    rows = max(1, BAND_SAMPLES // (n * supersample))  # output rows per band
+    for r0 in range(0, size_px, rows):
+        r1 = min(size_px, r0 + rows)
+        vv, uu = np.meshgrid(offs[r0 * supersample:r1 * supersample], offs, indexing="ij")
+        refl[r0:r1] = pattern(uu, vv).reshape(r1 - r0, supersample, size_px, supersample).mean(axis=(1, 3))
     return (DARK_LEVEL + (LIGHT_LEVEL - DARK_LEVEL) * refl).astype(np.float32)
 
 

@@ -1048,27 +1048,32 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="344" />
+            <location filename="../processing/base.py" line="346" />
+            <source>layer '{name}' ({key}, {path})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/base.py" line="347" />
             <source>layer '{name}' ({key})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="369" />
+            <location filename="../processing/base.py" line="371" />
             <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="383" />
+            <location filename="../processing/base.py" line="385" />
             <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="387" />
+            <location filename="../processing/base.py" line="389" />
             <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="391" />
+            <location filename="../processing/base.py" line="393" />
             <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>

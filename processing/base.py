@@ -341,8 +341,10 @@ def marker_layer(alg, parameters, key, context, required=True):
         raise QgsProcessingException(alg.invalidSourceError(parameters, key))
     layer = alg.parameterAsVectorLayer(parameters, key, context)
     name = (layer.name() if layer is not None else "") or source.sourceName() or key
-    label = tr("layer '{name}' ({key})").format(name=name, key=key)
-    return source, label
+    path = layer.source().split("|")[0] if layer is not None and layer.providerType() == "ogr" else ""
+    if path and os.path.isfile(path):  # a file: name it, as it is on disk
+        return source, tr("layer '{name}' ({key}, {path})").format(name=name, key=key, path=path)
+    return source, tr("layer '{name}' ({key})").format(name=name, key=key)
 
 
 def same_layer(alg, parameters, context, first, second) -> bool:

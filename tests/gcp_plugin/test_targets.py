@@ -100,3 +100,27 @@ def test_repeated_template_names_are_refused(tmp_path):
 def test_no_template_given_is_refused():
     with pytest.raises(TemplateError, match="no template"):
         load_templates([])
+
+
+@pytest.mark.parametrize("kind", ["checkerboard", "cross", "ring"])
+@pytest.mark.parametrize("size", [7, 48, 200, 512])
+def test_render_target_in_bands_is_the_one_shot_rendering(kind, size):
+    """Drawing in bands of rows changes nothing at template sizes (8x8 samples per pixel)."""
+    from gcp_detect.gcp_plugin.targets import DARK_LEVEL, LIGHT_LEVEL, render_target, target_pattern
+
+    ss = 8
+    offs = (np.arange(size * ss) + 0.5) / (size * ss) - 0.5
+    vv, uu = np.meshgrid(offs, offs, indexing="ij")
+    refl = target_pattern(kind)(uu, vv).reshape(size, ss, size, ss).mean(axis=(1, 3))
+    expected = (DARK_LEVEL + (LIGHT_LEVEL - DARK_LEVEL) * refl).astype(np.float32)
+    assert np.array_equal(render_target(kind, size), expected)
+
+
+def test_render_target_at_print_size():
+    """600 mm at 300 DPI: 7087 px, drawn in bands (the one-shot 8x8 rendering needed tens of GB)."""
+    from gcp_detect.gcp_plugin.targets import DARK_LEVEL, LIGHT_LEVEL, render_target
+
+    img = render_target("cross", 7087)
+    assert img.shape == (7087, 7087) and img.dtype == np.float32
+    assert img.min() == pytest.approx(DARK_LEVEL) and img.max() == pytest.approx(LIGHT_LEVEL)
+    assert img[3543, 3543] == pytest.approx(LIGHT_LEVEL) and img[10, 10] == pytest.approx(DARK_LEVEL)
