@@ -16,7 +16,8 @@ def test_zip_layout(qgis_process_runner):
         names = zf.namelist()
     assert all(n.startswith("gcp_detect/") for n in names)
     for needed in ("metadata.txt", "__init__.py", "LICENSE", "processing/provider.py", "gcp_plugin/pipeline.py",
-                   "resources/styles/validated.qml", "resources/models/detect_and_verify.model3"):
+                   "resources/styles/validated.qml", "resources/models/detect_and_verify.model3",
+                   "resources/icons/detecttargets.svg", "resources/icons/model.svg", "gcp_plugin/control.py"):
         assert f"gcp_detect/{needed}" in names
     for dev in ("tests/", "tools/", "Makefile", ".ci/", ".git", "__pycache__", "build/", ".venv"):
         assert not any(dev in n for n in names), dev
