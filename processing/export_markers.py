@@ -5,23 +5,31 @@ import os
 
 from qgis.core import (
     QgsProcessingException,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterString,
 )
 
 from ..gcp_plugin.pipeline import EXPORT_FORMATS, export_paths, write_control_exports
-from .base import SOURCE_POINT, GcpAlgorithm, engine_errors
+from .base import (
+    SOURCE_POINT,
+    GcpAlgorithm,
+    engine_errors,
+    enum_parameter,
+    make_folders,
+    marker_layer,
+    same_layer,
+)
 from .features import control_from_layers, frame_control_from_layers, is_frame_layer, operator_control
-
-FORMAT_LABELS = ["OpenDroneMap gcp_list.txt", "Agisoft Metashape (reference + marker projections)",
-                 "Pix4D (GCPs + image marks)", "QGIS Georeferencer .points"]  # frozen order = EXPORT_FORMATS
 
 
 class ExportMarkersAlgorithm(GcpAlgorithm):
     ALG_ID = "exportmarkers"
+    ICON = "exportmarkers.svg"
+    LISTS_REASONS = True
+    TAGS = ("export", "gcp_list.txt", "control", "review", "accept", "Georeferencer", ".points")
     NAME = "Export markers"
+    LEGACY_ENUMS = {"FORMAT": ("odm", "metashape", "pix4d", "points")}  # the index order released in 0.1.0
     GROUP = "Control"
     GROUP_ID = "control"
     HELP = (
@@ -37,15 +45,19 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS's name)
-        self.add(QgsProcessingParameterFeatureSource("VALIDATED", self.tr("Validated markers"), [SOURCE_POINT]),
-                 "The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames.")
+        # Optional only so that no layer is pre-selected (the active layer may be REVIEW): it is required.
+        self.add(QgsProcessingParameterFeatureSource("VALIDATED", self.tr("Validated markers"), [SOURCE_POINT],
+                                                     optional=True),
+                 "The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames; "
+                 "required. A layer holding review rows nobody accepted (such as REVIEW) is refused.")
         self.add(QgsProcessingParameterFeatureSource("REVIEW", self.tr("Reviewed markers"), [SOURCE_POINT],
                                                      optional=True),
                  "The REVIEW layer after the operator's edits: markers ticked 'accept' are exported (for raw frames "
                  "with their pixel_x / pixel_y as corrected).")
-        self.add(QgsProcessingParameterEnum("FORMAT", self.tr("Format"), [self.tr(f) for f in FORMAT_LABELS],
-                                            defaultValue=0),
-                 "The photogrammetry engine to write for.")
+        self.add(enum_parameter("FORMAT", self.tr("Format"), EXPORT_FORMATS, "odm"),
+                 "The photogrammetry engine to write for: odm (OpenDroneMap gcp_list.txt), metashape (Agisoft "
+                 "Metashape reference + marker projections), pix4d (Pix4D GCPs + image marks) or points (QGIS "
+                 "Georeferencer .points).")
         self.add(QgsProcessingParameterString("PROJECT_ID", self.tr("Project id"), "gcp"),
                  "Prefix of the file names when OUTPUT is a folder.", True)
         self.add(QgsProcessingParameterFileDestination("OUTPUT", self.tr("Output file, or folder for two-file formats")),
@@ -57,14 +69,15 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS's name)
         from ..gcp_plugin.audit import export_entry, library_versions, write_audit
 
-        validated = self.parameterAsSource(parameters, "VALIDATED", context)
-        review = self.parameterAsSource(parameters, "REVIEW", context)
-        fmt = EXPORT_FORMATS[self.parameterAsEnum(parameters, "FORMAT", context)]
+        validated, validated_label = marker_layer(self, parameters, "VALIDATED", context)
+        review, review_label = marker_layer(self, parameters, "REVIEW", context, required=False)
+        fmt = self.enum_value(parameters, "FORMAT", context)
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
         audit_path = self.parameterAsFileOutput(parameters, "AUDIT_JSON", context)
         project = self.parameterAsString(parameters, "PROJECT_ID", context) or "gcp"
-        if validated is None:
-            raise QgsProcessingException(self.invalidSourceError(parameters, "VALIDATED"))
+        if review is not None and same_layer(self, parameters, context, "VALIDATED", "REVIEW"):
+            raise QgsProcessingException(self.tr("{label} is given as VALIDATED and as REVIEW; give each layer once")
+                                         .format(label=validated_label))
         frames = is_frame_layer(validated)
         if review is not None and is_frame_layer(review) != frames:
             raise QgsProcessingException(self.tr(
@@ -73,12 +86,13 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
         # Raw frames: the pixel attributes are the control; orthophotos: moved points go back through the geotransform.
         read_control = frame_control_from_layers if frames else control_from_layers
         with engine_errors():
-            matches, decisions, crs = read_control(validated, review, feedback)
+            matches, decisions, crs = read_control(validated, review, feedback, (validated_label, review_label))
             if fmt in ("metashape", "pix4d"):
-                os.makedirs(out, exist_ok=True)
+                make_folders(os.path.join(out, "x"))
                 paths = export_paths(out, project, fmt)
             else:
                 paths = {fmt: out}
+            make_folders(*paths.values(), audit_path)
             written = write_control_exports(operator_control(matches, crs), fmt, paths)
             entries = [export_entry(kind, w.path, w.rows, audit_path) for kind, w in written]
             for _, w in written:
