@@ -49,8 +49,8 @@ test-engine: setup $(PKGROOT)/gcp_detect  ## only the engine tests (no QGIS)
 
 lint: setup  ## ruff over the whole tree; flake8-qgis (QGS rules) and tools/check_qt6.py over the plugin code (Qt6 / QGIS 4)
 	.venv/bin/ruff check .
-	.venv/bin/flake8 processing plugin.py __init__.py gcp_plugin
-	QT_QPA_PLATFORM=offscreen $(PY) tools/check_qt6.py processing plugin.py __init__.py gcp_plugin
+	.venv/bin/flake8 processing review plugin.py __init__.py gcp_plugin
+	QT_QPA_PLATFORM=offscreen $(PY) tools/check_qt6.py processing review plugin.py __init__.py gcp_plugin
 
 styles: setup  ## regenerate resources/styles/*.qml from tools/make_styles.py
 	$(TEST_ENV) $(PY) tools/make_styles.py

@@ -1126,6 +1126,252 @@
             <source>style {qml} could not be applied: {message}</source>
             <translation type="unfinished" />
         </message>
+        <message>
+            <location filename="../review/reasons.py" line="16" />
+            <source>Raster without georeference</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="17" />
+            <source>The raster has no CRS or no geotransform, so the target has a pixel position only. Georeference the raster (or use its frames workflow) before this marker can be control.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="20" />
+            <source>Target touches empty pixels</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="21" />
+            <source>Part of the target lies on nodata or masked pixels (the edge of the mosaic, a hole). Accept only if the visible part shows the centre clearly.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="24" />
+            <source>Outside the CRS's area of use</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="25" />
+            <source>The marker lies outside the area the target CRS is defined for; its coordinates may be distorted. Check the CRS of the run.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="28" />
+            <source>Outside the area of interest</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="29" />
+            <source>The marker lies outside the area of interest given to the run. Accept it only if the area was drawn too tight.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="32" />
+            <source>Weak or uncertain match</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="33" />
+            <source>The image matches the target only weakly, or the centre is uncertain or lopsided. Look at the chip: is it a target, and is the cross on its centre?</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="36" />
+            <source>Could be another target type</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="37" />
+            <source>Another target type fits this place almost as well. Check that it is a control target and that the centre is right.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="40" />
+            <source>Second hit on one target</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="41" />
+            <source>Another detection of the same target in the same image is the better one. Usually reject this one.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="44" />
+            <source>No surveyed point nearby</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="45" />
+            <source>No surveyed GCP lies within the match radius (or the code names no surveyed point). A target that was not surveyed, or a look-alike: usually reject.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="48" />
+            <source>Code names a distant GCP</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="49" />
+            <source>The coded target's ID names a surveyed point farther away than the match radius. Check the code and the survey.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="52" />
+            <source>Identity uncertain</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="53" />
+            <source>Another detection or surveyed point is almost as close, so which GCP this is is uncertain. Check the GCP name before accepting.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="56" />
+            <source>Too far from its surveyed point</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="57" />
+            <source>The detected centre is farther from its surveyed point than the residual budget allows. Check the centre on the chip (move it if needed), then the survey.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="60" />
+            <source>Disagrees with the frame's other GCPs</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="61" />
+            <source>This observation does not fit the shift the frame's other observations agree on. Check that the right target was found in this frame.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="64" />
+            <source>Looks different in other frames</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="65" />
+            <source>The target's size or orientation on the ground differs from its other frames: perhaps another object. Compare with the chips of the same GCP.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="68" />
+            <source>Target not predicted here</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="69" />
+            <source>A target was found in this frame where no surveyed GCP is predicted. Name it (gcp_name and its survey) and accept, or reject it.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="72" />
+            <source>Seen once, nothing to check it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="73" />
+            <source>The only observation of this GCP in any frame, and alone in its frame: nothing confirms it. Accept only if the chip clearly shows the right target.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="81" />
+            <source>Validated</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="78" />
+            <source>not a vector layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="83" />
+            <source>{layer}: not a GCP Detect marker layer (no field {fields})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="249" />
+            <source>{done} of {total} reviewed ({a} accepted, {r} rejected)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="291" />
+            <source>{path}: the raster has no georeference</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="293" />
+            <source>{layer}: the layer has no CRS</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="360" />
+            <source>{layer}: the layer cannot be edited (its format is read-only); save it as a GeoPackage first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="371" />
+            <source>{layer}: the change was refused by the layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="381" />
+            <source>row {n}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="386" />
+            <location filename="../review/session.py" line="452" />
+            <source>no row to review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="390" />
+            <source>{name}: accepted (accept = true)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="394" />
+            <source>{name}: rejected (accept = false)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="398" />
+            <source>{name}: decision cleared (accept = null)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="407" />
+            <source>{name}: note written</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="416" />
+            <source>not a pixel position</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="417" />
+            <source>{name}: centre moved to pixel ({x:.2f}, {y:.2f})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="428" />
+            <source>a raw-frames row is moved on its chip: the map shows only where the raw pose puts it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="441" />
+            <source>this row has no detected position</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="455" />
+            <source>this row has no file or pixel position</source>
+            <translation type="unfinished" />
+        </message>
     </context>
     <context>
         <name>MakeTargetAlgorithm</name>

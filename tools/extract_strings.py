@@ -23,7 +23,7 @@ import sys
 import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEFAULT_PATHS = ["processing", "plugin.py", "__init__.py"]
+DEFAULT_PATHS = ["processing", "review", "plugin.py", "__init__.py"]
 DEFAULT_CONTEXT = "GcpDetect"  # processing.base.tr
 BASE_CLASS = "GcpAlgorithm"
 CLASS_ATTRS = ("NAME", "GROUP", "HELP")

@@ -10,7 +10,7 @@ import zipfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TOP = "gcp_detect"
 FILES = ["metadata.txt", "__init__.py", "plugin.py", "LICENSE", "README.md", "CHANGELOG.md"]
-FOLDERS = ["gcp_plugin", "processing", "resources", "i18n"]  # i18n: .ts sources and any compiled .qm
+FOLDERS = ["gcp_plugin", "processing", "review", "resources", "i18n"]  # i18n: .ts sources and any compiled .qm
 SKIP_DIRS = {"__pycache__"}
 SKIP_SUFFIXES = (".pyc", ".pyo", ".orig", ".rej", ".swp")
 
