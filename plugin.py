@@ -1,5 +1,6 @@
 """The plugin object QGIS creates: it loads the translation for the user's locale, registers the
-Processing provider and nothing else."""
+Processing provider and adds the review panel (toolbar button, Plugins menu entry and
+:meth:`GcpDetectPlugin.open_review`, which the REVIEW layers' actions call)."""
 
 import os
 
@@ -7,6 +8,7 @@ from qgis.core import QgsApplication, QgsSettings
 from qgis.PyQt.QtCore import QCoreApplication, QLocale, QTranslator
 
 I18N = os.path.join(os.path.dirname(__file__), "i18n")
+ICONS = os.path.join(os.path.dirname(__file__), "resources", "icons")
 
 
 def translation_file(locale: str, folder: str = I18N):
@@ -31,6 +33,8 @@ class GcpDetectPlugin:
         self.iface = iface
         self.provider = None
         self.translator = None
+        self.review_action = None
+        self.dock = None
         path = translation_file(user_locale())
         if path:
             translator = QTranslator()
@@ -47,8 +51,58 @@ class GcpDetectPlugin:
 
     def initGui(self):  # noqa: N802 (QGIS's name)
         self.initProcessing()
+        if self.iface is None:
+            return
+        from qgis.PyQt.QtGui import QIcon
+        from qgis.PyQt.QtWidgets import QAction
+
+        from .processing.base import tr
+
+        self.review_action = QAction(QIcon(os.path.join(ICONS, "review_panel.svg")), tr("Review GCP markers"),
+                                     self.iface.mainWindow())
+        self.review_action.setObjectName("GcpDetectReview")
+        self.review_action.setToolTip(tr("Review GCP markers: step through a REVIEW layer, accept, reject, move"))
+        self.review_action.triggered.connect(lambda _checked=False: self.open_review())
+        self.iface.addToolBarIcon(self.review_action)
+        self.iface.addPluginToMenu(tr("&GCP Detect"), self.review_action)
+
+    def open_review(self, layer_id=None, fid=None):
+        """Show the review panel, on layer ``layer_id`` (default: the active layer, if it is a marker
+        layer) at feature ``fid``; the REVIEW layer's actions call this."""
+        from qgis.core import QgsProject
+        from qgis.PyQt.QtCore import Qt
+
+        from .review.panel import ReviewDock
+        from .review.session import why_not_reviewable
+
+        if self.dock is None:
+            self.dock = ReviewDock(self.iface, self.iface.mainWindow())
+            self.iface.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, self.dock)
+        layer = QgsProject.instance().mapLayer(layer_id) if layer_id else None
+        if layer is None and not layer_id:
+            active = self.iface.activeLayer()
+            layer = active if active is not None and why_not_reviewable(active) is None else None
+        if layer is not None:
+            self.dock.refresh_layers()
+            self.dock.set_layer(layer, None if fid is None else int(fid))
+        self.dock.show()
+        self.dock.raise_()
+        self.dock.setFocus()
+        return self.dock
 
     def unload(self):
+        if self.dock is not None:
+            self.dock.shutdown()
+            self.iface.removeDockWidget(self.dock)
+            self.dock.deleteLater()
+            self.dock = None
+        if self.review_action is not None:
+            from .processing.base import tr
+
+            self.iface.removeToolBarIcon(self.review_action)
+            self.iface.removePluginMenu(tr("&GCP Detect"), self.review_action)
+            self.review_action.deleteLater()
+            self.review_action = None
         if self.provider is not None:
             QgsApplication.processingRegistry().removeProvider(self.provider)
             self.provider = None

@@ -1077,6 +1077,22 @@
     <context>
         <name>GcpDetect</name>
         <message>
+            <location filename="../plugin.py" line="61" />
+            <source>Review GCP markers</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../plugin.py" line="64" />
+            <source>Review GCP markers: step through a REVIEW layer, accept, reject, move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../plugin.py" line="67" />
+            <location filename="../plugin.py" line="103" />
+            <source>&amp;GCP Detect</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <location filename="../processing/base.py" line="62" />
             <source>GCP Detect needs OpenCV in QGIS's Python. Debian/Ubuntu: apt install python3-opencv; Windows (OSGeo4W shell) or macOS: python -m pip install opencv-python-headless</source>
             <translation type="unfinished" />
@@ -1124,6 +1140,237 @@
         <message>
             <location filename="../processing/styles.py" line="27" />
             <source>style {qml} could not be applied: {message}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="56" />
+            <location filename="../review/panel.py" line="329" />
+            <source>No row</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="123" />
+            <source>pixel {x:.2f}, {y:.2f}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="139" />
+            <source>GCP review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="160" />
+            <source>Layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="167" />
+            <source>Include validated rows</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="181" />
+            <source>Residual</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="181" />
+            <source>Score</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="181" />
+            <source>Sigma</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="182" />
+            <source>Moved</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="188" />
+            <source>File</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="204" />
+            <source>Previous row (Left)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="204" />
+            <source>◀ Previous</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="205" />
+            <source>Next row (Right)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="205" />
+            <source>Next ▶</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="206" />
+            <source>Next row without a decision (U)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="206" />
+            <source>Undecided [U]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="212" />
+            <source>Accept [A]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="212" />
+            <source>Accept this marker as control: accept = true (A)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="213" />
+            <source>Reject [R]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="213" />
+            <source>Reject this marker: accept = false (R)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="214" />
+            <source>Click the true centre on the chip or on the map (M; Esc cancels)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="214" />
+            <source>Move [M]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="216" />
+            <source>Put the centre back where it was detected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="216" />
+            <source>Reset</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="222" />
+            <source>Note</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="224" />
+            <source>why [N]; Enter writes it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="228" />
+            <source>Go to the next undecided row after a decision</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="317" />
+            <source>no layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="318" />
+            <source>Choose a REVIEW, VALIDATED or OBSERVATIONS layer of GCP Detect.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="320" />
+            <source>No layer to review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="327" />
+            <source>{layer}: no row to review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="328" />
+            <source>Tick 'Include validated rows' to step through the validated markers.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="335" />
+            <source>accepted</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="335" />
+            <source>rejected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="335" />
+            <source>undecided</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="337" />
+            <source>no GCP name</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="338" />
+            <source>&lt;b&gt;{n} of {total}&lt;/b&gt; · &lt;b&gt;{name}&lt;/b&gt; · {status} · &lt;span style='color:{colour}'&gt;&lt;b&gt;{decision}&lt;/b&gt;&lt;/span&gt;</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="348" />
+            <source>predicted (pose)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="348" />
+            <source>surveyed point</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="349" />
+            <source>&lt;span style='color:#d7191c'&gt;✕ detected&lt;/span&gt; &amp;nbsp; &lt;span style='color:#2b83ba'&gt;○ {predicted}&lt;/span&gt; &amp;nbsp; &lt;span style='color:#1a9641'&gt;✛ moved&lt;/span&gt; &amp;nbsp; (chip {size} px)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="358" />
+            <source>No chip: {error}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="366" />
+            <source>&lt;b&gt;Unsaved edits&lt;/b&gt; in {layer}: save the layer's edits (Layer ▸ Save Layer Edits) to keep them.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="413" />
+            <source>Every row has a decision.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="453" />
+            <source>This row has no position on the map.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="471" />
+            <source>Click the true centre on the chip or on the map (Esc cancels).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="473" />
+            <source>Click the true centre on the chip (Esc cancels).</source>
             <translation type="unfinished" />
         </message>
         <message>

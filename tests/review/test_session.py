@@ -231,3 +231,53 @@ def test_accepted_and_moved_in_the_session_then_exported(ortho_run, tmp_path, gc
     assert decisions["P0"]["note"] == "survey checked on site" and decisions["P0"]["moved_m"] == pytest.approx(0.2, abs=0.01)
     assert decisions["P0"]["pixel"] == pytest.approx(list(row.predicted), abs=1e-3)
     assert decisions["P0"]["residual_m"] == pytest.approx(0.0, abs=1e-3)
+
+
+@pytest.fixture
+def frames_review(tmp_path, qgis_app):
+    """A raw-frames REVIEW layer (memory) of one JPEG frame with a checkerboard at (300.4, 200.6)."""
+    import cv2
+    from gcp_detect.gcp_plugin import synthetic
+    from gcp_detect.gcp_plugin.synthetic import Shape
+    from gcp_detect.processing.features import frame_fields
+    from qgis.core import QgsFeature, QgsGeometry, QgsPointXY, QgsVectorLayer
+
+    grey = synthetic.render_array(640, 480, [Shape("checker", 300.4, 200.6, 36, 20.0)], seed=2)
+    path = str(tmp_path / "DJI_0001.JPG")
+    cv2.imwrite(path, np.clip(np.round(grey), 0, 255).astype(np.uint8), [cv2.IMWRITE_JPEG_QUALITY, 95])
+    layer = QgsVectorLayer("Point?crs=EPSG:32633", "REVIEW", "memory")
+    layer.dataProvider().addAttributes(frame_fields().toList())
+    layer.updateFields()
+    feat = QgsFeature(layer.fields())
+    values = {"image": path, "gcp_name": "G7", "pixel_x": 300.4, "pixel_y": 200.6, "detected_x": 300.4,
+              "detected_y": 200.6, "predicted_x": 310.0, "predicted_y": 195.0, "score": 0.71, "sigma_px": 0.08,
+              "status": "review", "reason": "frame_fit_outlier"}
+    for name, value in values.items():
+        feat[name] = value
+    feat.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(500010.0, 4999990.0)))
+    assert layer.dataProvider().addFeatures([feat])[0]
+    return layer, path
+
+
+def test_a_frame_row_is_moved_in_its_pixel_fields(frames_review):
+    from gcp_detect.review.session import ReviewError
+
+    layer, path = frames_review
+    session = _session(layer)
+    assert session.frames and len(session) == 1
+    row = session.row()
+    assert row.file == path and row.reason_title == "Disagrees with the frame's other GCPs"
+    assert row.detected == (300.4, 200.6) and row.predicted == (310.0, 195.0) and row.current == (300.4, 200.6)
+    chip = session.chip(half=20)
+    assert chip.image.shape == (40, 40) and chip.x0 == 280 and chip.y0 == 180
+    assert chip.image[12:28, 12:28].min() < 60 and chip.image[12:28, 12:28].max() > 200
+    session.move_to_pixel(301.125, 199.875)
+    feat = layer.getFeature(session.fid)
+    assert (feat["pixel_x"], feat["pixel_y"]) == (301.125, 199.875)
+    assert (feat["detected_x"], feat["detected_y"]) == (300.4, 200.6)  # the engine's measurement is kept
+    assert feat.geometry().asPoint().x() == 500010.0  # the display position is not touched
+    assert session.row().moved_px == pytest.approx(math.hypot(0.725, 0.725), abs=1e-9)
+    with pytest.raises(ReviewError, match="moved on its chip"):
+        session.move_to_map(feat.geometry().asPoint())
+    session.reset_position()
+    assert session.row().current == (300.4, 200.6)
