@@ -52,7 +52,7 @@ lint: setup  ## ruff over the whole tree; flake8-qgis (QGS rules) and tools/chec
 	.venv/bin/flake8 processing review plugin.py __init__.py gcp_plugin
 	QT_QPA_PLATFORM=offscreen $(PY) tools/check_qt6.py processing review plugin.py __init__.py gcp_plugin
 
-styles: setup  ## regenerate resources/styles/*.qml from tools/make_styles.py
+styles: setup $(PKGROOT)/gcp_detect  ## regenerate resources/styles/*.qml from tools/make_styles.py
 	$(TEST_ENV) $(PY) tools/make_styles.py
 
 model: setup $(PKGROOT)/gcp_detect  ## regenerate resources/models/detect_and_verify.model3

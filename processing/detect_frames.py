@@ -418,7 +418,7 @@ class DetectFramesAlgorithm(GcpAlgorithm):
         points = result.local_survey.by_name()
         outputs = {}
         fields = frame_fields()
-        for key, records, qml in (("OBSERVATIONS", result.exported, "validated.qml"),
+        for key, records, qml in (("OBSERVATIONS", result.exported, "observations.qml"),
                                   ("REVIEW", result.review, "frames_review.qml")):
             sink, dest_id = self.parameterAsSink(parameters, key, context, fields, WKB_POINT, crs)
             if sink is None:

@@ -410,4 +410,5 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             feat.setAttributes([p.name, float(p.x), float(p.y), None if p.z is None else float(p.z), "not_found"])
             feat.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(p.x, p.y)))
             sink.addFeature(feat, FAST_INSERT)
+        StylePostProcessor.attach(context, dest_id, "missing.qml")
         return {"MISSING": dest_id}
