@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # One-time, idempotent set-up on Debian 12: system packages (QGIS and the geo stack that shares
-# its GDAL and PROJ), then .venv with system site packages and the pinned pip packages.
+# its GDAL and PROJ; xvfb for tools/review_desktop.py, the review panel in the QGIS desktop), then .venv
+# with system site packages and the pinned pip packages.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 APT_PACKAGES=(qgis python3-qgis qgis-providers python3-rasterio python3-pyproj python3-gdal
-              python3-venv python3-opencv python3-scipy python3-pil)
+              python3-venv python3-opencv python3-scipy python3-pil xvfb)
 missing=()
 for p in "${APT_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
