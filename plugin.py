@@ -54,7 +54,11 @@ class GcpDetectPlugin:
         if self.iface is None:
             return
         from qgis.PyQt.QtGui import QIcon
-        from qgis.PyQt.QtWidgets import QAction
+
+        try:
+            from qgis.PyQt.QtGui import QAction  # Qt6
+        except ImportError:
+            from qgis.PyQt.QtWidgets import QAction  # Qt5
 
         from .processing.base import tr
 

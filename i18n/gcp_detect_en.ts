@@ -1077,18 +1077,18 @@
     <context>
         <name>GcpDetect</name>
         <message>
-            <location filename="../plugin.py" line="61" />
+            <location filename="../plugin.py" line="65" />
             <source>Review GCP markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../plugin.py" line="64" />
+            <location filename="../plugin.py" line="68" />
             <source>Review GCP markers: step through a REVIEW layer, accept, reject, move</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../plugin.py" line="67" />
-            <location filename="../plugin.py" line="103" />
+            <location filename="../plugin.py" line="71" />
+            <location filename="../plugin.py" line="107" />
             <source>&amp;GCP Detect</source>
             <translation type="unfinished" />
         </message>
@@ -1143,233 +1143,238 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="56" />
-            <location filename="../review/panel.py" line="329" />
+            <location filename="../review/panel.py" line="62" />
+            <location filename="../review/panel.py" line="344" />
             <source>No row</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="123" />
+            <location filename="../review/panel.py" line="129" />
             <source>pixel {x:.2f}, {y:.2f}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="139" />
+            <location filename="../review/panel.py" line="145" />
             <source>GCP review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="160" />
+            <location filename="../review/panel.py" line="166" />
             <source>Layer</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="167" />
+            <location filename="../review/panel.py" line="173" />
             <source>Include validated rows</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="181" />
+            <location filename="../review/panel.py" line="187" />
             <source>Residual</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="181" />
+            <location filename="../review/panel.py" line="187" />
             <source>Score</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="181" />
+            <location filename="../review/panel.py" line="187" />
             <source>Sigma</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="182" />
+            <location filename="../review/panel.py" line="188" />
             <source>Moved</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="188" />
+            <location filename="../review/panel.py" line="194" />
             <source>File</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="204" />
+            <location filename="../review/panel.py" line="212" />
             <source>Previous row (Left)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="204" />
+            <location filename="../review/panel.py" line="212" />
             <source>◀ Previous</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="205" />
+            <location filename="../review/panel.py" line="213" />
             <source>Next row (Right)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="205" />
+            <location filename="../review/panel.py" line="213" />
             <source>Next ▶</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="206" />
+            <location filename="../review/panel.py" line="214" />
             <source>Next row without a decision (U)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="206" />
+            <location filename="../review/panel.py" line="214" />
             <source>Undecided [U]</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="212" />
+            <location filename="../review/panel.py" line="220" />
             <source>Accept [A]</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="212" />
+            <location filename="../review/panel.py" line="220" />
             <source>Accept this marker as control: accept = true (A)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="213" />
+            <location filename="../review/panel.py" line="221" />
             <source>Reject [R]</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="213" />
+            <location filename="../review/panel.py" line="221" />
             <source>Reject this marker: accept = false (R)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="214" />
+            <location filename="../review/panel.py" line="222" />
             <source>Click the true centre on the chip or on the map (M; Esc cancels)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="214" />
+            <location filename="../review/panel.py" line="222" />
             <source>Move [M]</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="216" />
+            <location filename="../review/panel.py" line="224" />
             <source>Put the centre back where it was detected</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="216" />
+            <location filename="../review/panel.py" line="224" />
             <source>Reset</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="222" />
+            <location filename="../review/panel.py" line="230" />
             <source>Note</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="224" />
+            <location filename="../review/panel.py" line="232" />
             <source>why [N]; Enter writes it</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="228" />
+            <location filename="../review/panel.py" line="236" />
             <source>Go to the next undecided row after a decision</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="317" />
+            <location filename="../review/panel.py" line="332" />
             <source>no layer</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="318" />
+            <location filename="../review/panel.py" line="333" />
             <source>Choose a REVIEW, VALIDATED or OBSERVATIONS layer of GCP Detect.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="320" />
+            <location filename="../review/panel.py" line="335" />
             <source>No layer to review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="327" />
+            <location filename="../review/panel.py" line="342" />
             <source>{layer}: no row to review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="328" />
+            <location filename="../review/panel.py" line="343" />
             <source>Tick 'Include validated rows' to step through the validated markers.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="335" />
+            <location filename="../review/panel.py" line="350" />
             <source>accepted</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="335" />
+            <location filename="../review/panel.py" line="350" />
             <source>rejected</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="335" />
+            <location filename="../review/panel.py" line="350" />
             <source>undecided</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="337" />
+            <location filename="../review/panel.py" line="352" />
             <source>no GCP name</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="338" />
+            <location filename="../review/panel.py" line="353" />
             <source>&lt;b&gt;{n} of {total}&lt;/b&gt; · &lt;b&gt;{name}&lt;/b&gt; · {status} · &lt;span style='color:{colour}'&gt;&lt;b&gt;{decision}&lt;/b&gt;&lt;/span&gt;</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="348" />
-            <source>predicted (pose)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../review/panel.py" line="348" />
-            <source>surveyed point</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../review/panel.py" line="349" />
-            <source>&lt;span style='color:#d7191c'&gt;✕ detected&lt;/span&gt; &amp;nbsp; &lt;span style='color:#2b83ba'&gt;○ {predicted}&lt;/span&gt; &amp;nbsp; &lt;span style='color:#1a9641'&gt;✛ moved&lt;/span&gt; &amp;nbsp; (chip {size} px)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../review/panel.py" line="358" />
-            <source>No chip: {error}</source>
+            <location filename="../review/panel.py" line="361" />
+            <source>{was} → {now} moved</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../review/panel.py" line="366" />
+            <source>predicted (pose)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="366" />
+            <source>surveyed point</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="367" />
+            <source>&lt;span style='color:#d7191c'&gt;✕ detected&lt;/span&gt; &amp;nbsp; &lt;span style='color:#2b83ba'&gt;○ {predicted}&lt;/span&gt; &amp;nbsp; &lt;span style='color:#1a9641'&gt;✛ moved&lt;/span&gt; &amp;nbsp; (chip {size} px)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="376" />
+            <source>No chip: {error}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="384" />
             <source>&lt;b&gt;Unsaved edits&lt;/b&gt; in {layer}: save the layer's edits (Layer ▸ Save Layer Edits) to keep them.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="413" />
+            <location filename="../review/panel.py" line="431" />
             <source>Every row has a decision.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="453" />
+            <location filename="../review/panel.py" line="471" />
             <source>This row has no position on the map.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="471" />
+            <location filename="../review/panel.py" line="489" />
             <source>Click the true centre on the chip or on the map (Esc cancels).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="473" />
+            <location filename="../review/panel.py" line="491" />
             <source>Click the true centre on the chip (Esc cancels).</source>
             <translation type="unfinished" />
         </message>
@@ -1539,83 +1544,83 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="249" />
+            <location filename="../review/session.py" line="251" />
             <source>{done} of {total} reviewed ({a} accepted, {r} rejected)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="291" />
+            <location filename="../review/session.py" line="294" />
             <source>{path}: the raster has no georeference</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="293" />
+            <location filename="../review/session.py" line="296" />
             <source>{layer}: the layer has no CRS</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="360" />
+            <location filename="../review/session.py" line="373" />
             <source>{layer}: the layer cannot be edited (its format is read-only); save it as a GeoPackage first</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="371" />
+            <location filename="../review/session.py" line="384" />
             <source>{layer}: the change was refused by the layer</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="381" />
+            <location filename="../review/session.py" line="394" />
             <source>row {n}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="386" />
-            <location filename="../review/session.py" line="452" />
+            <location filename="../review/session.py" line="399" />
+            <location filename="../review/session.py" line="465" />
             <source>no row to review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="390" />
+            <location filename="../review/session.py" line="403" />
             <source>{name}: accepted (accept = true)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="394" />
+            <location filename="../review/session.py" line="407" />
             <source>{name}: rejected (accept = false)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="398" />
+            <location filename="../review/session.py" line="411" />
             <source>{name}: decision cleared (accept = null)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="407" />
+            <location filename="../review/session.py" line="420" />
             <source>{name}: note written</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="416" />
+            <location filename="../review/session.py" line="429" />
             <source>not a pixel position</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="417" />
+            <location filename="../review/session.py" line="430" />
             <source>{name}: centre moved to pixel ({x:.2f}, {y:.2f})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="428" />
+            <location filename="../review/session.py" line="441" />
             <source>a raw-frames row is moved on its chip: the map shows only where the raw pose puts it</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="441" />
+            <location filename="../review/session.py" line="454" />
             <source>this row has no detected position</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="455" />
+            <location filename="../review/session.py" line="468" />
             <source>this row has no file or pixel position</source>
             <translation type="unfinished" />
         </message>

@@ -17,19 +17,25 @@ from qgis.PyQt.QtWidgets import (
     QCheckBox,
     QComboBox,
     QDockWidget,
+    QFrame,
     QGridLayout,
     QHBoxLayout,
     QLabel,
     QLineEdit,
     QProgressBar,
     QPushButton,
-    QShortcut,
+    QScrollArea,
     QSizePolicy,
     QVBoxLayout,
     QWidget,
 )
 
 from ..processing.base import tr
+
+try:
+    from qgis.PyQt.QtGui import QShortcut  # Qt6
+except ImportError:
+    from qgis.PyQt.QtWidgets import QShortcut  # Qt5
 from .session import ACCEPTED, REJECTED, ReviewError, ReviewSession, why_not_reviewable
 
 CHIP_HALVES = (6, 8, 12, 16, 24, 32, 48, 64, 96)  # chip half sizes (source pixels), + / - steps through them
@@ -154,7 +160,7 @@ class ReviewDock(QDockWidget):
     # ------------------------------------------------------------------ building
 
     def _build(self) -> None:
-        body = QWidget(self)
+        body = QWidget()
         box = QVBoxLayout(body)
         top = QHBoxLayout()
         top.addWidget(QLabel(tr("Layer")))
@@ -187,6 +193,7 @@ class ReviewDock(QDockWidget):
             grid.addWidget(value, k // 2, 2 * (k % 2) + 1)
         grid.addWidget(QLabel(tr("File")), 2, 0)
         self.source = QLabel("–")
+        self.source.setMinimumWidth(40)  # a long file name is elided by the dock, not widening it
         grid.addWidget(self.source, 2, 1, 1, 3)
         box.addLayout(grid)
         self.chip_view = ChipView()
@@ -194,6 +201,7 @@ class ReviewDock(QDockWidget):
         self.chip_view.zoomed.connect(self.zoom_chip)
         box.addWidget(self.chip_view, 1)
         self.legend = QLabel()
+        self.legend.setWordWrap(True)
         box.addWidget(self.legend)
         self.hover = QLabel()
         self.chip_view.hovered.connect(self.hover.setText)
@@ -231,7 +239,14 @@ class ReviewDock(QDockWidget):
         self.status = QLabel()
         self.status.setWordWrap(True)
         box.addWidget(self.status)
-        self.setWidget(body)
+        scroll = QScrollArea(self)  # a short dock scrolls; nothing is drawn over the chip
+        scroll.setWidgetResizable(True)
+        scroll.setFrameShape(QFrame.Shape.NoFrame)
+        scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)
+        scroll.setWidget(body)
+        # as wide as the content needs: only a short dock scrolls, and only up and down
+        scroll.setMinimumWidth(body.minimumSizeHint().width() + scroll.verticalScrollBar().sizeHint().width())
+        self.setWidget(scroll)
 
     def _button(self, key, text, tip, slot):
         button = QPushButton(text)
@@ -341,7 +356,10 @@ class ReviewDock(QDockWidget):
         self.reason.setText(f"<b>{row.reason_title}</b>" + (f"<br>{row.reason_help}" if row.reason_help else ""))
         self.values["score"].setText(_fmt(row.score, 3))
         self.values["sigma"].setText(_fmt(row.sigma_px, 3, " px"))
-        self.values["residual"].setText(_fmt(row.residual_m, 3, " m"))
+        residual = _fmt(row.residual_m, 3, " m")
+        if row.residual_now_m is not None and row.moved_px and row.moved_px > 1e-6:
+            residual = tr("{was} → {now} moved").format(was=_fmt(row.residual_m, 3), now=_fmt(row.residual_now_m, 3, " m"))
+        self.values["residual"].setText(residual)
         self.values["moved"].setText(_fmt(row.moved_px, 2, " px"))
         self.source.setText(os.path.basename(row.file or "") or "–")
         self.source.setToolTip(row.file or "")

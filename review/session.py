@@ -124,6 +124,8 @@ class Row:
     detected: Optional[Tuple[float, float]]
     current: Optional[Tuple[float, float]]
     predicted: Optional[Tuple[float, float]]
+    # the horizontal distance of the (moved) map position to the surveyed point, in the layer's units
+    residual_now_m: Optional[float] = None
 
     @property
     def decision(self) -> str:
@@ -262,7 +264,8 @@ class ReviewSession(QObject):
             reason_help=reason_help(reason), score=_float(_value(feat, "score")),
             sigma_px=_float(_value(feat, "sigma_px")), residual_m=_float(_value(feat, "residual_m")),
             accept=None if accept is None else bool(accept), note=None if note is None else str(note),
-            detected=self._detected(feat), current=self._current(feat), predicted=self._predicted(feat))
+            detected=self._detected(feat), current=self._current(feat), predicted=self._predicted(feat),
+            residual_now_m=self._residual_now(feat))
 
     # ------------------------------------------------------------------ pixel <-> map
 
@@ -339,6 +342,16 @@ class ReviewSession(QObject):
             return self.map_to_pixel(self._path(feat), point.x(), point.y())
         except ReviewError:
             return self._detected(feat)
+
+    def _residual_now(self, feat) -> Optional[float]:
+        surveyed = _pair(feat, "survey_x", "survey_y")
+        geom = feat.geometry()
+        if self.frames or surveyed is None or geom is None or geom.isNull() or geom.isEmpty():
+            return None
+        if not self.layer.crs().isValid() or self.layer.crs().isGeographic():
+            return None
+        point = geom.asPoint()
+        return math.hypot(point.x() - surveyed[0], point.y() - surveyed[1])
 
     def _predicted(self, feat):
         if self.frames:

@@ -75,6 +75,23 @@ ORTHO_EDITABLE = ("accept", "note")
 # (gcp_name with its survey); detected_x / detected_y keep the engine's measurement.
 FRAME_EDITABLE = ("accept", "note", "pixel_x", "pixel_y", "gcp_name", "survey_x", "survey_y", "survey_z")
 
+# Labels in the form and the attribute table (the field names stay what the algorithms read).
+ALIASES = {
+    "accept": "Accept as control", "note": "Note", "status": "Status", "reason": "Reason", "reasons": "All reasons",
+    "gcp_name": "GCP", "score": "Score", "sigma_px": "Sigma (px)", "residual_m": "Residual (m)", "dz_m": "dz (m)",
+    "scale": "Scale", "angle_deg": "Angle (°)", "template": "Template", "file": "Raster", "image": "Frame",
+    "pixel_x": "Pixel x", "pixel_y": "Pixel y", "detected_x": "Detected x (px)", "detected_y": "Detected y (px)",
+    "predicted_x": "Predicted x (px)", "predicted_y": "Predicted y (px)", "offset_px": "Offset from prediction (px)",
+    "projected_x": "Easting", "projected_y": "Northing", "lon": "Longitude", "lat": "Latitude",
+    "survey_x": "Surveyed x", "survey_y": "Surveyed y", "survey_z": "Surveyed height", "source_crs": "Raster CRS",
+    "target_crs": "Target CRS", "local_crs": "Local CRS", "marker_id": "Code", "exif_orientation": "EXIF orientation",
+    "chip": "Chip", "frames_predicted": "Frames predicted",
+}
+# Decimals of the read-only measurements (an editable number keeps its plain editor: a rounding spin box
+# would write its rounded value back).
+PRECISION = {"score": 3, "sigma_px": 3, "residual_m": 3, "dz_m": 3, "scale": 3, "angle_deg": 1, "pixel_x": 2,
+             "pixel_y": 2, "detected_x": 2, "detected_y": 2, "predicted_x": 2, "predicted_y": 2, "offset_px": 2,
+             "projected_x": 3, "projected_y": 3, "lon": 7, "lat": 7, "survey_x": 3, "survey_y": 3, "survey_z": 3}
 CHECKBOX = ("CheckBox", {"CheckedState": "", "UncheckedState": "", "TextDisplayMethod": 0})
 CHIP = ("ExternalResource", {"DocumentViewer": 1, "DocumentViewerHeight": 192, "DocumentViewerWidth": 192,
                              "FileWidget": True, "FileWidgetButton": False, "RelativeStorage": 0})
@@ -143,6 +160,9 @@ def _look(layer, colour, label_expr, shape="circle", cross_hair=True):
 def _form(layer, groups, editable, widgets, reasons=True):
     from gcp_detect.review.reasons import reason_texts
 
+    for i in range(layer.fields().count()):  # first: an alias set later drops the editor widgets
+        if layer.fields().at(i).name() in ALIASES:
+            layer.setFieldAlias(i, ALIASES[layer.fields().at(i).name()])
     fields = layer.fields()
     widgets = dict(widgets)
     if reasons and fields.indexFromName("reason") >= 0:
@@ -150,6 +170,10 @@ def _form(layer, groups, editable, widgets, reasons=True):
         widgets["reason"] = ("ValueMap", {"map": [{title: code} for code, (title, _) in reason_texts().items()]})
     if fields.indexFromName("accept") >= 0:
         widgets["accept"] = CHECKBOX
+    for name, digits in PRECISION.items():
+        if name not in editable and name not in widgets:
+            widgets[name] = ("Range", {"AllowNull": True, "Max": 1e15, "Min": -1e15, "Precision": digits,
+                                       "Step": 1.0, "Style": "SpinBox"})
     for name, (kind, config) in widgets.items():
         idx = fields.indexFromName(name)
         if idx >= 0:

@@ -153,6 +153,7 @@ class Driver:
     # ---------------------------------------------------------------- steps
 
     def detect(self):
+        self.iface.mainWindow().resize(1600, 1000)  # the Xvfb screen
         from gcp_detect.gcp_plugin import synthetic
         from gcp_detect.gcp_plugin.synthetic import Shape
         from qgis.core import QgsProject, QgsRasterLayer

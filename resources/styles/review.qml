@@ -1,12 +1,12 @@
 <!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>
-<qgis simplifyDrawingHints="1" minScale="100000000" simplifyLocal="1" version="3.22.16-Białowieża" styleCategories="AllStyleCategories" simplifyAlgorithm="0" simplifyDrawingTol="1" simplifyMaxScale="1" labelsEnabled="1" hasScaleBasedVisibilityFlag="0" maxScale="0" readOnly="0" symbologyReferenceScale="-1">
+<qgis maxScale="0" labelsEnabled="1" simplifyDrawingHints="1" styleCategories="AllStyleCategories" symbologyReferenceScale="-1" simplifyAlgorithm="0" simplifyMaxScale="1" readOnly="0" simplifyDrawingTol="1" simplifyLocal="1" hasScaleBasedVisibilityFlag="0" minScale="100000000" version="3.22.16-Białowieża">
   <flags>
     <Identifiable>1</Identifiable>
     <Removable>1</Removable>
     <Searchable>1</Searchable>
     <Private>0</Private>
   </flags>
-  <temporal enabled="0" limitMode="0" mode="0" endExpression="" durationField="" startField="" startExpression="" accumulate="0" endField="" durationUnit="min" fixedDuration="0">
+  <temporal startExpression="" endField="" durationField="" startField="" accumulate="0" enabled="0" fixedDuration="0" endExpression="" mode="0" durationUnit="min" limitMode="0">
     <fixedRange>
       <start></start>
       <end></end>
@@ -14,7 +14,7 @@
   </temporal>
   <renderer-v2 forceraster="0" type="singleSymbol" referencescale="-1" symbollevels="0" enableorderby="0">
     <symbols>
-      <symbol force_rhr="0" alpha="1" clip_to_extent="1" type="marker" name="0">
+      <symbol clip_to_extent="1" type="marker" name="0" force_rhr="0" alpha="1">
         <data_defined_properties>
           <Option type="Map">
             <Option value="" type="QString" name="name"/>
@@ -22,7 +22,7 @@
             <Option value="collection" type="QString" name="type"/>
           </Option>
         </data_defined_properties>
-        <layer enabled="1" locked="0" pass="0" class="SimpleMarker">
+        <layer locked="0" pass="0" enabled="1" class="SimpleMarker">
           <Option type="Map">
             <Option value="0" type="QString" name="angle"/>
             <Option value="square" type="QString" name="cap_style"/>
@@ -44,25 +44,25 @@
             <Option value="MM" type="QString" name="size_unit"/>
             <Option value="1" type="QString" name="vertical_anchor_point"/>
           </Option>
-          <prop k="angle" v="0"/>
-          <prop k="cap_style" v="square"/>
-          <prop k="color" v="0,0,0,0"/>
-          <prop k="horizontal_anchor_point" v="1"/>
-          <prop k="joinstyle" v="bevel"/>
-          <prop k="name" v="circle"/>
-          <prop k="offset" v="0,0"/>
-          <prop k="offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="offset_unit" v="MM"/>
-          <prop k="outline_color" v="215,25,28,255"/>
-          <prop k="outline_style" v="solid"/>
-          <prop k="outline_width" v="0.6"/>
-          <prop k="outline_width_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="outline_width_unit" v="MM"/>
-          <prop k="scale_method" v="diameter"/>
-          <prop k="size" v="4"/>
-          <prop k="size_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="size_unit" v="MM"/>
-          <prop k="vertical_anchor_point" v="1"/>
+          <prop v="0" k="angle"/>
+          <prop v="square" k="cap_style"/>
+          <prop v="0,0,0,0" k="color"/>
+          <prop v="1" k="horizontal_anchor_point"/>
+          <prop v="bevel" k="joinstyle"/>
+          <prop v="circle" k="name"/>
+          <prop v="0,0" k="offset"/>
+          <prop v="3x:0,0,0,0,0,0" k="offset_map_unit_scale"/>
+          <prop v="MM" k="offset_unit"/>
+          <prop v="215,25,28,255" k="outline_color"/>
+          <prop v="solid" k="outline_style"/>
+          <prop v="0.6" k="outline_width"/>
+          <prop v="3x:0,0,0,0,0,0" k="outline_width_map_unit_scale"/>
+          <prop v="MM" k="outline_width_unit"/>
+          <prop v="diameter" k="scale_method"/>
+          <prop v="4" k="size"/>
+          <prop v="3x:0,0,0,0,0,0" k="size_map_unit_scale"/>
+          <prop v="MM" k="size_unit"/>
+          <prop v="1" k="vertical_anchor_point"/>
           <data_defined_properties>
             <Option type="Map">
               <Option value="" type="QString" name="name"/>
@@ -71,7 +71,7 @@
             </Option>
           </data_defined_properties>
         </layer>
-        <layer enabled="1" locked="0" pass="0" class="SimpleMarker">
+        <layer locked="0" pass="0" enabled="1" class="SimpleMarker">
           <Option type="Map">
             <Option value="0" type="QString" name="angle"/>
             <Option value="square" type="QString" name="cap_style"/>
@@ -93,25 +93,25 @@
             <Option value="MM" type="QString" name="size_unit"/>
             <Option value="1" type="QString" name="vertical_anchor_point"/>
           </Option>
-          <prop k="angle" v="0"/>
-          <prop k="cap_style" v="square"/>
-          <prop k="color" v="215,25,28,255"/>
-          <prop k="horizontal_anchor_point" v="1"/>
-          <prop k="joinstyle" v="bevel"/>
-          <prop k="name" v="cross"/>
-          <prop k="offset" v="0,0"/>
-          <prop k="offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="offset_unit" v="MM"/>
-          <prop k="outline_color" v="215,25,28,255"/>
-          <prop k="outline_style" v="solid"/>
-          <prop k="outline_width" v="0.4"/>
-          <prop k="outline_width_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="outline_width_unit" v="MM"/>
-          <prop k="scale_method" v="diameter"/>
-          <prop k="size" v="6"/>
-          <prop k="size_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="size_unit" v="MM"/>
-          <prop k="vertical_anchor_point" v="1"/>
+          <prop v="0" k="angle"/>
+          <prop v="square" k="cap_style"/>
+          <prop v="215,25,28,255" k="color"/>
+          <prop v="1" k="horizontal_anchor_point"/>
+          <prop v="bevel" k="joinstyle"/>
+          <prop v="cross" k="name"/>
+          <prop v="0,0" k="offset"/>
+          <prop v="3x:0,0,0,0,0,0" k="offset_map_unit_scale"/>
+          <prop v="MM" k="offset_unit"/>
+          <prop v="215,25,28,255" k="outline_color"/>
+          <prop v="solid" k="outline_style"/>
+          <prop v="0.4" k="outline_width"/>
+          <prop v="3x:0,0,0,0,0,0" k="outline_width_map_unit_scale"/>
+          <prop v="MM" k="outline_width_unit"/>
+          <prop v="diameter" k="scale_method"/>
+          <prop v="6" k="size"/>
+          <prop v="3x:0,0,0,0,0,0" k="size_map_unit_scale"/>
+          <prop v="MM" k="size_unit"/>
+          <prop v="1" k="vertical_anchor_point"/>
           <data_defined_properties>
             <Option type="Map">
               <Option value="" type="QString" name="name"/>
@@ -127,12 +127,12 @@
   </renderer-v2>
   <labeling type="simple">
     <settings calloutType="simple">
-      <text-style legendString="Aa" fontWeight="50" useSubstitutions="0" fontSizeMapUnitScale="3x:0,0,0,0,0,0" textColor="215,25,28,255" namedStyle="" fontSize="9" fontFamily="DejaVu LGC Sans" fontLetterSpacing="0" blendMode="0" textOrientation="horizontal" multilineHeight="1" fontStrikeout="0" previewBkgrdColor="255,255,255,255" fontWordSpacing="0" capitalization="0" fontUnderline="0" isExpression="1" allowHtml="0" textOpacity="1" fontSizeUnit="Point" fieldName="coalesce(&quot;gcp_name&quot; || ': ', '') || represent_value(&quot;reason&quot;)" fontKerning="1" fontItalic="0">
+      <text-style fontSizeMapUnitScale="3x:0,0,0,0,0,0" textOpacity="1" fontFamily="DejaVu LGC Sans" fontStrikeout="0" allowHtml="0" fontSize="9" capitalization="0" textColor="215,25,28,255" fontKerning="1" fieldName="coalesce(&quot;gcp_name&quot; || ': ', '') || represent_value(&quot;reason&quot;)" legendString="Aa" fontSizeUnit="Point" fontUnderline="0" useSubstitutions="0" namedStyle="" textOrientation="horizontal" previewBkgrdColor="255,255,255,255" fontWeight="50" multilineHeight="1" fontWordSpacing="0" fontItalic="0" fontLetterSpacing="0" isExpression="1" blendMode="0">
         <families/>
-        <text-buffer bufferNoFill="1" bufferBlendMode="0" bufferSize="0.80000000000000004" bufferColor="255,255,255,255" bufferDraw="1" bufferSizeMapUnitScale="3x:0,0,0,0,0,0" bufferOpacity="1" bufferSizeUnits="MM" bufferJoinStyle="128"/>
-        <text-mask maskEnabled="0" maskSizeMapUnitScale="3x:0,0,0,0,0,0" maskJoinStyle="128" maskedSymbolLayers="" maskSizeUnits="MM" maskSize="1.5" maskOpacity="1" maskType="0"/>
-        <background shapeSVGFile="" shapeRotation="0" shapeRadiiUnit="MM" shapeRadiiX="0" shapeFillColor="255,255,255,255" shapeOffsetMapUnitScale="3x:0,0,0,0,0,0" shapeBorderWidthUnit="MM" shapeJoinStyle="64" shapeSizeType="0" shapeRadiiY="0" shapeOffsetX="0" shapeSizeX="0" shapeRadiiMapUnitScale="3x:0,0,0,0,0,0" shapeBorderWidth="0" shapeOpacity="1" shapeSizeMapUnitScale="3x:0,0,0,0,0,0" shapeType="0" shapeBorderWidthMapUnitScale="3x:0,0,0,0,0,0" shapeSizeUnit="MM" shapeDraw="0" shapeRotationType="0" shapeBorderColor="128,128,128,255" shapeBlendMode="0" shapeOffsetY="0" shapeOffsetUnit="MM" shapeSizeY="0">
-          <symbol force_rhr="0" alpha="1" clip_to_extent="1" type="fill" name="fillSymbol">
+        <text-buffer bufferNoFill="1" bufferColor="255,255,255,255" bufferDraw="1" bufferSizeMapUnitScale="3x:0,0,0,0,0,0" bufferJoinStyle="128" bufferSize="0.80000000000000004" bufferSizeUnits="MM" bufferBlendMode="0" bufferOpacity="1"/>
+        <text-mask maskSizeUnits="MM" maskType="0" maskSize="1.5" maskOpacity="1" maskSizeMapUnitScale="3x:0,0,0,0,0,0" maskJoinStyle="128" maskedSymbolLayers="" maskEnabled="0"/>
+        <background shapeSVGFile="" shapeRotationType="0" shapeBorderColor="128,128,128,255" shapeOpacity="1" shapeRotation="0" shapeOffsetMapUnitScale="3x:0,0,0,0,0,0" shapeSizeUnit="MM" shapeOffsetUnit="MM" shapeJoinStyle="64" shapeBlendMode="0" shapeFillColor="255,255,255,255" shapeSizeX="0" shapeOffsetX="0" shapeSizeMapUnitScale="3x:0,0,0,0,0,0" shapeRadiiY="0" shapeSizeY="0" shapeBorderWidthUnit="MM" shapeSizeType="0" shapeDraw="0" shapeRadiiMapUnitScale="3x:0,0,0,0,0,0" shapeOffsetY="0" shapeBorderWidthMapUnitScale="3x:0,0,0,0,0,0" shapeRadiiX="0" shapeRadiiUnit="MM" shapeType="0" shapeBorderWidth="0">
+          <symbol clip_to_extent="1" type="fill" name="fillSymbol" force_rhr="0" alpha="1">
             <data_defined_properties>
               <Option type="Map">
                 <Option value="" type="QString" name="name"/>
@@ -140,7 +140,7 @@
                 <Option value="collection" type="QString" name="type"/>
               </Option>
             </data_defined_properties>
-            <layer enabled="1" locked="0" pass="0" class="SimpleFill">
+            <layer locked="0" pass="0" enabled="1" class="SimpleFill">
               <Option type="Map">
                 <Option value="3x:0,0,0,0,0,0" type="QString" name="border_width_map_unit_scale"/>
                 <Option value="255,255,255,255" type="QString" name="color"/>
@@ -154,17 +154,17 @@
                 <Option value="MM" type="QString" name="outline_width_unit"/>
                 <Option value="solid" type="QString" name="style"/>
               </Option>
-              <prop k="border_width_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-              <prop k="color" v="255,255,255,255"/>
-              <prop k="joinstyle" v="bevel"/>
-              <prop k="offset" v="0,0"/>
-              <prop k="offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-              <prop k="offset_unit" v="MM"/>
-              <prop k="outline_color" v="128,128,128,255"/>
-              <prop k="outline_style" v="no"/>
-              <prop k="outline_width" v="0"/>
-              <prop k="outline_width_unit" v="MM"/>
-              <prop k="style" v="solid"/>
+              <prop v="3x:0,0,0,0,0,0" k="border_width_map_unit_scale"/>
+              <prop v="255,255,255,255" k="color"/>
+              <prop v="bevel" k="joinstyle"/>
+              <prop v="0,0" k="offset"/>
+              <prop v="3x:0,0,0,0,0,0" k="offset_map_unit_scale"/>
+              <prop v="MM" k="offset_unit"/>
+              <prop v="128,128,128,255" k="outline_color"/>
+              <prop v="no" k="outline_style"/>
+              <prop v="0" k="outline_width"/>
+              <prop v="MM" k="outline_width_unit"/>
+              <prop v="solid" k="style"/>
               <data_defined_properties>
                 <Option type="Map">
                   <Option value="" type="QString" name="name"/>
@@ -175,7 +175,7 @@
             </layer>
           </symbol>
         </background>
-        <shadow shadowOpacity="0.69999999999999996" shadowOffsetDist="1" shadowRadiusUnit="MM" shadowRadiusMapUnitScale="3x:0,0,0,0,0,0" shadowRadiusAlphaOnly="0" shadowDraw="0" shadowOffsetMapUnitScale="3x:0,0,0,0,0,0" shadowScale="100" shadowUnder="0" shadowOffsetGlobal="1" shadowOffsetUnit="MM" shadowOffsetAngle="135" shadowRadius="1.5" shadowBlendMode="6" shadowColor="0,0,0,255"/>
+        <shadow shadowOffsetDist="1" shadowOffsetMapUnitScale="3x:0,0,0,0,0,0" shadowOffsetUnit="MM" shadowColor="0,0,0,255" shadowRadiusMapUnitScale="3x:0,0,0,0,0,0" shadowUnder="0" shadowOffsetAngle="135" shadowOffsetGlobal="1" shadowRadius="1.5" shadowRadiusUnit="MM" shadowBlendMode="6" shadowRadiusAlphaOnly="0" shadowDraw="0" shadowOpacity="0.69999999999999996" shadowScale="100"/>
         <dd_properties>
           <Option type="Map">
             <Option value="" type="QString" name="name"/>
@@ -185,9 +185,9 @@
         </dd_properties>
         <substitutions/>
       </text-style>
-      <text-format addDirectionSymbol="0" formatNumbers="0" decimals="3" leftDirectionSymbol="&lt;" plussign="0" useMaxLineLengthForAutoWrap="1" rightDirectionSymbol=">" reverseDirectionSymbol="0" placeDirectionSymbol="0" wrapChar="" multilineAlign="3" autoWrapLength="0"/>
-      <placement offsetUnits="MM" geometryGenerator="" polygonPlacementFlags="2" priority="5" fitInPolygonOnly="0" distUnits="MM" yOffset="0" overrunDistance="0" lineAnchorType="0" rotationUnit="AngleDegrees" quadOffset="4" lineAnchorPercent="0.5" maxCurvedCharAngleIn="25" lineAnchorClipping="0" xOffset="0" geometryGeneratorType="PointGeometry" maxCurvedCharAngleOut="-25" repeatDistance="0" overrunDistanceUnit="MM" predefinedPositionOrder="TR,TL,BR,BL,R,L,TSR,BSR" centroidWhole="0" repeatDistanceUnits="MM" layerType="UnknownGeometry" offsetType="0" geometryGeneratorEnabled="0" centroidInside="0" overrunDistanceMapUnitScale="3x:0,0,0,0,0,0" placement="0" rotationAngle="0" repeatDistanceMapUnitScale="3x:0,0,0,0,0,0" distMapUnitScale="3x:0,0,0,0,0,0" preserveRotation="1" placementFlags="10" dist="0" labelOffsetMapUnitScale="3x:0,0,0,0,0,0"/>
-      <rendering obstacle="1" drawLabels="1" maxNumLabels="2000" displayAll="0" scaleVisibility="0" zIndex="0" scaleMin="0" labelPerPart="0" unplacedVisibility="0" fontMinPixelSize="0" obstacleFactor="1" scaleMax="0" limitNumLabels="0" mergeLines="0" obstacleType="1" fontMaxPixelSize="10000" minFeatureSize="0" fontLimitPixelSize="0" upsidedownLabels="0"/>
+      <text-format wrapChar="" multilineAlign="3" reverseDirectionSymbol="0" autoWrapLength="0" decimals="3" leftDirectionSymbol="&lt;" placeDirectionSymbol="0" plussign="0" addDirectionSymbol="0" rightDirectionSymbol=">" useMaxLineLengthForAutoWrap="1" formatNumbers="0"/>
+      <placement priority="5" repeatDistanceMapUnitScale="3x:0,0,0,0,0,0" placement="0" lineAnchorPercent="0.5" polygonPlacementFlags="2" distMapUnitScale="3x:0,0,0,0,0,0" overrunDistance="0" fitInPolygonOnly="0" repeatDistanceUnits="MM" repeatDistance="0" predefinedPositionOrder="TR,TL,BR,BL,R,L,TSR,BSR" geometryGenerator="" dist="0" overrunDistanceMapUnitScale="3x:0,0,0,0,0,0" quadOffset="4" geometryGeneratorType="PointGeometry" centroidInside="0" distUnits="MM" offsetUnits="MM" lineAnchorType="0" offsetType="0" layerType="UnknownGeometry" rotationUnit="AngleDegrees" maxCurvedCharAngleOut="-25" overrunDistanceUnit="MM" rotationAngle="0" maxCurvedCharAngleIn="25" xOffset="0" yOffset="0" placementFlags="10" lineAnchorClipping="0" geometryGeneratorEnabled="0" labelOffsetMapUnitScale="3x:0,0,0,0,0,0" centroidWhole="0" preserveRotation="1"/>
+      <rendering scaleVisibility="0" fontLimitPixelSize="0" limitNumLabels="0" obstacleFactor="1" maxNumLabels="2000" labelPerPart="0" displayAll="0" upsidedownLabels="0" scaleMin="0" minFeatureSize="0" zIndex="0" scaleMax="0" unplacedVisibility="0" obstacle="1" obstacleType="1" fontMaxPixelSize="10000" fontMinPixelSize="0" drawLabels="1" mergeLines="0"/>
       <dd_properties>
         <Option type="Map">
           <Option value="" type="QString" name="name"/>
@@ -207,7 +207,7 @@
           <Option value="false" type="bool" name="drawToAllParts"/>
           <Option value="0" type="QString" name="enabled"/>
           <Option value="point_on_exterior" type="QString" name="labelAnchorPoint"/>
-          <Option value="&lt;symbol force_rhr=&quot;0&quot; alpha=&quot;1&quot; clip_to_extent=&quot;1&quot; type=&quot;line&quot; name=&quot;symbol&quot;>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;layer enabled=&quot;1&quot; locked=&quot;0&quot; pass=&quot;0&quot; class=&quot;SimpleLine&quot;>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;align_dash_pattern&quot;/>&lt;Option value=&quot;square&quot; type=&quot;QString&quot; name=&quot;capstyle&quot;/>&lt;Option value=&quot;5;2&quot; type=&quot;QString&quot; name=&quot;customdash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;customdash_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;customdash_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;draw_inside_polygon&quot;/>&lt;Option value=&quot;bevel&quot; type=&quot;QString&quot; name=&quot;joinstyle&quot;/>&lt;Option value=&quot;60,60,60,255&quot; type=&quot;QString&quot; name=&quot;line_color&quot;/>&lt;Option value=&quot;solid&quot; type=&quot;QString&quot; name=&quot;line_style&quot;/>&lt;Option value=&quot;0.3&quot; type=&quot;QString&quot; name=&quot;line_width&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;line_width_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;ring_filter&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;use_custom_dash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;width_map_unit_scale&quot;/>&lt;/Option>&lt;prop k=&quot;align_dash_pattern&quot; v=&quot;0&quot;/>&lt;prop k=&quot;capstyle&quot; v=&quot;square&quot;/>&lt;prop k=&quot;customdash&quot; v=&quot;5;2&quot;/>&lt;prop k=&quot;customdash_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;customdash_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;dash_pattern_offset&quot; v=&quot;0&quot;/>&lt;prop k=&quot;dash_pattern_offset_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;dash_pattern_offset_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;draw_inside_polygon&quot; v=&quot;0&quot;/>&lt;prop k=&quot;joinstyle&quot; v=&quot;bevel&quot;/>&lt;prop k=&quot;line_color&quot; v=&quot;60,60,60,255&quot;/>&lt;prop k=&quot;line_style&quot; v=&quot;solid&quot;/>&lt;prop k=&quot;line_width&quot; v=&quot;0.3&quot;/>&lt;prop k=&quot;line_width_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;offset&quot; v=&quot;0&quot;/>&lt;prop k=&quot;offset_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;offset_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;ring_filter&quot; v=&quot;0&quot;/>&lt;prop k=&quot;trim_distance_end&quot; v=&quot;0&quot;/>&lt;prop k=&quot;trim_distance_end_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;trim_distance_end_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;trim_distance_start&quot; v=&quot;0&quot;/>&lt;prop k=&quot;trim_distance_start_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;trim_distance_start_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;tweak_dash_pattern_on_corners&quot; v=&quot;0&quot;/>&lt;prop k=&quot;use_custom_dash&quot; v=&quot;0&quot;/>&lt;prop k=&quot;width_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;/layer>&lt;/symbol>" type="QString" name="lineSymbol"/>
+          <Option value="&lt;symbol clip_to_extent=&quot;1&quot; type=&quot;line&quot; name=&quot;symbol&quot; force_rhr=&quot;0&quot; alpha=&quot;1&quot;>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;layer locked=&quot;0&quot; pass=&quot;0&quot; enabled=&quot;1&quot; class=&quot;SimpleLine&quot;>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;align_dash_pattern&quot;/>&lt;Option value=&quot;square&quot; type=&quot;QString&quot; name=&quot;capstyle&quot;/>&lt;Option value=&quot;5;2&quot; type=&quot;QString&quot; name=&quot;customdash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;customdash_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;customdash_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;draw_inside_polygon&quot;/>&lt;Option value=&quot;bevel&quot; type=&quot;QString&quot; name=&quot;joinstyle&quot;/>&lt;Option value=&quot;60,60,60,255&quot; type=&quot;QString&quot; name=&quot;line_color&quot;/>&lt;Option value=&quot;solid&quot; type=&quot;QString&quot; name=&quot;line_style&quot;/>&lt;Option value=&quot;0.3&quot; type=&quot;QString&quot; name=&quot;line_width&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;line_width_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;ring_filter&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;use_custom_dash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;width_map_unit_scale&quot;/>&lt;/Option>&lt;prop v=&quot;0&quot; k=&quot;align_dash_pattern&quot;/>&lt;prop v=&quot;square&quot; k=&quot;capstyle&quot;/>&lt;prop v=&quot;5;2&quot; k=&quot;customdash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;customdash_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;customdash_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;dash_pattern_offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;dash_pattern_offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;draw_inside_polygon&quot;/>&lt;prop v=&quot;bevel&quot; k=&quot;joinstyle&quot;/>&lt;prop v=&quot;60,60,60,255&quot; k=&quot;line_color&quot;/>&lt;prop v=&quot;solid&quot; k=&quot;line_style&quot;/>&lt;prop v=&quot;0.3&quot; k=&quot;line_width&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;line_width_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;ring_filter&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_end&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_end_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_start&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_start_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;prop v=&quot;0&quot; k=&quot;use_custom_dash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;width_map_unit_scale&quot;/>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;/layer>&lt;/symbol>" type="QString" name="lineSymbol"/>
           <Option value="0" type="double" name="minLength"/>
           <Option value="3x:0,0,0,0,0,0" type="QString" name="minLengthMapUnitScale"/>
           <Option value="MM" type="QString" name="minLengthUnit"/>
@@ -227,13 +227,13 @@
   <blendMode>0</blendMode>
   <featureBlendMode>0</featureBlendMode>
   <layerOpacity>1</layerOpacity>
-  <geometryOptions removeDuplicateNodes="0" geometryPrecision="0">
+  <geometryOptions geometryPrecision="0" removeDuplicateNodes="0">
     <activeChecks type="StringList">
       <Option value="" type="QString"/>
     </activeChecks>
     <checkConfiguration/>
   </geometryOptions>
-  <legend showLabelLegend="0" type="default-vector"/>
+  <legend type="default-vector" showLabelLegend="0"/>
   <referencedLayers/>
   <fieldConfiguration>
     <field name="file" configurationFlags="None">
@@ -244,72 +244,142 @@
       </editWidget>
     </field>
     <field name="pixel_x" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="2" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="pixel_y" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="2" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="projected_x" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="projected_y" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="lon" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="7" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="lat" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="7" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="score" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="scale" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="angle_deg" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="1" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="sigma_px" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
@@ -342,37 +412,72 @@
       </editWidget>
     </field>
     <field name="survey_x" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="survey_y" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="survey_z" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="residual_m" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
     <field name="dz_m" configurationFlags="None">
-      <editWidget type="">
+      <editWidget type="Range">
         <config>
-          <Option/>
+          <Option type="Map">
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
+          </Option>
         </config>
       </editWidget>
     </field>
@@ -458,30 +563,30 @@
     </field>
   </fieldConfiguration>
   <aliases>
-    <alias index="0" field="file" name=""/>
-    <alias index="1" field="pixel_x" name=""/>
-    <alias index="2" field="pixel_y" name=""/>
-    <alias index="3" field="projected_x" name=""/>
-    <alias index="4" field="projected_y" name=""/>
-    <alias index="5" field="lon" name=""/>
-    <alias index="6" field="lat" name=""/>
-    <alias index="7" field="score" name=""/>
-    <alias index="8" field="scale" name=""/>
-    <alias index="9" field="angle_deg" name=""/>
-    <alias index="10" field="sigma_px" name=""/>
-    <alias index="11" field="template" name=""/>
-    <alias index="12" field="source_crs" name=""/>
-    <alias index="13" field="target_crs" name=""/>
-    <alias index="14" field="gcp_name" name=""/>
-    <alias index="15" field="survey_x" name=""/>
-    <alias index="16" field="survey_y" name=""/>
-    <alias index="17" field="survey_z" name=""/>
-    <alias index="18" field="residual_m" name=""/>
-    <alias index="19" field="dz_m" name=""/>
-    <alias index="20" field="status" name=""/>
-    <alias index="21" field="reason" name=""/>
-    <alias index="22" field="accept" name=""/>
-    <alias index="23" field="note" name=""/>
+    <alias name="Raster" field="file" index="0"/>
+    <alias name="Pixel x" field="pixel_x" index="1"/>
+    <alias name="Pixel y" field="pixel_y" index="2"/>
+    <alias name="Easting" field="projected_x" index="3"/>
+    <alias name="Northing" field="projected_y" index="4"/>
+    <alias name="Longitude" field="lon" index="5"/>
+    <alias name="Latitude" field="lat" index="6"/>
+    <alias name="Score" field="score" index="7"/>
+    <alias name="Scale" field="scale" index="8"/>
+    <alias name="Angle (°)" field="angle_deg" index="9"/>
+    <alias name="Sigma (px)" field="sigma_px" index="10"/>
+    <alias name="Template" field="template" index="11"/>
+    <alias name="Raster CRS" field="source_crs" index="12"/>
+    <alias name="Target CRS" field="target_crs" index="13"/>
+    <alias name="GCP" field="gcp_name" index="14"/>
+    <alias name="Surveyed x" field="survey_x" index="15"/>
+    <alias name="Surveyed y" field="survey_y" index="16"/>
+    <alias name="Surveyed height" field="survey_z" index="17"/>
+    <alias name="Residual (m)" field="residual_m" index="18"/>
+    <alias name="dz (m)" field="dz_m" index="19"/>
+    <alias name="Status" field="status" index="20"/>
+    <alias name="Reason" field="reason" index="21"/>
+    <alias name="Accept as control" field="accept" index="22"/>
+    <alias name="Note" field="note" index="23"/>
   </aliases>
   <defaults>
     <default expression="" applyOnUpdate="0" field="file"/>
@@ -510,30 +615,30 @@
     <default expression="" applyOnUpdate="0" field="note"/>
   </defaults>
   <constraints>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="file"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="pixel_x"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="pixel_y"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="projected_x"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="projected_y"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="lon"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="lat"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="score"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="scale"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="angle_deg"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="sigma_px"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="template"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="source_crs"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="target_crs"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="gcp_name"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="survey_x"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="survey_y"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="survey_z"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="residual_m"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="dz_m"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="status"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="reason"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="accept"/>
-    <constraint notnull_strength="0" constraints="0" unique_strength="0" exp_strength="0" field="note"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="file"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="pixel_x"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="pixel_y"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="projected_x"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="projected_y"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="lon"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="lat"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="score"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="scale"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="angle_deg"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="sigma_px"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="template"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="source_crs"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="target_crs"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="gcp_name"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="survey_x"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="survey_y"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="survey_z"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="residual_m"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="dz_m"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="status"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="reason"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="accept"/>
+    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="note"/>
   </constraints>
   <constraintExpressions>
     <constraint exp="" desc="" field="file"/>
@@ -563,41 +668,41 @@
   </constraintExpressions>
   <expressionfields/>
   <attributeactions>
-    <actionsetting isEnabledOnlyWhenEditable="0" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e01}" icon="" capture="0" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;, [% $id %])&#xa;" type="1" shortTitle="Review marker" notificationMessage="" name="Review this marker in the GCP review panel">
-      <actionScope id="Feature"/>
+    <actionsetting action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;, [% $id %])&#xa;" capture="0" type="1" shortTitle="Review marker" isEnabledOnlyWhenEditable="0" notificationMessage="" name="Review this marker in the GCP review panel" icon="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e01}">
       <actionScope id="Canvas"/>
+      <actionScope id="Feature"/>
     </actionsetting>
-    <actionsetting isEnabledOnlyWhenEditable="0" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e02}" icon="" capture="0" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;)&#xa;" type="1" shortTitle="Review panel" notificationMessage="" name="Open the GCP review panel on this layer">
+    <actionsetting action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;)&#xa;" capture="0" type="1" shortTitle="Review panel" isEnabledOnlyWhenEditable="0" notificationMessage="" name="Open the GCP review panel on this layer" icon="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e02}">
       <actionScope id="Layer"/>
     </actionsetting>
   </attributeactions>
-  <attributetableconfig sortOrder="0" sortExpression="" actionWidgetStyle="dropDown">
+  <attributetableconfig sortExpression="" actionWidgetStyle="dropDown" sortOrder="0">
     <columns>
-      <column hidden="0" width="-1" type="field" name="accept"/>
-      <column hidden="0" width="200" type="field" name="note"/>
-      <column hidden="0" width="-1" type="field" name="gcp_name"/>
-      <column hidden="0" width="-1" type="field" name="status"/>
-      <column hidden="0" width="240" type="field" name="reason"/>
-      <column hidden="0" width="-1" type="field" name="score"/>
-      <column hidden="0" width="-1" type="field" name="sigma_px"/>
-      <column hidden="0" width="-1" type="field" name="residual_m"/>
-      <column hidden="0" width="200" type="field" name="file"/>
-      <column hidden="0" width="-1" type="field" name="pixel_x"/>
-      <column hidden="0" width="-1" type="field" name="pixel_y"/>
-      <column hidden="0" width="-1" type="field" name="projected_x"/>
-      <column hidden="0" width="-1" type="field" name="projected_y"/>
-      <column hidden="0" width="-1" type="field" name="lon"/>
-      <column hidden="0" width="-1" type="field" name="lat"/>
-      <column hidden="0" width="-1" type="field" name="scale"/>
-      <column hidden="0" width="-1" type="field" name="angle_deg"/>
-      <column hidden="0" width="-1" type="field" name="template"/>
-      <column hidden="0" width="-1" type="field" name="source_crs"/>
-      <column hidden="0" width="-1" type="field" name="target_crs"/>
-      <column hidden="0" width="-1" type="field" name="survey_x"/>
-      <column hidden="0" width="-1" type="field" name="survey_y"/>
-      <column hidden="0" width="-1" type="field" name="survey_z"/>
-      <column hidden="0" width="-1" type="field" name="dz_m"/>
-      <column hidden="1" width="-1" type="actions"/>
+      <column hidden="0" type="field" name="accept" width="-1"/>
+      <column hidden="0" type="field" name="note" width="200"/>
+      <column hidden="0" type="field" name="gcp_name" width="-1"/>
+      <column hidden="0" type="field" name="status" width="-1"/>
+      <column hidden="0" type="field" name="reason" width="240"/>
+      <column hidden="0" type="field" name="score" width="-1"/>
+      <column hidden="0" type="field" name="sigma_px" width="-1"/>
+      <column hidden="0" type="field" name="residual_m" width="-1"/>
+      <column hidden="0" type="field" name="file" width="200"/>
+      <column hidden="0" type="field" name="pixel_x" width="-1"/>
+      <column hidden="0" type="field" name="pixel_y" width="-1"/>
+      <column hidden="0" type="field" name="projected_x" width="-1"/>
+      <column hidden="0" type="field" name="projected_y" width="-1"/>
+      <column hidden="0" type="field" name="lon" width="-1"/>
+      <column hidden="0" type="field" name="lat" width="-1"/>
+      <column hidden="0" type="field" name="scale" width="-1"/>
+      <column hidden="0" type="field" name="angle_deg" width="-1"/>
+      <column hidden="0" type="field" name="template" width="-1"/>
+      <column hidden="0" type="field" name="source_crs" width="-1"/>
+      <column hidden="0" type="field" name="target_crs" width="-1"/>
+      <column hidden="0" type="field" name="survey_x" width="-1"/>
+      <column hidden="0" type="field" name="survey_y" width="-1"/>
+      <column hidden="0" type="field" name="survey_z" width="-1"/>
+      <column hidden="0" type="field" name="dz_m" width="-1"/>
+      <column hidden="1" type="actions" width="-1"/>
     </columns>
   </attributetableconfig>
   <conditionalstyles>
@@ -613,37 +718,37 @@
   <featformsuppress>0</featformsuppress>
   <editorlayout>tablayout</editorlayout>
   <attributeEditorForm>
-    <attributeEditorContainer showLabel="1" visibilityExpressionEnabled="0" visibilityExpression="" groupBox="1" columnCount="1" name="Your decision">
-      <attributeEditorField showLabel="1" index="22" name="accept"/>
-      <attributeEditorField showLabel="1" index="23" name="note"/>
+    <attributeEditorContainer showLabel="1" groupBox="1" name="Your decision" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
+      <attributeEditorField showLabel="1" name="accept" index="22"/>
+      <attributeEditorField showLabel="1" name="note" index="23"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" visibilityExpressionEnabled="0" visibilityExpression="" groupBox="1" columnCount="1" name="Why it is here">
-      <attributeEditorField showLabel="1" index="20" name="status"/>
-      <attributeEditorField showLabel="1" index="21" name="reason"/>
-      <attributeEditorField showLabel="1" index="14" name="gcp_name"/>
+    <attributeEditorContainer showLabel="1" groupBox="1" name="Why it is here" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
+      <attributeEditorField showLabel="1" name="status" index="20"/>
+      <attributeEditorField showLabel="1" name="reason" index="21"/>
+      <attributeEditorField showLabel="1" name="gcp_name" index="14"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" visibilityExpressionEnabled="0" visibilityExpression="" groupBox="1" columnCount="1" name="Measurement">
-      <attributeEditorField showLabel="1" index="7" name="score"/>
-      <attributeEditorField showLabel="1" index="10" name="sigma_px"/>
-      <attributeEditorField showLabel="1" index="18" name="residual_m"/>
-      <attributeEditorField showLabel="1" index="19" name="dz_m"/>
-      <attributeEditorField showLabel="1" index="8" name="scale"/>
-      <attributeEditorField showLabel="1" index="9" name="angle_deg"/>
-      <attributeEditorField showLabel="1" index="11" name="template"/>
+    <attributeEditorContainer showLabel="1" groupBox="1" name="Measurement" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
+      <attributeEditorField showLabel="1" name="score" index="7"/>
+      <attributeEditorField showLabel="1" name="sigma_px" index="10"/>
+      <attributeEditorField showLabel="1" name="residual_m" index="18"/>
+      <attributeEditorField showLabel="1" name="dz_m" index="19"/>
+      <attributeEditorField showLabel="1" name="scale" index="8"/>
+      <attributeEditorField showLabel="1" name="angle_deg" index="9"/>
+      <attributeEditorField showLabel="1" name="template" index="11"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" visibilityExpressionEnabled="0" visibilityExpression="" groupBox="1" columnCount="1" name="Position">
-      <attributeEditorField showLabel="1" index="0" name="file"/>
-      <attributeEditorField showLabel="1" index="1" name="pixel_x"/>
-      <attributeEditorField showLabel="1" index="2" name="pixel_y"/>
-      <attributeEditorField showLabel="1" index="3" name="projected_x"/>
-      <attributeEditorField showLabel="1" index="4" name="projected_y"/>
-      <attributeEditorField showLabel="1" index="5" name="lon"/>
-      <attributeEditorField showLabel="1" index="6" name="lat"/>
-      <attributeEditorField showLabel="1" index="15" name="survey_x"/>
-      <attributeEditorField showLabel="1" index="16" name="survey_y"/>
-      <attributeEditorField showLabel="1" index="17" name="survey_z"/>
-      <attributeEditorField showLabel="1" index="12" name="source_crs"/>
-      <attributeEditorField showLabel="1" index="13" name="target_crs"/>
+    <attributeEditorContainer showLabel="1" groupBox="1" name="Position" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
+      <attributeEditorField showLabel="1" name="file" index="0"/>
+      <attributeEditorField showLabel="1" name="pixel_x" index="1"/>
+      <attributeEditorField showLabel="1" name="pixel_y" index="2"/>
+      <attributeEditorField showLabel="1" name="projected_x" index="3"/>
+      <attributeEditorField showLabel="1" name="projected_y" index="4"/>
+      <attributeEditorField showLabel="1" name="lon" index="5"/>
+      <attributeEditorField showLabel="1" name="lat" index="6"/>
+      <attributeEditorField showLabel="1" name="survey_x" index="15"/>
+      <attributeEditorField showLabel="1" name="survey_y" index="16"/>
+      <attributeEditorField showLabel="1" name="survey_z" index="17"/>
+      <attributeEditorField showLabel="1" name="source_crs" index="12"/>
+      <attributeEditorField showLabel="1" name="target_crs" index="13"/>
     </attributeEditorContainer>
   </attributeEditorForm>
   <editable>

@@ -216,6 +216,7 @@ def test_accepted_and_moved_in_the_session_then_exported(ortho_run, tmp_path, gc
     session = _session(review)
     row = session.row()
     session.move_to_pixel(*row.predicted)
+    assert session.row().residual_now_m == pytest.approx(0.0, abs=1e-3) and session.row().residual_m > 0.19
     session.accept()
     session.set_note("survey checked on site")
     session.next()

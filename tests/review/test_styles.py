@@ -79,6 +79,10 @@ def test_marker_forms_put_the_decision_first(qgis_app, qml, fields, editable, ch
     assert sorted(placed) == sorted(n for n, _ in specs)  # every field once
     assert _editable(layer) == editable  # score, status, coordinates... read-only
     assert _widget(layer, "accept")[0] == "CheckBox"
+    assert layer.attributeAlias(layer.fields().indexFromName("accept")) == "Accept as control"
+    kind, config = _widget(layer, "score")
+    assert kind == "Range" and config["Precision"] == 3  # 0.990, not 0.9900388717651367
+    assert all(_widget(layer, n)[0] != "Range" for n in editable)  # a rounding editor would write its rounding
     kind, config = _widget(layer, "reason")
     assert kind == "ValueMap"
     mapping = [(title, code) for entry in config["map"] for title, code in entry.items()]
