@@ -87,7 +87,8 @@ class Driver:
         self.iface, self.out = iface, out
         self.summary = {"ok": False, "checks": {}}
         self.steps = [self.detect, self.open_panel, self.shoot_first, self.move_on_chip, self.accept_and_note,
-                      self.reject_unsurveyed, self.shoot_form, self.shoot_table, self.save_and_export]
+                      self.reject_unsurveyed, self.shoot_form, self.shoot_table, self.save_and_export,
+                      self.detect_frames, self.review_frames]
         self.log = open(os.path.join(out, "drive.log"), "w", encoding="utf-8")
 
     def say(self, text):
@@ -303,6 +304,61 @@ class Driver:
         accepted = {f["gcp_name"] for f in review.getFeatures() if f["accept"]}
         validated = {f["gcp_name"] for f in self.layers["VALIDATED"].getFeatures()}
         self.check("export = validated + accepted", names == sorted(validated | accepted), ", ".join(names))
+
+
+    def detect_frames(self):
+        """A raw-frames run: three synthetic drone frames (EXIF/XMP poses, GNSS off by metres) over four GCPs and a
+        decoy target; its REVIEW rows carry chips."""
+        from gcp_detect.gcp_plugin import synthetic_frames as sf
+        from qgis.core import QgsProject
+
+        import processing
+
+        crs, centre = "EPSG:32633", (650000.0, 5000000.0)
+        folder = os.path.join(self.out, "frames")
+        os.makedirs(folder)
+        scene = sf.make_scene(crs, centre, n_gcps=4, spacing_m=10.0, size_m=0.6, n_decoys=1, n_distractors=8,
+                              extent_m=30.0, seed=3)
+        poses = sf.flight(scene, centre, 35.0, 1100.0, 800, 600, rows=1, cols=3, step_m=(6.0, 6.0), seed=3)
+        error = sf.PoseError(2.0, -1.5, 1.0, 1.0, 0.5, -0.5)
+        frames = [sf.write_frame(os.path.join(folder, f"DJI_{k:04d}.JPG"), scene, p, error)
+                  for k, p in enumerate(poses)]
+        survey = os.path.join(self.out, "frames_gcps.csv")
+        sf.write_survey(survey, scene)
+        self.frame_paths = {k: os.path.join(self.out, f"frames_{k.lower()}.gpkg")
+                            for k in ("OBSERVATIONS", "REVIEW", "MISSING")}
+        processing.runAndLoadResults("gcp:detectframes", {
+            "FRAMES": [f.path for f in frames], "GCPS": survey, "GCPS_CRS": crs, "HEIGHTS": 2, "TARGET_TYPE": 0,
+            "TARGET_SIZE": 0.6, "PROJECT_ID": "blk", "OUTPUT_FOLDER": os.path.join(self.out, "frames_out"),
+            **self.frame_paths})
+        self.frame_layers = {}
+        for key, path in self.frame_paths.items():
+            found = [lyr for lyr in QgsProject.instance().mapLayers().values()
+                     if lyr.source().split("|")[0] == path]
+            self.frame_layers[key] = found[0] if found else None
+        review = self.frame_layers["REVIEW"]
+        self.check("frames run loaded", review is not None and self.frame_layers["OBSERVATIONS"] is not None,
+                   ", ".join(f"{k}: {lyr.featureCount() if lyr else None}" for k, lyr in self.frame_layers.items()))
+        chip = review.editorWidgetSetup(review.fields().indexFromName("chip")).type() if review else ""
+        self.check("frames REVIEW shows its chip as an image", chip == "ExternalResource", chip)
+
+    def review_frames(self):
+        review = self.frame_layers["REVIEW"]
+        dock = self.dock
+        dock.refresh_layers()
+        dock.set_layer(review)
+        row = dock.session.row()
+        self.check("panel on the frames REVIEW", row is not None and dock.chip_view.chip is not None,
+                   f"{dock.session.progress_text()}; {row.reason if row else None}")
+        self.grab(dock, "08_panel_frames.png")
+        with_chip = [f for f in review.getFeatures() if f["chip"]]
+        if with_chip:
+            dialog = self.iface.getFeatureForm(review, with_chip[0])
+            dialog.resize(520, 900)
+            dialog.show()
+            self.grab(dialog, "09_form_frames_review.png")
+            dialog.reject()
+        self.check("a frames review row has a chip file", bool(with_chip) and os.path.isfile(with_chip[0]["chip"]))
 
 
 def drive(out):
