@@ -1319,62 +1319,67 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="352" />
+            <location filename="../review/panel.py" line="354" />
+            <source>control</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="357" />
             <source>no GCP name</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="353" />
+            <location filename="../review/panel.py" line="358" />
             <source>&lt;b&gt;{n} of {total}&lt;/b&gt; · &lt;b&gt;{name}&lt;/b&gt; · {status} · &lt;span style='color:{colour}'&gt;&lt;b&gt;{decision}&lt;/b&gt;&lt;/span&gt;</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="361" />
+            <location filename="../review/panel.py" line="366" />
             <source>{was} → {now} moved</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="366" />
+            <location filename="../review/panel.py" line="371" />
             <source>predicted (pose)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="366" />
+            <location filename="../review/panel.py" line="371" />
             <source>surveyed point</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="367" />
+            <location filename="../review/panel.py" line="372" />
             <source>&lt;span style='color:#d7191c'&gt;✕ detected&lt;/span&gt; &amp;nbsp; &lt;span style='color:#2b83ba'&gt;○ {predicted}&lt;/span&gt; &amp;nbsp; &lt;span style='color:#1a9641'&gt;✛ moved&lt;/span&gt; &amp;nbsp; (chip {size} px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="376" />
+            <location filename="../review/panel.py" line="381" />
             <source>No chip: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="384" />
+            <location filename="../review/panel.py" line="389" />
             <source>&lt;b&gt;Unsaved edits&lt;/b&gt; in {layer}: save the layer's edits (Layer ▸ Save Layer Edits) to keep them.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="431" />
+            <location filename="../review/panel.py" line="436" />
             <source>Every row has a decision.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="471" />
+            <location filename="../review/panel.py" line="476" />
             <source>This row has no position on the map.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="489" />
+            <location filename="../review/panel.py" line="494" />
             <source>Click the true centre on the chip or on the map (Esc cancels).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/panel.py" line="491" />
+            <location filename="../review/panel.py" line="496" />
             <source>Click the true centre on the chip (Esc cancels).</source>
             <translation type="unfinished" />
         </message>
@@ -1534,93 +1539,98 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="78" />
+            <location filename="../review/session.py" line="80" />
             <source>not a vector layer</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="83" />
+            <location filename="../review/session.py" line="85" />
             <source>{layer}: not a GCP Detect marker layer (no field {fields})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="251" />
+            <location filename="../review/session.py" line="262" />
             <source>{done} of {total} reviewed ({a} accepted, {r} rejected)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="294" />
+            <location filename="../review/session.py" line="305" />
             <source>{path}: the raster has no georeference</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="296" />
+            <location filename="../review/session.py" line="307" />
             <source>{layer}: the layer has no CRS</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="373" />
+            <location filename="../review/session.py" line="384" />
             <source>{layer}: the layer cannot be edited (its format is read-only); save it as a GeoPackage first</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="384" />
+            <location filename="../review/session.py" line="395" />
             <source>{layer}: the change was refused by the layer</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="394" />
+            <location filename="../review/session.py" line="405" />
             <source>row {n}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="399" />
-            <location filename="../review/session.py" line="465" />
+            <location filename="../review/session.py" line="410" />
+            <location filename="../review/session.py" line="484" />
             <source>no row to review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="403" />
+            <location filename="../review/session.py" line="417" />
+            <source>{name} is validated: it is control whatever accept says. To leave it out of the export, delete the row from the layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="422" />
             <source>{name}: accepted (accept = true)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="407" />
+            <location filename="../review/session.py" line="426" />
             <source>{name}: rejected (accept = false)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="411" />
+            <location filename="../review/session.py" line="430" />
             <source>{name}: decision cleared (accept = null)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="420" />
+            <location filename="../review/session.py" line="439" />
             <source>{name}: note written</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="429" />
+            <location filename="../review/session.py" line="448" />
             <source>not a pixel position</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="430" />
+            <location filename="../review/session.py" line="449" />
             <source>{name}: centre moved to pixel ({x:.2f}, {y:.2f})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="441" />
+            <location filename="../review/session.py" line="460" />
             <source>a raw-frames row is moved on its chip: the map shows only where the raw pose puts it</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="454" />
+            <location filename="../review/session.py" line="473" />
             <source>this row has no detected position</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="468" />
+            <location filename="../review/session.py" line="487" />
             <source>this row has no file or pixel position</source>
             <translation type="unfinished" />
         </message>

@@ -335,7 +335,7 @@ class ReviewDock(QDockWidget):
             self.chip_view.set_chip(None, tr("No layer to review"))
             self._show_marker(None)
             return
-        self.progress.setRange(0, max(1, len(s)))
+        self.progress.setRange(0, max(1, len(s.to_decide())))
         self.progress.setValue(s.reviewed)
         self.progress.setFormat(s.progress_text())
         if row is None:
@@ -349,6 +349,11 @@ class ReviewDock(QDockWidget):
             return
         decision = {ACCEPTED: tr("accepted"), REJECTED: tr("rejected")}.get(row.decision, tr("undecided"))
         colour = {ACCEPTED: "#1a9641", REJECTED: "#d7191c"}.get(row.decision, "#7f7f7f")
+        validated = row.status == "validated"
+        if validated:  # control already: no decision to take (Export markers takes it whatever accept says)
+            decision, colour = tr("control"), "#1a9641"
+        for key in ("accept", "reject"):
+            self.buttons[key].setEnabled(not validated)
         name = row.gcp_name or tr("no GCP name")
         self.title.setText(tr("<b>{n} of {total}</b> · <b>{name}</b> · {status} · "
                               "<span style='color:{colour}'><b>{decision}</b></span>").format(

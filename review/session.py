@@ -6,7 +6,9 @@ works on one REVIEW, VALIDATED or OBSERVATIONS layer of GCP Detect:
 - **rows**: the layer's ``review`` rows (with ``include_validated`` its ``validated`` rows too),
   in the engine's order (file, then y, then x);
 - **decisions** are read from the layer every time, never cached: ``accept`` true is *accepted*,
-  false *rejected*, null *undecided*; "reviewed" counts the rows with a decision;
+  false *rejected*, null *undecided*; "reviewed" counts the rows with a decision. A validated row
+  is control whatever ``accept`` says, so it takes no decision (refused with that message) and is
+  not counted; it can be inspected, moved and noted;
 - **writes** (accept, note, a moved centre) go into the layer's edit buffer, one undoable edit
   command each; the session starts an edit session when the layer is not in one, and never
   commits it: the operator saves (or discards) the edits;
@@ -220,12 +222,20 @@ class ReviewSession(QObject):
             return True
         return False
 
+    def is_validated(self, fid=None) -> bool:
+        feat = self.feature(fid)
+        return feat is not None and _value(feat, "status") == "validated"
+
+    def to_decide(self) -> List[int]:
+        """The rows that need the operator's decision: every row but the validated ones."""
+        return [fid for fid in self.fids if not self.is_validated(fid)]
+
     def next_undecided(self) -> bool:
-        """Go to the next row without a decision (wrapping round); False when every row has one."""
+        """Go to the next review row without a decision (wrapping round); False when every one has one."""
         n = len(self.fids)
         for step in range(1, n + 1):
             k = (self.index + step) % n
-            if self.decision(self.fids[k]) == UNDECIDED:
+            if not self.is_validated(self.fids[k]) and self.decision(self.fids[k]) == UNDECIDED:
                 self.go(k)
                 return True
         return False
@@ -236,8 +246,9 @@ class ReviewSession(QObject):
         return UNDECIDED if accept is None else ACCEPTED if bool(accept) else REJECTED
 
     def counts(self) -> dict:
+        """Decisions over the rows to decide (validated rows are control already: not counted)."""
         out = {ACCEPTED: 0, REJECTED: 0, UNDECIDED: 0}
-        for fid in self.fids:
+        for fid in self.to_decide():
             out[self.decision(fid)] += 1
         return out
 
@@ -249,7 +260,7 @@ class ReviewSession(QObject):
     def progress_text(self) -> str:
         c = self.counts()
         return tr("{done} of {total} reviewed ({a} accepted, {r} rejected)").format(
-            done=c[ACCEPTED] + c[REJECTED], total=len(self.fids), a=c[ACCEPTED], r=c[REJECTED])
+            done=c[ACCEPTED] + c[REJECTED], total=sum(c.values()), a=c[ACCEPTED], r=c[REJECTED])
 
     def row(self) -> Optional[Row]:
         feat = self.feature()
@@ -398,16 +409,24 @@ class ReviewSession(QObject):
         if self.fid is None:
             raise ReviewError(tr("no row to review"))
 
-    def accept(self) -> None:
+    def _require_decidable(self):
+        """A validated row is exported as control whatever its accept says: a decision on it would be a write
+        that changes nothing, so none is made."""
         self._require_row()
+        if self.is_validated():
+            raise ReviewError(tr("{name} is validated: it is control whatever accept says. To leave it out of the "
+                                 "export, delete the row from the layer").format(name=self._name()))
+
+    def accept(self) -> None:
+        self._require_decidable()
         self._write(tr("{name}: accepted (accept = true)").format(name=self._name()), lambda: self._set("accept", True))
 
     def reject(self) -> None:
-        self._require_row()
+        self._require_decidable()
         self._write(tr("{name}: rejected (accept = false)").format(name=self._name()), lambda: self._set("accept", False))
 
     def clear_decision(self) -> None:
-        self._require_row()
+        self._require_decidable()
         self._write(tr("{name}: decision cleared (accept = null)").format(name=self._name()),
                     lambda: self._set("accept", None))
 

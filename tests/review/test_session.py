@@ -68,10 +68,17 @@ def test_rows_are_the_review_rows_in_engine_order(ortho_run, tmp_path):
 
 
 def test_validated_rows_only_when_asked(ortho_run, tmp_path):
+    from gcp_detect.review.session import ReviewError
+
     validated = ortho_run.layer("VALIDATED", tmp_path)
     assert len(_session(validated)) == 0
     session = _session(validated, include_validated=True)
     assert len(session) == 2 and session.row().status == "validated" and session.row().reason_title == "Validated"
+    # control already: a decision would change nothing, so none is written; inspected, noted and moved it can be
+    with pytest.raises(ReviewError, match="is validated: it is control whatever accept says"):
+        session.reject()
+    assert not validated.isEditable() and session.progress_text() == "0 of 0 reviewed (0 accepted, 0 rejected)"
+    assert session.set_note("checked") and session.row().note == "checked"
     session.set_include_validated(False)
     assert len(session) == 0
 
