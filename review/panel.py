@@ -307,7 +307,8 @@ class ReviewDock(QDockWidget):
                     self.layer_box.blockSignals(False)
                 if fid is not None and not self.session.go_to_fid(fid):
                     feat = layer.getFeature(fid)
-                    if feat.isValid() and feat["status"] == "validated" and not self.validated_box.isChecked():
+                    status = feat.attribute("status") if feat.fields().indexFromName("status") >= 0 else None
+                    if feat.isValid() and status == "validated" and not self.validated_box.isChecked():
                         self.validated_box.setChecked(True)  # asked for a validated row: show them
                         self.session.go_to_fid(fid)
         self.show_row()

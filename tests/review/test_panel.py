@@ -126,3 +126,24 @@ def test_the_grabbed_dock_shows_the_row(plugin, ortho_run, tmp_path):
     red = (rgba[..., 2] > 180) & (rgba[..., 1] < 60) & (rgba[..., 0] < 60)  # BGRA: the detected centre's mark
     assert red.sum() > 20
     image.save(str(tmp_path / "dock.png"))
+
+
+def test_move_on_the_map_canvas(plugin, qgis_iface, ortho_run, tmp_path):
+    from qgis.core import QgsCoordinateReferenceSystem, QgsPointXY, QgsProject
+    from qgis.PyQt.QtCore import Qt
+
+    from .conftest import ORIGIN, PIXEL_M
+
+    canvas = qgis_iface.mapCanvas()
+    canvas.setDestinationCrs(QgsCoordinateReferenceSystem("EPSG:32633"))
+    review = ortho_run.layer("REVIEW", tmp_path)
+    QgsProject.instance().addMapLayer(review)
+    dock = plugin.open_review(review.id())
+    before = canvas.mapTool()
+    dock.toggle_move()
+    tool = dock.map_tool
+    assert tool is not None and canvas.mapTool() is tool  # the operator may click on the map
+    tool.canvasClicked.emit(QgsPointXY(ORIGIN[0] + 111.25 * PIXEL_M, ORIGIN[1] - 131.5 * PIXEL_M),
+                            Qt.MouseButton.LeftButton)
+    assert dock.session.row().current == pytest.approx((111.25, 131.5), abs=1e-6)
+    assert canvas.mapTool() is before and dock.map_tool is None  # the operator's own tool is back
