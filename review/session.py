@@ -41,6 +41,7 @@ from qgis.PyQt.QtCore import QObject, pyqtSignal
 
 from ..gcp_plugin.errors import GcpError
 from ..processing.base import crs_text, tr
+from ..processing.features import _attr as _value  # an attribute with QGIS's NULL (and a missing field) as None
 from ..processing.features import is_frame_layer
 from .reasons import reason_help, reason_title
 
@@ -52,17 +53,6 @@ MOVED_PX = 1e-6  # a centre this close to the detection has not been moved
 
 class ReviewError(Exception):
     """A review step that cannot be done, with the one-line message the operator sees."""
-
-
-def _value(feat, name):
-    """An attribute with QGIS's NULL (and a missing field) as None."""
-    idx = feat.fields().indexFromName(name)
-    if idx < 0:
-        return None
-    value = feat.attribute(idx)
-    if value is None or (hasattr(value, "isNull") and value.isNull()):
-        return None
-    return value
 
 
 def _float(value) -> Optional[float]:
