@@ -189,3 +189,28 @@ def _canonical(element):
         children = tuple(sorted(children))
     return (element.tag, tuple(sorted((k, value(v)) for k, v in element.attrib.items())), value(element.text),
             children)
+
+
+def test_the_algorithms_style_their_loaded_layers(qgis_iface, qgis_new_project, gcp_provider, ortho_run, tmp_path):
+    """Loaded as the Toolbox loads them (runAndLoadResults): REVIEW gets its form, MISSING its labels."""
+    from qgis.core import QgsProject
+
+    import processing
+
+    folder = tmp_path / "run"
+    folder.mkdir()
+    outputs = {k: str(folder / f"{k.lower()}.gpkg") for k in ("VALIDATED", "REVIEW", "MISSING")}
+    with open(folder / "gcps.csv", "w", encoding="utf-8") as fh:  # one surveyed point nowhere near a target
+        fh.write("name,easting,northing,height\nGONE,500001.0,4999999.0,200\n")
+    processing.runAndLoadResults("gcp:detecttargets", {
+        "INPUT": [ortho_run.raster], "TEMPLATE": ortho_run.template, "GCPS": str(folder / "gcps.csv"),
+        "GCPS_CRS": "EPSG:32633", "HEIGHTS": 2, "AUDIT_JSON": str(folder / "a.json"), "CSV": str(folder / "a.csv"),
+        **outputs})
+    loaded = {k: [lyr for lyr in QgsProject.instance().mapLayers().values() if lyr.source().split("|")[0] == p]
+              for k, p in outputs.items()}
+    assert all(len(v) == 1 for v in loaded.values()), loaded
+    review, missing = loaded["REVIEW"][0], loaded["MISSING"][0]
+    assert review.editorWidgetSetup(review.fields().indexFromName("accept")).type() == "CheckBox"
+    assert _groups(review)[0] == ("Your decision", ["accept", "note"])
+    assert missing.featureCount() == 1 and missing.labelsEnabled()
+    assert "not found" in missing.labeling().settings().fieldName
