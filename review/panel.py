@@ -99,7 +99,8 @@ class ChipView(QWidget):
             painter.end()
             return
         img = self.chip.image
-        qimg = QImage(img.tobytes(), img.shape[1], img.shape[0], img.shape[1], QImage.Format.Format_Grayscale8)
+        data = img.tobytes()  # QImage does not copy: the bytes live until the image is drawn
+        qimg = QImage(data, img.shape[1], img.shape[0], img.shape[1], QImage.Format.Format_Grayscale8)
         painter.setRenderHint(QPainter.RenderHint.SmoothPixmapTransform, False)
         painter.drawImage(self._frame(), qimg)
         painter.setRenderHint(QPainter.RenderHint.Antialiasing, True)

@@ -40,10 +40,14 @@ def _frames():
 
 
 def _groups(layer):
-    from qgis.core import QgsEditFormConfig
+    from qgis.core import Qgis, QgsEditFormConfig
 
     form = layer.editFormConfig()
-    assert form.layout() == QgsEditFormConfig.EditorLayout.TabLayout  # the drag-and-drop form, not the generated one
+    if hasattr(Qgis, "AttributeFormLayout"):  # QGIS >= 3.32
+        drag_and_drop = Qgis.AttributeFormLayout.DragAndDrop
+    else:
+        drag_and_drop = QgsEditFormConfig.EditorLayout.TabLayout
+    assert form.layout() == drag_and_drop  # the designed form, not the generated one
     return [(c.name(), [f.name() for f in c.children()]) for c in form.invisibleRootContainer().children()]
 
 
