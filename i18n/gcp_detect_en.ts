@@ -993,6 +993,22 @@
     <context>
         <name>GcpDetect</name>
         <message>
+            <location filename="../plugin.py" line="65" />
+            <source>Review GCP markers</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../plugin.py" line="68" />
+            <source>Review GCP markers: step through a REVIEW layer, accept, reject, move</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../plugin.py" line="71" />
+            <location filename="../plugin.py" line="107" />
+            <source>&amp;GCP Detect</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
             <location filename="../processing/base.py" line="92" />
             <source>GCP Detect needs OpenCV in QGIS's Python. Debian/Ubuntu: apt install python3-opencv; Windows (OSGeo4W shell) or macOS: {command} (pinned to keep the numpy QGIS was built with)</source>
             <translation type="unfinished" />
@@ -1095,6 +1111,498 @@
         <message>
             <location filename="../processing/styles.py" line="27" />
             <source>style {qml} could not be applied: {message}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="62" />
+            <location filename="../review/panel.py" line="346" />
+            <source>No row</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="130" />
+            <source>pixel {x:.2f}, {y:.2f}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="146" />
+            <source>GCP review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="167" />
+            <source>Layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="174" />
+            <source>Include validated rows</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="188" />
+            <source>Residual</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="188" />
+            <source>Score</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="188" />
+            <source>Sigma</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="189" />
+            <source>Moved</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="195" />
+            <source>File</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="213" />
+            <source>Previous row (Left)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="213" />
+            <source>◀ Previous</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="214" />
+            <source>Next row (Right)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="214" />
+            <source>Next ▶</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="215" />
+            <source>Next row without a decision (U)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="215" />
+            <source>Undecided [U]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="221" />
+            <source>Accept [A]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="221" />
+            <source>Accept this marker as control: accept = true (A)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="222" />
+            <source>Reject [R]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="222" />
+            <source>Reject this marker: accept = false (R)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="223" />
+            <source>Click the true centre on the chip or on the map (M; Esc cancels)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="223" />
+            <source>Move [M]</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="225" />
+            <source>Put the centre back where it was detected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="225" />
+            <source>Reset</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="231" />
+            <source>Note</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="233" />
+            <source>why [N]; Enter writes it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="237" />
+            <source>Go to the next undecided row after a decision</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="334" />
+            <source>no layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="335" />
+            <source>Choose a REVIEW, VALIDATED or OBSERVATIONS layer of GCP Detect.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="337" />
+            <source>No layer to review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="344" />
+            <source>{layer}: no row to review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="345" />
+            <source>Tick 'Include validated rows' to step through the validated markers.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="352" />
+            <source>accepted</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="352" />
+            <source>rejected</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="352" />
+            <source>undecided</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="356" />
+            <source>control</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="359" />
+            <source>no GCP name</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="360" />
+            <source>&lt;b&gt;{n} of {total}&lt;/b&gt; · &lt;b&gt;{name}&lt;/b&gt; · {status} · &lt;span style='color:{colour}'&gt;&lt;b&gt;{decision}&lt;/b&gt;&lt;/span&gt;</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="368" />
+            <source>{was} → {now} moved</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="373" />
+            <source>predicted (pose)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="373" />
+            <source>surveyed point</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="374" />
+            <source>&lt;span style='color:#d7191c'&gt;✕ detected&lt;/span&gt; &amp;nbsp; &lt;span style='color:#2b83ba'&gt;○ {predicted}&lt;/span&gt; &amp;nbsp; &lt;span style='color:#1a9641'&gt;✛ moved&lt;/span&gt; &amp;nbsp; (chip {size} px)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="383" />
+            <source>No chip: {error}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="391" />
+            <source>&lt;b&gt;Unsaved edits&lt;/b&gt; in {layer}: save the layer's edits (Layer ▸ Save Layer Edits) to keep them.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="438" />
+            <source>Every row has a decision.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="478" />
+            <source>This row has no position on the map.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="496" />
+            <source>Click the true centre on the chip or on the map (Esc cancels).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/panel.py" line="498" />
+            <source>Click the true centre on the chip (Esc cancels).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="16" />
+            <source>Raster without georeference</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="17" />
+            <source>The raster has no CRS or no geotransform, so the target has a pixel position only. Georeference the raster (or use its frames workflow) before this marker can be control.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="20" />
+            <source>Target touches empty pixels</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="21" />
+            <source>Part of the target lies on nodata or masked pixels (the edge of the mosaic, a hole). Accept only if the visible part shows the centre clearly.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="24" />
+            <source>Outside the CRS's area of use</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="25" />
+            <source>The marker lies outside the area the target CRS is defined for; its coordinates may be distorted. Check the CRS of the run.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="28" />
+            <source>Outside the area of interest</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="29" />
+            <source>The marker lies outside the area of interest given to the run. Accept it only if the area was drawn too tight.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="32" />
+            <source>Weak or uncertain match</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="33" />
+            <source>The image matches the target only weakly, or the centre is uncertain or lopsided. Look at the chip: is it a target, and is the cross on its centre?</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="36" />
+            <source>Could be another target type</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="37" />
+            <source>Another target type fits this place almost as well. Check that it is a control target and that the centre is right.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="40" />
+            <source>Second hit on one target</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="41" />
+            <source>Another detection of the same target in the same image is the better one. Usually reject this one.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="44" />
+            <source>No surveyed point nearby</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="45" />
+            <source>No surveyed GCP lies within the match radius (or the code names no surveyed point). A target that was not surveyed, or a look-alike: usually reject.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="48" />
+            <source>Code names a distant GCP</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="49" />
+            <source>The coded target's ID names a surveyed point farther away than the match radius. Check the code and the survey.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="52" />
+            <source>Identity uncertain</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="53" />
+            <source>Another detection or surveyed point is almost as close, so which GCP this is is uncertain. Check the GCP name before accepting.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="56" />
+            <source>Too far from its surveyed point</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="57" />
+            <source>The detected centre is farther from its surveyed point than the residual budget allows. Check the centre on the chip (move it if needed), then the survey.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="60" />
+            <source>Disagrees with the frame's other GCPs</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="61" />
+            <source>This observation does not fit the shift the frame's other observations agree on. Check that the right target was found in this frame.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="64" />
+            <source>Looks different in other frames</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="65" />
+            <source>The target's size or orientation on the ground differs from its other frames: perhaps another object. Compare with the chips of the same GCP.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="68" />
+            <source>Target not predicted here</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="69" />
+            <source>A target was found in this frame where no surveyed GCP is predicted. Name it (gcp_name and its survey) and accept, or reject it.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="72" />
+            <source>Seen once, nothing to check it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="73" />
+            <source>The only observation of this GCP in any frame, and alone in its frame: nothing confirms it. Accept only if the chip clearly shows the right target.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="81" />
+            <source>Validated</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="70" />
+            <source>not a vector layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="75" />
+            <source>{layer}: not a GCP Detect marker layer (no field {fields})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="252" />
+            <source>{done} of {total} reviewed ({a} accepted, {r} rejected)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="295" />
+            <source>{path}: the raster has no georeference</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="297" />
+            <source>{layer}: the layer has no CRS</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="374" />
+            <source>{layer}: the layer cannot be edited (its format is read-only); save it as a GeoPackage first</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="385" />
+            <source>{layer}: the change was refused by the layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="395" />
+            <source>row {n}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="400" />
+            <location filename="../review/session.py" line="474" />
+            <source>no row to review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="407" />
+            <source>{name} is validated: it is control whatever accept says. To leave it out of the export, delete the row from the layer</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="412" />
+            <source>{name}: accepted (accept = true)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="416" />
+            <source>{name}: rejected (accept = false)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="420" />
+            <source>{name}: decision cleared (accept = null)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="429" />
+            <source>{name}: note written</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="438" />
+            <source>not a pixel position</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="439" />
+            <source>{name}: centre moved to pixel ({x:.2f}, {y:.2f})</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="450" />
+            <source>a raw-frames row is moved on its chip: the map shows only where the raw pose puts it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="463" />
+            <source>this row has no detected position</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/session.py" line="477" />
+            <source>this row has no file or pixel position</source>
             <translation type="unfinished" />
         </message>
     </context>

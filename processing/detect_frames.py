@@ -431,7 +431,7 @@ class DetectFramesAlgorithm(GcpAlgorithm):
         outputs = {}
         fields = frame_fields()
         for key, records, qml, title in (
-                ("OBSERVATIONS", result.exported, "validated.qml", self.tr("Observations")),
+                ("OBSERVATIONS", result.exported, "observations.qml", self.tr("Observations")),
                 ("REVIEW", result.review, "frames_review.qml", self.tr("Observations for review"))):
             sink, dest_id = self.parameterAsSink(parameters, key, context, fields, WKB_POINT, crs)
             if sink is None:
