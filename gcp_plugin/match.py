@@ -245,11 +245,12 @@ class SearchPlan:
         return max(s.full_size for s in self.searches)
 
     def footprint_range(self, template: int) -> Tuple[float, float]:
-        """The smallest and largest footprint (px) searched for ``template``, widened by what the
-        verification's scale scan reaches (half a SCALE_RATIO step either way)."""
+        """The footprints (px) a hit of ``template`` may have: from the smallest searched, less what
+        the verification's scale scan reaches below it (half a SCALE_RATIO step), to the largest
+        searched, plus what the scan and the growth of a self-similar match reach above it (two
+        steps: the default SCALES end at the template's size, and targets a third larger are found)."""
         sizes = [s.full_size for s in self.searches if s.template == template]
-        reach = math.sqrt(SCALE_RATIO)
-        return min(sizes) / reach, max(sizes) * reach
+        return min(sizes) / math.sqrt(SCALE_RATIO), max(sizes) * SCALE_RATIO ** 2
 
     def point_symmetric(self, template: int) -> bool:
         return self.orders[template] in (0, 2, 4)

@@ -687,6 +687,11 @@ def edge_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footp
 EXTENT_CONTRAST = 0.4
 EXTENT_REACH = 1.06  # the corners' part checked starts this far out, in disc radii
 EXTENT_BLUR = 0.8  # px, the blur the corners' model is given
+# ... and ends this far out (the corners' tips reach 1.41): a self-similar target's matched size may
+# be up to a tenth above its own (verification takes the largest of near-equal scales), and its
+# tips are then ground; a look-alike that stops at the disc (a bowtie) fails nearer in already.
+EXTENT_OUTER = 1.25
+EXTENT_GAIN_SLACK = 0.15  # added to the corners' contrast share (see extent_score)
 
 
 def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarray], x: float, y: float,
@@ -722,7 +727,7 @@ def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarr
     # the outer part of the corners only: next to the disc a look-alike of the disc's size still is there
     radius = np.hypot(xx - side / 2.0, yy - side / 2.0)
     disc = region & (radius < footprint / 2.0 - 0.5)
-    region &= radius > EXTENT_REACH * footprint / 2.0 + 0.5
+    region &= (radius > EXTENT_REACH * footprint / 2.0 + 0.5) & (radius < EXTENT_OUTER * footprint / 2.0)
     if region.sum() < 6:
         return None
     # None when the corners are (nearly) flat in the template, e.g. a plate: nothing to tell
@@ -731,9 +736,11 @@ def extent_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarr
         return None
     # NCC is blind to gain: ground that happens to be a little darker by the dark corners than by
     # the light ones correlates as well as paint does. The target's corners are painted as its disc
-    # is: their contrast, measured in the disc's, counts too (a share, at most 1).
+    # is: their contrast, measured in the disc's, counts too. Blur, JPEG and a matched size a little
+    # above the target's own leave a real target's corners 0.4-1 of it (small targets in frames
+    # the least); ground beyond a look-alike that stops short of the corners, 0.3 at most.
     gain = _gain(patch[region], model[region]) / max(_gain(patch[disc], model[disc]), 1e-6)
-    return min(ncc, max(-1.0, min(1.0, gain)))
+    return min(ncc, max(-1.0, min(1.0, gain + EXTENT_GAIN_SLACK)))
 
 
 def _gain(a: np.ndarray, b: np.ndarray) -> float:

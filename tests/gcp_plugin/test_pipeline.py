@@ -328,16 +328,17 @@ def test_coarse_search_reads_the_overview_and_finds_what_the_full_read_finds(sce
 
 
 def test_a_look_alike_larger_than_the_scales_is_not_reported(scenes, make_params, match_truth):
-    """SCALES says how large the targets are (here 21-27 px for a 30 px template). A white cross
-    whose bars are as wide as a 30 px cross_square's looks like one inside 30 px and more: larger than
-    any scale asked for, it is neither validated nor a review row."""
+    """SCALES says how large the targets are (18-22 px here, for a 20 px template; a hit may be up to
+    1.69x the largest, 37 px). A checkerboard three times that size matches at every size inside
+    itself, and grown to its own (the pattern goes on past any smaller outline) it is larger than any
+    scale asked for: neither validated nor a review row."""
     from gcp_detect.gcp_plugin.targets import builtin_template
 
-    targets = [Shape("cross_square", 128.0, 128.0, 24, 10.0)]
-    big = [Shape("cross", 384.0, 384.0, 30 * 0.2 / 0.14, 10.0)]
+    targets = [Shape("checker", 128.0, 128.0, 20, 10.0, border=3.0)]
+    big = [Shape("checker", 384.0, 384.0, 66, 10.0, border=8.0)]
     scene = scenes(512, 512, targets, big, seed=4)
-    result = run_detection([scene.path], [builtin_template("cross_square", 30)],
-                           make_params(scales=(0.7, 0.8)), hash_inputs=False)
+    result = run_detection([scene.path], [builtin_template("checkerboard", 20)],
+                           make_params(scales=(0.9, 1.0, 1.1)), hash_inputs=False)
     m = match_truth(result.exported, scene.truth)
     assert len(m.pairs) == 1 and not m.unmatched
     assert not [r for r in result.records if np.hypot(r.pixel[0] - 384.0, r.pixel[1] - 384.0) < 30], \
