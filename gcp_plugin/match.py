@@ -396,7 +396,9 @@ def _level(grey: np.ndarray, level: float, octaves: Dict[int, np.ndarray]):
     # every resize maps the whole extent onto the whole extent (also when a side is odd)
     sx, sy = w / small.shape[1], h / small.shape[0]
     std = float(small.std()) or 1.0
-    return ((small - float(small.mean())) / std).astype(np.float32), sx, sy
+    out = small - float(small.mean())  # a new array (``small`` may be a cached octave)
+    out /= std
+    return out, sx, sy
 
 
 def _ground_norm(norm: np.ndarray, floor: float) -> float:
@@ -432,7 +434,8 @@ def coarse_candidates(
 
     h, w = full_shape or grey.shape
     gx, gy = w / grey.shape[1], h / grey.shape[0]  # full-resolution pixels per pixel of ``grey``
-    integral = cv2.integral(valid.astype(np.uint8))
+    # the valid share under each footprint, from an integral image of the mask (1 everywhere without nodata)
+    integral = None if valid.all() else cv2.integral(valid.astype(np.uint8))
     floor = max(0.0, min_threshold - COARSE_MARGIN)
     found: List[Candidate] = []
     levels: Dict[float, Tuple[np.ndarray, float, float]] = {}
@@ -471,14 +474,16 @@ def coarse_candidates(
         half = search.full_size / 2.0
         vh, vw = valid.shape
         for i in range(len(xs)):  # the valid share under the footprint, on the mask's own grid
-            x0, y0 = int(max(0, math.floor((cx[i] - half) / gx))), int(max(0, math.floor((cy[i] - half) / gy)))
-            x1, y1 = int(min(vw, math.ceil((cx[i] + half) / gx))), int(min(vh, math.ceil((cy[i] + half) / gy)))
-            area = max(1, (x1 - x0) * (y1 - y0))
-            box = integral[y1, x1] - integral[y0, x1] - integral[y1, x0] + integral[y0, x0]
+            share = 1.0
+            if integral is not None:
+                x0, y0 = int(max(0, math.floor((cx[i] - half) / gx))), int(max(0, math.floor((cy[i] - half) / gy)))
+                x1, y1 = int(min(vw, math.ceil((cx[i] + half) / gx))), int(min(vh, math.ceil((cy[i] + half) / gy)))
+                area = max(1, (x1 - x0) * (y1 - y0))
+                share = float(integral[y1, x1] - integral[y0, x1] - integral[y1, x0] + integral[y0, x0]) / area
             found.append(Candidate(
                 float(cx[i]), float(cy[i]), float(score[i]), search.scale,
                 None if plan.orders[search.template] == 0 or not plan.rotation else float(angle[i]),
-                search.template, search.full_size, float(box) / area, salience=float(salience[i]),
+                search.template, search.full_size, share, salience=float(salience[i]),
             ))
     found = suppress(found, prefer_larger=True)
     for c in found:

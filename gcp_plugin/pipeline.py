@@ -233,7 +233,10 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     if first is not None and first < EDGE_REJECT:
         return None  # texture of the pattern's coarse shape without its edges: not worth a review row
     # a shadow fit only where the target's edges are there
-    refine(grey, plan, hit, shadows=first is None or first >= SHADOW_EDGE)
+    shadows = first is None or first >= SHADOW_EDGE
+    if hit.score < params.min_threshold and not (shadows and plan.point_symmetric(hit.template)):
+        return None  # below the threshold, and no shadow model will measure it again: refining it is wasted
+    refine(grey, plan, hit, shadows=shadows)
     edge = None
     if hit.shadow:
         # a shadow the centre was fitted with costs the plain scores: measure them with it divided out
