@@ -273,14 +273,31 @@ def build_plan(templates: Sequence[Template], scales: Sequence[float], rotation:
     return SearchPlan(list(templates), orders, rotation, searches, banks, factors)
 
 
+# OpenCV filters float kernels smaller than this (area, px) directly, which beats matchTemplate's
+# blockwise DFT for the coarse kernels (10 px: a sixth less time); larger ones stay with matchTemplate.
+DIRECT_AREA = 130
+
+
+def correlate(img: np.ndarray, kern: np.ndarray) -> np.ndarray:
+    """sum(img[y + v, x + u] * kern[v, u]) at every placement (x, y) of ``kern`` inside ``img``, as
+    cv2.matchTemplate(img, kern, TM_CCORR) (the same to float rounding)."""
+    import cv2
+
+    kh, kw = kern.shape
+    if kh * kw >= DIRECT_AREA or kh > img.shape[0] or kw > img.shape[1]:
+        return cv2.matchTemplate(img, kern, cv2.TM_CCORR)
+    out = cv2.filter2D(img, cv2.CV_32F, kern, anchor=(0, 0), borderType=cv2.BORDER_CONSTANT)
+    return out[:img.shape[0] - kh + 1, :img.shape[1] - kw + 1]
+
+
 def local_norm(img: np.ndarray, disc: np.ndarray) -> np.ndarray:
     """sqrt(sum of squared deviations from the mean) of ``img`` under the disc, at every placement."""
     import cv2
 
     kern = disc.astype(np.float32)
     n = float(kern.sum())
-    s1 = cv2.matchTemplate(img, kern, cv2.TM_CCORR)
-    s2 = cv2.matchTemplate(cv2.multiply(img, img), kern, cv2.TM_CCORR)
+    s1 = correlate(img, kern)
+    s2 = correlate(cv2.multiply(img, img), kern)
     s1 *= s1
     s1 *= 1.0 / n
     s2 -= s1
@@ -296,7 +313,7 @@ def bank_response(img: np.ndarray, bank: Bank):
     """
     import cv2
 
-    corr = [cv2.matchTemplate(img, b, cv2.TM_CCORR) for b in bank.basis]
+    corr = [correlate(img, b) for b in bank.basis]
     energy = cv2.multiply(corr[0], corr[0])
     for c in corr[1:]:
         cv2.accumulateSquare(c, energy)

@@ -17,6 +17,7 @@ from gcp_detect.gcp_plugin.match import (
     best_angles,
     build_plan,
     coarse_candidates,
+    correlate,
     disc_kernel,
     local_norm,
     make_bank,
@@ -146,6 +147,12 @@ def test_valid_fraction_is_the_valid_share_of_the_footprint():
     assert c.valid_fraction == pytest.approx(0.5, abs=0.06)
 
 
+def test_valid_fraction_is_one_without_masked_pixels():
+    img, valid = _scene([Shape("checkerboard", 150.0, 150.0, 40), Shape("checkerboard", 30.0, 30.0, 40)])
+    cands, _ = coarse_candidates(img, np.ones_like(valid), build_plan([CHECKER], [1.0]), 0.75, 1.5, 50)
+    assert cands and all(c.valid_fraction == 1.0 for c in cands)
+
+
 def test_candidate_cap_keeps_the_strongest_and_reports_the_distinct_count():
     centres = [(60.0 + 100 * i, 60.0 + 100 * j) for j in range(3) for i in range(3)]
     img, valid = _scene([Shape("checkerboard", x, y, 40, 5.0 * k) for k, (x, y) in enumerate(centres)], seed=4)
@@ -203,6 +210,21 @@ def test_cancelled_is_polled_between_searches():
     img, valid = _scene([])
     with pytest.raises(Cancelled):
         coarse_candidates(img, valid, build_plan([CHECKER], [1.0]), 0.75, 1.5, 5, cancelled=lambda: True)
+
+
+@pytest.mark.parametrize("side", [3, 10, 13, 24])
+def test_correlate_is_matchtemplate_for_small_and_large_kernels(side):
+    import cv2
+
+    rng = np.random.default_rng(side)
+    img = rng.normal(size=(97, 120)).astype(np.float32)
+    kern = rng.normal(size=(side, side)).astype(np.float32)
+    got = correlate(img, kern)
+    want = cv2.matchTemplate(img, kern, cv2.TM_CCORR)
+    assert got.shape == want.shape
+    np.testing.assert_allclose(got, want, rtol=0, atol=1e-4)
+    tiny = img[:side, :side]  # a single placement
+    np.testing.assert_allclose(correlate(tiny, kern), cv2.matchTemplate(tiny, kern, cv2.TM_CCORR), atol=1e-4)
 
 
 def test_adaptive_threshold_is_mean_plus_k_sigma_with_a_floor():
