@@ -21,6 +21,17 @@ Rendered rasters (RGB, deflate, 256 px blocks, 2 cm GSD, one checkerboard every 
 heading and 1.0-1.33x the template, as many distractors) are kept in --out and reused; rendering
 32768 px takes several minutes. ``--variants`` picks a subset (``baseline`` at 32768 px takes
 several minutes too).
+
+Ordinary ground: ``--ground PRESET`` renders gcp_plugin.synthetic_ground's preset (e.g. grass-any)
+instead, with a clean template of its targets; sides above 8192 px are mosaics of 8192 px preset
+scenes drawn with their own seeds on one ground (see _ground_scene), rendered in strips:
+
+    .venv/bin/python benchmarks/speed.py --ground grass-any --sizes 8192,32768 --out build/speedg \
+        --variants floor,floor-threads,invariant,baseline --repeat 3
+
+``--repeat N`` runs N rounds of every variant in turn and reports the median of the per-round ratios
+(and their range): on a shared machine a single round can be off by 10-20 %. The CPU time other
+processes took during each measurement is printed too (0 cores: the machine was otherwise idle).
 """
 
 import argparse
@@ -100,12 +111,27 @@ def _peak_mb() -> float:
     raise RuntimeError("no VmHWM in /proc/self/status")
 
 
+def _busy_seconds():
+    """CPU seconds the whole machine has spent busy since boot (/proc/stat), or None elsewhere."""
+    try:
+        with open("/proc/stat") as fh:
+            ticks = [int(v) for v in fh.readline().split()[1:]]
+    except (OSError, ValueError):
+        return None
+    idle = ticks[3] + (ticks[4] if len(ticks) > 4 else 0)
+    return (sum(ticks[:8]) - idle) / float(os.sysconf("SC_CLK_TCK"))
+
+
 def _measure(kind: str, raster: str, template: str, workers: int) -> dict:
+    busy = _busy_seconds()
     proc = subprocess.run([sys.executable, __file__, "--variant", kind, raster, template, str(workers)],
                           capture_output=True, text=True)
     if proc.returncode != 0:
         raise SystemExit(f"{kind} on {raster} failed:\n{proc.stderr.strip()}")
-    return json.loads(proc.stdout.strip().splitlines()[-1])
+    out = json.loads(proc.stdout.strip().splitlines()[-1])
+    if busy is not None:  # what the rest of the machine took meanwhile, in cores (0: nothing else ran)
+        out["others"] = max(0.0, (_busy_seconds() - busy - out["cpu"]) / out["seconds"])
+    return out
 
 
 def _render(out: str, size: int) -> tuple:
@@ -127,6 +153,56 @@ def _render(out: str, size: int) -> tuple:
     return raster, len(targets)
 
 
+GROUND_BLOCK = 8192  # ordinary-ground scenes larger than this are mosaics of blocks of this side
+
+
+def _ground_scene(preset: str, size: int):
+    """The ``preset`` scene (gcp_plugin.synthetic_ground) at ``size`` px. Up to GROUND_BLOCK px it is the
+    preset itself; a larger side (a multiple of GROUND_BLOCK) is a mosaic of preset scenes of
+    GROUND_BLOCK px, each drawn with its own seed (its targets, look-alikes and shadows), on one ground
+    of the whole size: the preset's layout and truth cost time quadratic in the number of targets,
+    which a 32768² scene (1536 targets) cannot wait for. The render is streamed in strips either way."""
+    import dataclasses
+
+    from gcp_detect.gcp_plugin import synthetic_ground as sg
+
+    if size <= GROUND_BLOCK:
+        return sg.scene_preset(preset, size=size, seed=1)
+    if size % GROUND_BLOCK:
+        raise SystemExit(f"--ground scenes above {GROUND_BLOCK} px must be a multiple of it, got {size}")
+    n = size // GROUND_BLOCK
+    blocks = []
+    for k in range(n * n):
+        dx, dy = GROUND_BLOCK * (k % n), GROUND_BLOCK * (k // n)
+        b = sg.scene_preset(preset, size=GROUND_BLOCK, seed=1 + k)
+        blocks.append((b, dx, dy))
+    first = blocks[0][0]
+
+    def moved(items, dx, dy):
+        return [dataclasses.replace(i, x=i.x + dx, y=i.y + dy) for i in items]
+
+    def moved_shadow(sh, dx, dy):
+        parts = []
+        for p in sh.parts:
+            if p[0] == "capsule":
+                parts.append((p[0], p[1] + dx, p[2] + dy, p[3] + dx, p[4] + dy, p[5]))
+            else:
+                parts.append((p[0], tuple((x + dx, y + dy) for x, y in p[1])))
+        return dataclasses.replace(sh, parts=tuple(parts))
+
+    truth = []
+    for b, dx, dy in blocks:
+        truth += [dataclasses.replace(t, index=len(truth) + i) for i, t in enumerate(moved(b.truth, dx, dy))]
+    return dataclasses.replace(
+        first, width=size, height=size,
+        ground=sg.make_ground(first.ground.kind, size, size, seed=first.ground.seed, gsd=first.gsd),
+        targets=tuple(t for b, dx, dy in blocks for t in moved(b.targets, dx, dy)),
+        distractors=tuple(t for b, dx, dy in blocks for t in moved(b.distractors, dx, dy)),
+        shadows=tuple(moved_shadow(sh, dx, dy) for b, dx, dy in blocks for sh in b.shadows),
+        truth=tuple(truth),
+    )
+
+
 def _render_ground(out: str, size: int, preset: str) -> tuple:
     """An ordinary-ground scene (gcp_plugin.synthetic_ground preset, e.g. grass-any) of ``size`` px and
     a clean template of its targets (the checker and its plate on a flat margin), kept and reused."""
@@ -134,7 +210,7 @@ def _render_ground(out: str, size: int, preset: str) -> tuple:
     import numpy as np
     from gcp_detect.gcp_plugin import synthetic_ground as sg
 
-    scene = sg.scene_preset(preset, size=size, seed=1)
+    scene = _ground_scene(preset, size)
     raster = os.path.join(out, f"speed_{size}_{preset}.tif")
     if not os.path.exists(raster):
         print(f"rendering {raster} ...", file=sys.stderr)
@@ -159,12 +235,16 @@ def main() -> int:
     ap.add_argument("--template", help="template image for --raster (default: the rendered scenes' checkerboard)")
     ap.add_argument("--variants", default=",".join(VARIANTS), help=f"subset of {','.join(VARIANTS)}")
     ap.add_argument("--workers", type=int, default=4, help="max_workers of the engine (default 4, its default)")
+    ap.add_argument("--repeat", type=int, default=1, help="rounds of every variant (ratios are per round; the table "
+                                                           "gives their median and range)")
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "bench"))
     ap.add_argument("--ground", default="", help="render ordinary-ground scenes of this preset instead (e.g. grass-any, "
                                                   "gravel-north; see gcp_plugin.synthetic_ground), with a clean template of "
                                                   "their targets")
     args = ap.parse_args()
     variants = [v.strip() for v in args.variants.split(",") if v.strip()]
+    if args.repeat < 1:
+        ap.error("--repeat must be at least 1")
     unknown = sorted(set(variants) - set(VARIANTS))
     if unknown or "floor" not in variants:
         ap.error(f"--variants must include floor and be among {', '.join(VARIANTS)}")
@@ -181,32 +261,44 @@ def main() -> int:
             [_render(args.out, int(v)) + (template,) for v in args.sizes.split(",")]
     rows = []
     for raster, n, tpl in rasters:
-        result = {}
-        for kind in variants:
-            result[kind] = _measure(kind, raster, tpl, args.workers)
-            print(f"done: {os.path.basename(raster)} {kind}: {result[kind]}", file=sys.stderr)
+        result = {kind: [] for kind in variants}
+        for rnd in range(args.repeat):  # rounds of every variant in turn: each ratio is of one round
+            for kind in variants:
+                result[kind].append(_measure(kind, raster, tpl, args.workers))
+                print(f"done: {os.path.basename(raster)} round {rnd + 1} {kind}: {result[kind][-1]}", file=sys.stderr)
         rows.append((raster, n, result))
 
+    import statistics
+
     import rasterio
+
+    def median(values):
+        return statistics.median(values)
 
     cols = [v for v in variants if v != "floor"]
     print(f"| raster | targets | floor s (1 thread) | {' | '.join(c for c in cols)} | peak MB "
           f"({' / '.join(variants)}) |")
     print("| --- " * (4 + len(cols)) + "|")
+    notes = []
     for raster, n, r in rows:
-        floor = r["floor"]["seconds"]
+        floors = [m["seconds"] for m in r["floor"]]
         with rasterio.open(raster) as src:
             shape = f"{src.width}×{src.height}"
         cells = []
         for kind in cols:
-            found = "" if r[kind]["found"] is None else f" ({r[kind]['found']})"
-            cells.append(f"{r[kind]['seconds'] / floor:.2f}x{found}")
-        peaks = " / ".join(f"{r[k]['peak_mb']:.0f}" for k in variants)
-        print(f"| {shape} | {n if n is not None else '?'} | {floor:.2f} | {' | '.join(cells)} | {peaks} |")
-    print(f"\nRatios are wall-clock time over the one-thread floor; (n) validated markers found. Engine with "
-          f"max_workers={args.workers} on {os.cpu_count()} cores. CPU seconds: "
-          + "; ".join(f"{os.path.basename(raster)}: " + ", ".join(f"{k} {r[k]['cpu']:.1f}" for k in variants)
-                      for raster, _, r in rows))
+            ratios = [m["seconds"] / f for m, f in zip(r[kind], floors)]
+            found = sorted({m["found"] for m in r[kind] if m["found"] is not None})
+            spread = f" ({min(ratios):.2f}-{max(ratios):.2f})" if len(ratios) > 1 else ""
+            cells.append(f"{median(ratios):.2f}x{spread}" + (f" [{'/'.join(map(str, found))}]" if found else ""))
+        peaks = " / ".join(f"{max(m['peak_mb'] for m in r[k]):.0f}" for k in variants)
+        floor = f"{median(floors):.2f}" + (f" ({min(floors):.2f}-{max(floors):.2f})" if len(floors) > 1 else "")
+        print(f"| {shape} | {n if n is not None else '?'} | {floor} | {' | '.join(cells)} | {peaks} |")
+        others = [m["others"] for k in variants for m in r[k] if "others" in m]
+        notes.append(f"{os.path.basename(raster)}: " + ", ".join(f"{k} {median([m['cpu'] for m in r[k]]):.1f}" for k in variants)
+                     + (f" (other processes meanwhile: {median(others):.2f} cores, at most {max(others):.2f})" if others else ""))
+    print(f"\nRatios are wall-clock time over the one-thread floor of the same round (median of {args.repeat} "
+          f"round(s), range in brackets); [n] validated markers found; peak MB is the highest of the rounds. Engine "
+          f"with max_workers={args.workers} on {os.cpu_count()} cores. CPU seconds (median): " + "; ".join(notes))
     return 0
 
 
