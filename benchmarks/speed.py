@@ -23,8 +23,8 @@ heading and 1.0-1.33x the template, as many distractors) are kept in --out and r
 several minutes too).
 
 Ordinary ground: ``--ground PRESET`` renders gcp_plugin.synthetic_ground's preset (e.g. grass-any)
-instead, with a clean template of its targets; sides above 8192 px are mosaics of 8192 px preset
-scenes drawn with their own seeds on one ground (see _ground_scene), rendered in strips:
+instead, with a clean template of its targets; sides above 8192 px repeat the 8192 px render in a
+grid (see _render_ground):
 
     .venv/bin/python benchmarks/speed.py --ground grass-any --sizes 8192,32768 --out build/speedg \
         --variants floor,floor-threads,invariant,baseline --repeat 3
@@ -76,7 +76,7 @@ def _variant(kind: str, raster: str, template: str, workers: int) -> dict:
     import scipy.ndimage  # noqa: F401
     import scipy.optimize  # noqa: F401
 
-    t, cpu = time.perf_counter(), time.process_time()
+    t, cpu, busy = time.perf_counter(), time.process_time(), _busy_seconds()
     found = None
     if kind.startswith("floor"):
         params = _engine_params("invariant", workers)
@@ -98,7 +98,10 @@ def _variant(kind: str, raster: str, template: str, workers: int) -> dict:
         result = run_detection([raster], templates, _engine_params(kind, workers), hash_inputs=False)
         found = len(result.exported)
     seconds, cpu = time.perf_counter() - t, time.process_time() - cpu
-    return {"seconds": seconds, "cpu": cpu, "peak_mb": _peak_mb(), "found": found}
+    out = {"seconds": seconds, "cpu": cpu, "peak_mb": _peak_mb(), "found": found}
+    if busy is not None:  # what the rest of the machine took meanwhile, in cores (0: nothing else ran)
+        out["others"] = max(0.0, (_busy_seconds() - busy - cpu) / seconds)
+    return out
 
 
 def _peak_mb() -> float:
@@ -123,15 +126,11 @@ def _busy_seconds():
 
 
 def _measure(kind: str, raster: str, template: str, workers: int) -> dict:
-    busy = _busy_seconds()
     proc = subprocess.run([sys.executable, __file__, "--variant", kind, raster, template, str(workers)],
                           capture_output=True, text=True)
     if proc.returncode != 0:
         raise SystemExit(f"{kind} on {raster} failed:\n{proc.stderr.strip()}")
-    out = json.loads(proc.stdout.strip().splitlines()[-1])
-    if busy is not None:  # what the rest of the machine took meanwhile, in cores (0: nothing else ran)
-        out["others"] = max(0.0, (_busy_seconds() - busy - out["cpu"]) / out["seconds"])
-    return out
+    return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
 def _render(out: str, size: int) -> tuple:
@@ -153,75 +152,66 @@ def _render(out: str, size: int) -> tuple:
     return raster, len(targets)
 
 
-GROUND_BLOCK = 8192  # ordinary-ground scenes larger than this are mosaics of blocks of this side
-
-
-def _ground_scene(preset: str, size: int):
-    """The ``preset`` scene (gcp_plugin.synthetic_ground) at ``size`` px. Up to GROUND_BLOCK px it is the
-    preset itself; a larger side (a multiple of GROUND_BLOCK) is a mosaic of preset scenes of
-    GROUND_BLOCK px, each drawn with its own seed (its targets, look-alikes and shadows), on one ground
-    of the whole size: the preset's layout and truth cost time quadratic in the number of targets,
-    which a 32768² scene (1536 targets) cannot wait for. The render is streamed in strips either way."""
-    import dataclasses
-
-    from gcp_detect.gcp_plugin import synthetic_ground as sg
-
-    if size <= GROUND_BLOCK:
-        return sg.scene_preset(preset, size=size, seed=1)
-    if size % GROUND_BLOCK:
-        raise SystemExit(f"--ground scenes above {GROUND_BLOCK} px must be a multiple of it, got {size}")
-    n = size // GROUND_BLOCK
-    blocks = []
-    for k in range(n * n):
-        dx, dy = GROUND_BLOCK * (k % n), GROUND_BLOCK * (k // n)
-        b = sg.scene_preset(preset, size=GROUND_BLOCK, seed=1 + k)
-        blocks.append((b, dx, dy))
-    first = blocks[0][0]
-
-    def moved(items, dx, dy):
-        return [dataclasses.replace(i, x=i.x + dx, y=i.y + dy) for i in items]
-
-    def moved_shadow(sh, dx, dy):
-        parts = []
-        for p in sh.parts:
-            if p[0] == "capsule":
-                parts.append((p[0], p[1] + dx, p[2] + dy, p[3] + dx, p[4] + dy, p[5]))
-            else:
-                parts.append((p[0], tuple((x + dx, y + dy) for x, y in p[1])))
-        return dataclasses.replace(sh, parts=tuple(parts))
-
-    truth = []
-    for b, dx, dy in blocks:
-        truth += [dataclasses.replace(t, index=len(truth) + i) for i, t in enumerate(moved(b.truth, dx, dy))]
-    return dataclasses.replace(
-        first, width=size, height=size,
-        ground=sg.make_ground(first.ground.kind, size, size, seed=first.ground.seed, gsd=first.gsd),
-        targets=tuple(t for b, dx, dy in blocks for t in moved(b.targets, dx, dy)),
-        distractors=tuple(t for b, dx, dy in blocks for t in moved(b.distractors, dx, dy)),
-        shadows=tuple(moved_shadow(sh, dx, dy) for b, dx, dy in blocks for sh in b.shadows),
-        truth=tuple(truth),
-    )
+GROUND_BLOCK = 8192  # ordinary-ground scenes larger than this repeat the preset's scene of this side
 
 
 def _render_ground(out: str, size: int, preset: str) -> tuple:
     """An ordinary-ground scene (gcp_plugin.synthetic_ground preset, e.g. grass-any) of ``size`` px and
-    a clean template of its targets (the checker and its plate on a flat margin), kept and reused."""
+    a clean template of its targets (the checker and its plate on a flat margin), kept and reused.
+
+    Up to GROUND_BLOCK px it is the preset rendered at that size. A larger side (a multiple of
+    GROUND_BLOCK) repeats the GROUND_BLOCK px render in a grid, copied window by window (bounded
+    memory): the preset's layout and truth take time quadratic in the number of targets and its
+    texture about 3 CPU minutes per 8192² block here, over an hour for 32768². The engine's tiles
+    (2048 px at a stride that is not a divisor of the block) see the same ground and targets per
+    area as in the block, at other offsets; the count of targets is the block's times the repeats."""
     import cv2
     import numpy as np
     from gcp_detect.gcp_plugin import synthetic_ground as sg
 
-    scene = _ground_scene(preset, size)
-    raster = os.path.join(out, f"speed_{size}_{preset}.tif")
+    block = min(size, GROUND_BLOCK)
+    if size > GROUND_BLOCK and size % GROUND_BLOCK:
+        raise SystemExit(f"--ground scenes above {GROUND_BLOCK} px must be a multiple of it, got {size}")
+    scene = sg.scene_preset(preset, size=block, seed=1)
+    raster = os.path.join(out, f"speed_{block}_{preset}.tif")
     if not os.path.exists(raster):
         print(f"rendering {raster} ...", file=sys.stderr)
         tmp = raster + ".part.tif"
         scene.render(tmp)
         os.replace(tmp, raster)
+    n = size // block
+    if n > 1:
+        raster = _repeat_raster(raster, os.path.join(out, f"speed_{size}_{preset}_x{n * n}.tif"), n)
     mid = scene.mid_size_px
     clean = sg.clean_template(mid, mid * scene.plate_ratio, scene.kind, margin=1.5, margin_level=128.0)
     template = os.path.join(out, f"speed_{preset}_template.png")
     cv2.imwrite(template, np.clip(clean, 0, 255).astype(np.uint8))
-    return raster, len(scene.targets), template
+    return raster, len(scene.targets) * n * n, template
+
+
+def _repeat_raster(src_path: str, path: str, n: int, rows: int = 1024) -> str:
+    """``src_path`` repeated n x n times into ``path`` (same bands, blocks and compression, the
+    geotransform extended), ``rows`` rows at a time; kept and reused."""
+    import rasterio
+    from rasterio.windows import Window
+
+    if os.path.exists(path):
+        return path
+    print(f"writing {path} ({n}x{n} copies of {os.path.basename(src_path)}) ...", file=sys.stderr)
+    tmp = path + ".part.tif"
+    with rasterio.open(src_path) as src:
+        profile = src.profile.copy()
+        w, h = src.width, src.height
+        profile.update(width=w * n, height=h * n)
+        with rasterio.open(tmp, "w", **profile) as dst:
+            for r0 in range(0, h, rows):
+                win = Window(0, r0, w, min(rows, h - r0))
+                data = src.read(window=win)
+                for i in range(n):
+                    for j in range(n):
+                        dst.write(data, window=Window(j * w, i * h + r0, w, win.height))
+    os.replace(tmp, path)
+    return path
 
 
 def main() -> int:
