@@ -162,7 +162,7 @@ def _render_ground(out: str, size: int, preset: str) -> tuple:
     Up to GROUND_BLOCK px it is the preset rendered at that size. A larger side (a multiple of
     GROUND_BLOCK) repeats the GROUND_BLOCK px render in a grid, copied window by window (bounded
     memory): the preset's layout and truth take time quadratic in the number of targets, and a
-    direct 32768² render had not written a tenth of the file after 20 minutes here. The engine's tiles
+    direct 32768² render had not written a tenth of the file after 17 minutes here. The engine's tiles
     (2048 px at a stride that is not a divisor of the block) see the same ground and targets per
     area as in the block, at other offsets; the count of targets is the block's times the repeats."""
     import cv2
