@@ -281,14 +281,31 @@ def build_plan(templates: Sequence[Template], scales: Sequence[float], rotation:
     return SearchPlan(list(templates), orders, rotation, searches, banks, factors)
 
 
+# OpenCV filters float kernels smaller than this (area, px) directly, which beats matchTemplate's
+# blockwise DFT for the coarse kernels (10 px: a sixth less time); larger ones stay with matchTemplate.
+DIRECT_AREA = 130
+
+
+def correlate(img: np.ndarray, kern: np.ndarray) -> np.ndarray:
+    """sum(img[y + v, x + u] * kern[v, u]) at every placement (x, y) of ``kern`` inside ``img``, as
+    cv2.matchTemplate(img, kern, TM_CCORR) (the same to float rounding)."""
+    import cv2
+
+    kh, kw = kern.shape
+    if kh * kw >= DIRECT_AREA or kh > img.shape[0] or kw > img.shape[1]:
+        return cv2.matchTemplate(img, kern, cv2.TM_CCORR)
+    out = cv2.filter2D(img, cv2.CV_32F, kern, anchor=(0, 0), borderType=cv2.BORDER_CONSTANT)
+    return out[:img.shape[0] - kh + 1, :img.shape[1] - kw + 1]
+
+
 def local_norm(img: np.ndarray, disc: np.ndarray) -> np.ndarray:
     """sqrt(sum of squared deviations from the mean) of ``img`` under the disc, at every placement."""
     import cv2
 
     kern = disc.astype(np.float32)
     n = float(kern.sum())
-    s1 = cv2.matchTemplate(img, kern, cv2.TM_CCORR)
-    s2 = cv2.matchTemplate(cv2.multiply(img, img), kern, cv2.TM_CCORR)
+    s1 = correlate(img, kern)
+    s2 = correlate(cv2.multiply(img, img), kern)
     s1 *= s1
     s1 *= 1.0 / n
     s2 -= s1
@@ -304,7 +321,7 @@ def bank_response(img: np.ndarray, bank: Bank):
     """
     import cv2
 
-    corr = [cv2.matchTemplate(img, b, cv2.TM_CCORR) for b in bank.basis]
+    corr = [correlate(img, b) for b in bank.basis]
     energy = cv2.multiply(corr[0], corr[0])
     for c in corr[1:]:
         cv2.accumulateSquare(c, energy)
@@ -404,7 +421,9 @@ def _level(grey: np.ndarray, level: float, octaves: Dict[int, np.ndarray]):
     # every resize maps the whole extent onto the whole extent (also when a side is odd)
     sx, sy = w / small.shape[1], h / small.shape[0]
     std = float(small.std()) or 1.0
-    return ((small - float(small.mean())) / std).astype(np.float32), sx, sy
+    out = small - float(small.mean())  # a new array (``small`` may be a cached octave)
+    out /= std
+    return out, sx, sy
 
 
 def _ground_norm(norm: np.ndarray, floor: float) -> float:
@@ -440,7 +459,8 @@ def coarse_candidates(
 
     h, w = full_shape or grey.shape
     gx, gy = w / grey.shape[1], h / grey.shape[0]  # full-resolution pixels per pixel of ``grey``
-    integral = cv2.integral(valid.astype(np.uint8))
+    # the valid share under each footprint, from an integral image of the mask (1 everywhere without nodata)
+    integral = None if valid.all() else cv2.integral(valid.astype(np.uint8))
     floor = max(0.0, min_threshold - COARSE_MARGIN)
     found: List[Candidate] = []
     levels: Dict[float, Tuple[np.ndarray, float, float]] = {}
@@ -479,14 +499,16 @@ def coarse_candidates(
         half = search.full_size / 2.0
         vh, vw = valid.shape
         for i in range(len(xs)):  # the valid share under the footprint, on the mask's own grid
-            x0, y0 = int(max(0, math.floor((cx[i] - half) / gx))), int(max(0, math.floor((cy[i] - half) / gy)))
-            x1, y1 = int(min(vw, math.ceil((cx[i] + half) / gx))), int(min(vh, math.ceil((cy[i] + half) / gy)))
-            area = max(1, (x1 - x0) * (y1 - y0))
-            box = integral[y1, x1] - integral[y0, x1] - integral[y1, x0] + integral[y0, x0]
+            share = 1.0
+            if integral is not None:
+                x0, y0 = int(max(0, math.floor((cx[i] - half) / gx))), int(max(0, math.floor((cy[i] - half) / gy)))
+                x1, y1 = int(min(vw, math.ceil((cx[i] + half) / gx))), int(min(vh, math.ceil((cy[i] + half) / gy)))
+                area = max(1, (x1 - x0) * (y1 - y0))
+                share = float(integral[y1, x1] - integral[y0, x1] - integral[y1, x0] + integral[y0, x0]) / area
             found.append(Candidate(
                 float(cx[i]), float(cy[i]), float(score[i]), search.scale,
                 None if plan.orders[search.template] == 0 or not plan.rotation else float(angle[i]),
-                search.template, search.full_size, float(box) / area, salience=float(salience[i]),
+                search.template, search.full_size, share, salience=float(salience[i]),
             ))
     found = suppress(found, prefer_larger=True)
     for c in found:
