@@ -345,11 +345,12 @@ def test_interrupted_run_keeps_the_previous_outputs_byte_identical(bad_inputs, t
 
     out = tmp_path / "out"
     before = previous
-    # 128 px tiles 8 px apart: thousands of tiles, so the run is surely interrupted in its middle.
+    # 128 px tiles 8 px apart, each searched at a range of scales: thousands of slow tiles, so the run
+    # is surely interrupted in its middle (one scale was done in under a second on a loaded machine).
     # stderr is a terminal, so the progress bar says when reading has begun.
     master, slave = pty.openpty()
     args = ["detect", bad_inputs.get("good"), "--template", bad_inputs.get("template"), "--out", out,
-            "--project-id", "r", "--chunk-size", "128", "--overlap", "120", "--scales", "1.0", "--max-workers", "1"]
+            "--project-id", "r", "--chunk-size", "128", "--overlap", "120", "--scales", "0.8:1.25", "--max-workers", "1"]
     proc = subprocess.Popen([sys.executable, "-m", "gcp_plugin", *map(str, args)], cwd=PLUGIN_DIR,
                             stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave)
     os.close(slave)
