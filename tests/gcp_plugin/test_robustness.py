@@ -351,8 +351,11 @@ def test_interrupted_run_keeps_the_previous_outputs_byte_identical(bad_inputs, t
     master, slave = pty.openpty()
     args = ["detect", bad_inputs.get("good"), "--template", bad_inputs.get("template"), "--out", out,
             "--project-id", "r", "--chunk-size", "128", "--overlap", "120", "--scales", "0.8:1.25", "--max-workers", "1"]
+    # A child inherits an ignored SIGINT (something earlier in a long pytest session may ignore it),
+    # and Python then installs no KeyboardInterrupt handler: the child starts with the default.
     proc = subprocess.Popen([sys.executable, "-m", "gcp_plugin", *map(str, args)], cwd=PLUGIN_DIR,
-                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave)
+                            stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=slave,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     os.close(slave)
     seen = b""
     try:
