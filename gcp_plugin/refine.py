@@ -828,6 +828,25 @@ def _peak_offset(resp: np.ndarray, iy: int, ix: int):
     return dx, dy
 
 
+# A shadow model that fits well can still trade the shadow's edge against the centre (a soft edge or a
+# band near one of the pattern's own edges): its centre then moves with the disc it is fitted on. The
+# centre is fitted again on a smaller and a larger disc; how far it moves bounds its sigma from below
+# (measured: centres 0.10-0.17 px off with a stated sigma of 0.04-0.06 moved by 0.12-0.19 px).
+SHADOW_RADII = (0.28, 0.42)  # of the footprint; the fit itself uses 0.35
+
+
+def _stable_sigma(grey: np.ndarray, shaded: Refined, footprint: float, plain: float) -> Optional[float]:
+    """The shadow fit's sigma, at least as large as the centre's move between fit radii; None when a
+    refit does not converge."""
+    spread = 0.0
+    for k in SHADOW_RADII:
+        again = shadowed_centre(grey, shaded.x, shaded.y, k * footprint, plain=plain)
+        if not again.converged:
+            return None
+        spread = max(spread, math.hypot(again.x - shaded.x, again.y - shaded.y))
+    return max(shaded.sigma_px, spread) if shaded.sigma_px is not None else None
+
+
 def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
     """Sub-pixel centre and its uncertainty, in place: symmetric targets by their centre of
     symmetry (with ``shadows``, fitted with a shadow edge when one breaks the symmetry), others by
@@ -845,6 +864,7 @@ def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
                 res = shaded  # a shadow edge explains what breaks the symmetry
                 cand.shadow = True
                 cand.shadow_params = shaded.shadow
+                res.sigma_px = _stable_sigma(grey, shaded, cand.footprint, plain)
     else:
         template = plan.templates[cand.template].image
         size = max(8, int(round(cand.footprint)))

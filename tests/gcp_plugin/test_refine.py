@@ -207,3 +207,23 @@ def test_a_pattern_going_on_past_the_outline_is_a_larger_look_alike():
     assert corners is None or corners > 0.5  # the corners cannot tell (dark in both)
     # a crop's support ends in ground by construction: not checked
     assert continuation_score(big, template, np.ones((30, 30), bool), 64.0, 64.0, 30.0, 10.0) is None
+
+
+def test_a_shadow_centre_that_moves_with_its_disc_is_as_uncertain_as_it_moves(monkeypatch):
+    """A shadow model can trade its edge against the centre: fitted on a smaller and a larger disc, the
+    centre moves. The sigma is at least that move (and unknown when a refit fails)."""
+    from gcp_detect.gcp_plugin import refine as refine_module
+    from gcp_detect.gcp_plugin.refine import Refined, _stable_sigma
+
+    shaded = Refined(10.0, 10.0, 0.02, True, 0.999)
+    moves = {0.28: (0.15, 0.0, True), 0.42: (0.0, -0.05, True)}
+    monkeypatch.setattr(refine_module, "shadowed_centre",
+                        lambda grey, x, y, radius, plain=None: Refined(x + moves[round(radius / 40.0, 2)][0],
+                                                                        y + moves[round(radius / 40.0, 2)][1],
+                                                                        0.01, moves[round(radius / 40.0, 2)][2]))
+    assert _stable_sigma(None, shaded, 40.0, 0.99) == pytest.approx(0.15)
+    moves[0.28] = (0.001, 0.0, True)
+    moves[0.42] = (0.0, 0.001, True)
+    assert _stable_sigma(None, shaded, 40.0, 0.99) == pytest.approx(0.02)  # stable: the fit's own sigma
+    moves[0.42] = (0.0, 0.0, False)
+    assert _stable_sigma(None, shaded, 40.0, 0.99) is None
