@@ -390,6 +390,7 @@ class Candidate:
     extent: Optional[float] = None  # NCC over the target's corners (refine.extent_score)
     continuation: Optional[float] = None  # the pattern beyond the target's outline (refine.continuation_score)
     shadow_params: Optional[np.ndarray] = None  # the fitted shadow (refine.shadowed_centre)
+    plain_symmetry: Optional[float] = None  # the symmetry without a shadow, when a shadow was fitted
 
 
 def _octave(octaves: Dict[int, np.ndarray], k: int) -> np.ndarray:

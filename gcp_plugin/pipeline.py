@@ -16,7 +16,7 @@ from typing import Callable, Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .errors import Cancelled, CrsError, GcpError, InputError
-from .gate import MAX_CONTINUATION_SCORE, Aoi, apply_gate
+from .gate import MAX_CONTINUATION_SCORE, Aoi, apply_gate, weak
 from .georef import Georef, TransformerCache, build_georef, crs_label, parse_crs
 from .io import (
     RasterInfo,
@@ -34,12 +34,14 @@ from .projdata import ensure_proj_data
 from .records import VALIDATED, Detection
 from .refine import (
     EDGE_REJECT,
+    Refined,
     continuation_score,
     deshadowed,
     disc_score,
     edge_score,
     extent_score,
     refine,
+    stable_sigma,
     verify,
     verify_reach,
 )
@@ -269,6 +271,11 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
         if clear_extent is not None and hit.extent is not None:
             hit.extent = max(hit.extent, clear_extent)
     hit.valid_fraction = _valid_share(valid, hit.x, hit.y, hit.footprint)  # the full-resolution mask decides
+    if hit.shadow and not weak(hit.score, hit.sigma_px, hit.symmetry, hit.edge, params.min_threshold, True,
+                               hit.extent, hit.continuation, hit.footprint):
+        # a shadow centre that would be validated: does it hold on a smaller and a larger disc?
+        fitted = Refined(hit.x, hit.y, hit.sigma_px, True, hit.symmetry, hit.shadow_params)
+        hit.sigma_px = stable_sigma(grey, fitted, hit.footprint, hit.plain_symmetry)
     return hit
 
 

@@ -835,9 +835,9 @@ def _peak_offset(resp: np.ndarray, iy: int, ix: int):
 SHADOW_RADII = (0.28, 0.42)  # of the footprint; the fit itself uses 0.35
 
 
-def _stable_sigma(grey: np.ndarray, shaded: Refined, footprint: float, plain: float) -> Optional[float]:
+def stable_sigma(grey: np.ndarray, shaded: Refined, footprint: float, plain: float) -> Optional[float]:
     """The shadow fit's sigma, at least as large as the centre's move between fit radii; None when a
-    refit does not converge."""
+    refit does not converge. Two more fits: the search asks only for hits that would be validated."""
     spread = 0.0
     for k in SHADOW_RADII:
         again = shadowed_centre(grey, shaded.x, shaded.y, k * footprint, plain=plain)
@@ -864,7 +864,7 @@ def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
                 res = shaded  # a shadow edge explains what breaks the symmetry
                 cand.shadow = True
                 cand.shadow_params = shaded.shadow
-                res.sigma_px = _stable_sigma(grey, shaded, cand.footprint, plain)
+                cand.plain_symmetry = plain
     else:
         template = plan.templates[cand.template].image
         size = max(8, int(round(cand.footprint)))

@@ -213,7 +213,7 @@ def test_a_shadow_centre_that_moves_with_its_disc_is_as_uncertain_as_it_moves(mo
     """A shadow model can trade its edge against the centre: fitted on a smaller and a larger disc, the
     centre moves. The sigma is at least that move (and unknown when a refit fails)."""
     from gcp_detect.gcp_plugin import refine as refine_module
-    from gcp_detect.gcp_plugin.refine import Refined, _stable_sigma
+    from gcp_detect.gcp_plugin.refine import Refined, stable_sigma
 
     shaded = Refined(10.0, 10.0, 0.02, True, 0.999)
     moves = {0.28: (0.15, 0.0, True), 0.42: (0.0, -0.05, True)}
@@ -221,9 +221,9 @@ def test_a_shadow_centre_that_moves_with_its_disc_is_as_uncertain_as_it_moves(mo
                         lambda grey, x, y, radius, plain=None: Refined(x + moves[round(radius / 40.0, 2)][0],
                                                                         y + moves[round(radius / 40.0, 2)][1],
                                                                         0.01, moves[round(radius / 40.0, 2)][2]))
-    assert _stable_sigma(None, shaded, 40.0, 0.99) == pytest.approx(0.15)
+    assert stable_sigma(None, shaded, 40.0, 0.99) == pytest.approx(0.15)
     moves[0.28] = (0.001, 0.0, True)
     moves[0.42] = (0.0, 0.001, True)
-    assert _stable_sigma(None, shaded, 40.0, 0.99) == pytest.approx(0.02)  # stable: the fit's own sigma
+    assert stable_sigma(None, shaded, 40.0, 0.99) == pytest.approx(0.02)  # stable: the fit's own sigma
     moves[0.42] = (0.0, 0.0, False)
-    assert _stable_sigma(None, shaded, 40.0, 0.99) is None
+    assert stable_sigma(None, shaded, 40.0, 0.99) is None
