@@ -96,3 +96,19 @@ class QgisProcess:
 @pytest.fixture(scope="session")
 def qgis_process_runner(tmp_path_factory):
     return QgisProcess(tmp_path_factory.mktemp("qgis_process"))
+
+
+SURVEY_PIXEL_M = 0.02
+SURVEY_ORIGIN = (500000.0, 5000000.0)
+
+
+def write_survey(scene, path, extra_rows=()):
+    """The survey CSV of a projected test scene's targets (P0, P1, ...; heights 200, 201, ...), P0
+    displaced 20 cm east so its residual exceeds the default budget; ``extra_rows`` appended as given."""
+    rows = ["name,easting,northing,height"]
+    for k, t in enumerate(scene.targets):
+        e, n = SURVEY_ORIGIN[0] + t.x * SURVEY_PIXEL_M, SURVEY_ORIGIN[1] - t.y * SURVEY_PIXEL_M
+        rows.append(f"P{k},{e + (0.2 if k == 0 else 0.0):.4f},{n:.4f},{200 + k}")
+    rows.extend(extra_rows)
+    path.write_text("\n".join(rows) + "\n", encoding="utf-8")
+    return path

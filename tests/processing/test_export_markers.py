@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from .conftest import TILING
+from .conftest import TILING, write_survey
 
 PIXEL_M = 0.02
 ORIGIN = (500000.0, 5000000.0)
@@ -16,12 +16,7 @@ def surveyed_run(gcp_provider, scenes, tmp_path):
 
     scene = scenes["utm"]
     survey = tmp_path / "gcps.csv"
-    rows = ["name,easting,northing,height"]
-    for k, t in enumerate(scene.targets):
-        e, n = ORIGIN[0] + t.x * PIXEL_M, ORIGIN[1] - t.y * PIXEL_M
-        rows.append(f"P{k},{e + (0.2 if k == 0 else 0.0):.4f},{n:.4f},{200 + k}")  # P0 displaced 20 cm
-    rows.append(f"GONE,{ORIGIN[0] + 3:.4f},{ORIGIN[1] - 3:.4f},199")
-    survey.write_text("\n".join(rows) + "\n", encoding="utf-8")
+    write_survey(scene, survey, [f"GONE,{ORIGIN[0] + 3:.4f},{ORIGIN[1] - 3:.4f},199"])
     res = processing.run("gcp:detecttargets", {
         "INPUT": [scene.path], "TEMPLATE": scenes["template"], "GCPS": str(survey), "GCPS_CRS": "EPSG:32633",
         "HEIGHTS": 2, "VALIDATED": "TEMPORARY_OUTPUT", "REVIEW": "TEMPORARY_OUTPUT", "MISSING": "TEMPORARY_OUTPUT",

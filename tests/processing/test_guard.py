@@ -4,10 +4,8 @@ nothing is written."""
 
 import pytest
 
-from .conftest import TILING
+from .conftest import TILING, write_survey
 
-PIXEL_M = 0.02
-ORIGIN = (500000.0, 5000000.0)
 _keep = []  # providers this module registered: the registry deletes a provider it removes
 
 
@@ -25,11 +23,7 @@ def run(qgis_processing, scenes, tmp_path_factory):
         assert registry.addProvider(_keep[-1])
     folder = tmp_path_factory.mktemp("guard")
     scene = scenes["utm"]
-    rows = ["name,easting,northing,height"]
-    for k, t in enumerate(scene.targets):
-        e, n = ORIGIN[0] + t.x * PIXEL_M, ORIGIN[1] - t.y * PIXEL_M
-        rows.append(f"P{k},{e + (0.2 if k == 0 else 0.0):.4f},{n:.4f},{200 + k}")
-    (folder / "gcps.csv").write_text("\n".join(rows) + "\n", encoding="utf-8")
+    write_survey(scene, folder / "gcps.csv")
     res = processing.run("gcp:detecttargets", {
         "INPUT": [scene.path], "TEMPLATE": scenes["template"], "GCPS": str(folder / "gcps.csv"),
         "GCPS_CRS": "EPSG:32633", "VALIDATED": "TEMPORARY_OUTPUT", "REVIEW": "TEMPORARY_OUTPUT",

@@ -7,11 +7,9 @@ import os
 
 import pytest
 
-from .conftest import ROOT
+from .conftest import ROOT, write_survey
 
 MODELS = sorted(glob.glob(os.path.join(ROOT, "resources", "models", "*.model3")))
-PIXEL_M = 0.02
-ORIGIN = (500000.0, 5000000.0)
 
 
 def test_there_are_models():
@@ -52,11 +50,7 @@ def test_detect_and_verify_runs_with_a_survey(gcp_provider, scenes, tmp_path):
     import processing
 
     scene = scenes["utm"]
-    rows = ["name,easting,northing,height"]
-    for k, t in enumerate(scene.targets):
-        e, n = ORIGIN[0] + t.x * PIXEL_M, ORIGIN[1] - t.y * PIXEL_M
-        rows.append(f"P{k},{e + (0.2 if k == 0 else 0.0):.4f},{n:.4f},{200 + k}")
-    (tmp_path / "gcps.csv").write_text("\n".join(rows) + "\n", encoding="utf-8")
+    write_survey(scene, tmp_path / "gcps.csv")
     res = processing.run("gcp:detectandverify", {
         "INPUT": [scene.path], "TEMPLATE": scenes["template"], "GCPS": str(tmp_path / "gcps.csv"),
         "GCPS_CRS": "EPSG:32633", "HEIGHTS": "orthometric", "MAX_RESIDUAL_M": 0.1,
