@@ -37,6 +37,7 @@ processes took during each measurement is printed too (0 cores: the machine was 
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import time
@@ -98,7 +99,14 @@ def _variant(kind: str, raster: str, template: str, workers: int) -> dict:
         result = run_detection([raster], templates, _engine_params(kind, workers), hash_inputs=False)
         found = len(result.exported)
     seconds, cpu = time.perf_counter() - t, time.process_time() - cpu
-    out = {"seconds": seconds, "cpu": cpu, "peak_mb": _peak_mb(), "found": found}
+    # The engine's tile search runs in worker processes (gcp_plugin.executor): their CPU counts, and
+    # their peak memory (each worker's resident peak, which also counts the pages it shares with this
+    # process) is added once per worker to this process's own, a bound on the whole run's.
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu += children.ru_utime + children.ru_stime
+    worker_mb = children.ru_maxrss / 1024.0 if children.ru_maxrss else 0.0
+    out = {"seconds": seconds, "cpu": cpu, "peak_mb": _peak_mb() + min(workers, os.cpu_count() or 1) * worker_mb,
+           "worker_peak_mb": worker_mb, "found": found}
     if busy is not None:  # what the rest of the machine took meanwhile, in cores (0: nothing else ran)
         out["others"] = max(0.0, (_busy_seconds() - busy - cpu) / seconds)
     return out
@@ -287,7 +295,8 @@ def main() -> int:
         notes.append(f"{os.path.basename(raster)}: " + ", ".join(f"{k} {median([m['cpu'] for m in r[k]]):.1f}" for k in variants)
                      + (f" (other processes meanwhile: {median(others):.2f} cores, at most {max(others):.2f})" if others else ""))
     print(f"\nRatios are wall-clock time over the one-thread floor of the same round (median of {args.repeat} "
-          f"round(s), range in brackets); [n] validated markers found; peak MB is the highest of the rounds. Engine "
+          f"round(s), range in brackets); [n] validated markers found; peak MB is the highest of the rounds (with "
+          f"worker processes: this process's peak plus each worker's, shared pages counted every time). Engine "
           f"with max_workers={args.workers} on {os.cpu_count()} cores. CPU seconds (median): " + "; ".join(notes))
     return 0
 

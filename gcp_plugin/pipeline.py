@@ -9,13 +9,14 @@ import logging
 import math
 import os
 import re
-from concurrent.futures import as_completed
+from concurrent.futures import FIRST_COMPLETED, BrokenExecutor, wait
 from dataclasses import asdict, dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from .errors import Cancelled, CrsError, GcpError, InputError
+from .executor import pool_kind, task_pool
 from .gate import MAX_CONTINUATION_SCORE, Aoi, apply_gate, weak
 from .georef import Georef, TransformerCache, build_georef, crs_label, parse_crs
 from .io import (
@@ -391,21 +392,30 @@ def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectPa
     return "ok", (suppress(hits), raw)
 
 
+CANCEL_POLL_S = 0.2  # how often a run waiting for its tiles looks at the caller's cancel request
+
+
 def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, cancelled, warn) -> List[Candidate]:
     """Read and match every tile of one raster (in parallel), then merge duplicates across tiles."""
-    from .executor import task_pool
-
     results: Dict[int, tuple] = {}
-    remote = bool(params.scheduler)  # a remote job cannot call back into this process
-    with task_pool(params.max_workers, params.scheduler, len(job.tiles)) as pool:
-        futures = {pool.submit(tile_job, job.path, t, plan, params, None if remote else cancelled, job.factor): t
-                   for t in job.tiles}
+    with task_pool(params.max_workers, params.scheduler, len(job.tiles), processes=True) as pool:
+        log.info("%s: %d tiles searched in %s", job.path, len(job.tiles), pool_kind(pool))
+        # the jobs' cancel check: the caller's own in threads, the pool's shared flag in worker
+        # processes, none on a remote cluster (it cannot call back into this process)
+        check = None if params.scheduler else getattr(pool, "cancel_check", cancelled)
+        futures = {pool.submit(tile_job, job.path, t, plan, params, check, job.factor): t for t in job.tiles}
+        pending = set(futures)
         try:
-            for fut in as_completed(futures):
+            while pending:
+                done, pending = wait(pending, timeout=CANCEL_POLL_S, return_when=FIRST_COMPLETED)
                 if cancelled is not None and cancelled():
                     raise Cancelled("cancelled")
-                results[futures[fut].index] = fut.result()
-                tick()
+                for fut in done:
+                    results[futures[fut].index] = fut.result()
+                    tick()
+        except BrokenExecutor as exc:
+            raise GcpError(f"{job.path}: a worker process stopped before its tiles were searched "
+                           f"(out of memory?): {first_line(exc)}") from None
         except BaseException:
             for f in futures:
                 f.cancel()

@@ -29,6 +29,9 @@ class Refined:
     shadow: Optional[np.ndarray] = None  # shadowed_centre: the shadow's parameters (see _shadow_terms)
 
 
+GRADIENT_STEP = 0.25  # px, of the central differences the refinements take their gradients from
+
+
 class _Spline:
     """Cubic-spline interpolation of a patch at continuous coordinates (pixel centres at +0.5).
 
@@ -46,11 +49,18 @@ class _Spline:
 
         return map_coordinates(self.coeffs, [ys - 0.5, xs - 0.5], order=3, mode="mirror", prefilter=False)
 
-    def gradient(self, xs: np.ndarray, ys: np.ndarray, h: float = 0.25):
-        """Central differences of the interpolant itself, so Gauss-Newton sees a consistent model."""
-        gx = (self(xs + h, ys) - self(xs - h, ys)) / (2 * h)
-        gy = (self(xs, ys + h) - self(xs, ys - h)) / (2 * h)
-        return gx, gy
+    def many(self, points) -> list:
+        """The interpolant at several sets of points [(xs, ys), ...], in one pass (the refinements
+        call it thousands of times on a few hundred points: the per-call cost is most of it)."""
+        xs = np.concatenate([p[0] for p in points])
+        ys = np.concatenate([p[1] for p in points])
+        return np.split(self(xs, ys), np.cumsum([len(p[0]) for p in points])[:-1])
+
+    def with_gradient(self, xs: np.ndarray, ys: np.ndarray, h: float = GRADIENT_STEP):
+        """(values, gx, gy): the gradient by central differences of the interpolant itself, so
+        Gauss-Newton sees a consistent model."""
+        v, xp, xm, yp, ym = self.many([(xs, ys), (xs + h, ys), (xs - h, ys), (xs, ys + h), (xs, ys - h)])
+        return v, (xp - xm) / (2 * h), (yp - ym) / (2 * h)
 
 
 def _disc_offsets(radius: float, half: bool):
@@ -126,10 +136,9 @@ def symmetric_centre(grey: np.ndarray, x: float, y: float, radius: float, iterat
     converged = False
     max_shift = max(1.5, 0.25 * radius)
     for _ in range(iterations):
-        ax, ay, bx, by = cx + u, cy + v, cx - u, cy - v
-        res = img(ax, ay) - img(bx, by)
-        gax, gay = img.gradient(ax, ay)
-        gbx, gby = img.gradient(bx, by)
+        a, gax, gay = img.with_gradient(cx + u, cy + v)
+        b, gbx, gby = img.with_gradient(cx - u, cy - v)
+        res = a - b
         step, normal = _solve(np.column_stack([gax - gbx, gay - gby]), res)
         if step is None:
             break
@@ -141,7 +150,7 @@ def symmetric_centre(grey: np.ndarray, x: float, y: float, radius: float, iterat
             break
     if res is None or normal is None:
         return Refined(x, y, None, False)
-    a, b = img(cx + u, cy + v), img(cx - u, cy - v)
+    a, b = img.many([(cx + u, cy + v), (cx - u, cy - v)])
     res = a - b
     energy = float(np.sum((a - a.mean()) ** 2) + np.sum((b - b.mean()) ** 2))
     symmetry = 1.0 - float(res @ res) / energy if energy > 0 else 0.0
@@ -168,9 +177,10 @@ def _logistic(t):
     return expit(t)
 
 
-def _shadow_terms(dx, dy, p):
+def _shadow_terms(dx, dy, p, derivatives: bool = True):
     """Shadow factor S at offsets (dx, dy) from the centre, and its derivatives by the shadow's
-    parameters (depth, angle, offset, width, bend[, band]), as an (n_params - 2, N) array."""
+    parameters (depth, angle, offset, width, bend[, band]), as an (n_params - 2, N) array (None
+    without ``derivatives``)."""
     depth, angle, offset, width, bend = p[2:7]
     w = max(width, 0.2)
     c, s = math.cos(angle), math.sin(angle)
@@ -179,6 +189,9 @@ def _shadow_terms(dx, dy, p):
     t = across - bend * along * along
     z1 = (t - offset) / w
     l1 = _logistic(z1)
+    if not derivatives:
+        cover = l1 * _logistic((offset + max(p[7], 0.5) - t) / w) if p.size > 7 else l1
+        return 1.0 - depth * cover, None
     d1 = l1 * (1.0 - l1) / w  # dL1/dt
     dt_angle = along + 2.0 * bend * along * across
     dt_bend = -along * along
@@ -210,20 +223,30 @@ class _ShadowModel:
 
     def __init__(self, img, u, v, scale):
         self.img, self.u, self.v, self.scale = img, u, v, scale
+        self.du, self.dv = np.concatenate([-u, u]), np.concatenate([-v, v])  # both sides' offsets, one pass
         self.cache = {}
 
     def samples(self, cx, cy):
-        key = (cx, cy)
-        if key not in self.cache:
-            if len(self.cache) > 64:
-                self.cache.clear()
-            self.cache[key] = (self.img(cx + self.u, cy + self.v), self.img(cx - self.u, cy - self.v))
-        return self.cache[key]
+        self._fill([(cx, cy)])
+        return self.cache[(cx, cy)]
+
+    def _fill(self, centres):
+        """Samples about every centre not cached yet, in one interpolation pass."""
+        missing = [c for c in dict.fromkeys(centres) if c not in self.cache]
+        if not missing:
+            return
+        if len(self.cache) + len(missing) > 64:
+            self.cache = {c: self.cache[c] for c in centres if c in self.cache}
+        sides = self.img.many([pts for cx, cy in missing
+                               for pts in ((cx + self.u, cy + self.v), (cx - self.u, cy - self.v))])
+        for k, c in enumerate(missing):
+            self.cache[c] = (sides[2 * k], sides[2 * k + 1])
 
     def pairs(self, p):
         """(a, b): each side of every pair times the other side's shadow factor (equal when the model holds)."""
         a, b = self.samples(p[0], p[1])
-        return a * _shadow_terms(-self.u, -self.v, p)[0], b * _shadow_terms(self.u, self.v, p)[0]
+        factor = _shadow_terms(self.du, self.dv, p, derivatives=False)[0]
+        return a * factor[:a.size], b * factor[a.size:]
 
     def __call__(self, p):
         a, b = self.pairs(p)
@@ -232,9 +255,11 @@ class _ShadowModel:
     def jacobian(self, p, h: float = 1e-3):
         """Residuals and their Jacobian: the centre by differences of the image samples, the shadow's
         parameters analytically."""
+        self._fill([(p[0], p[1]), (p[0] + h, p[1]), (p[0], p[1] + h)])
         a, b = self.samples(p[0], p[1])
-        s_minus, j_minus = _shadow_terms(-self.u, -self.v, p)
-        s_plus, j_plus = _shadow_terms(self.u, self.v, p)
+        factor, terms = _shadow_terms(self.du, self.dv, p)
+        n = a.size
+        s_minus, j_minus, s_plus, j_plus = factor[:n], terms[:, :n], factor[n:], terms[:, n:]
         res = (a * s_minus - b * s_plus) / self.scale
         jac = np.empty((res.size, p.size))
         for k in (0, 1):
@@ -340,10 +365,11 @@ def _starts(model, c0, radius, band: Optional[float]):
 
 
 def shadowed_centre(grey: np.ndarray, x: float, y: float, radius: float, iterations: int = 25,
-                    plain: Optional[float] = None) -> Refined:
+                    plain: Optional[float] = None, shadow: Optional[np.ndarray] = None) -> Refined:
     """Centre of a point-symmetric target crossed by a shadow edge or band (see above). ``plain`` is
     the symmetry without a shadow: the band model is tried too unless one edge explains SHADOW_SHARE
-    of what that leaves (and reaches BAND_TRY)."""
+    of what that leaves (and reaches BAND_TRY). With ``shadow`` (the parameters of an earlier fit,
+    Refined.shadow) the model is fitted from that shadow alone, without the grid of starts."""
     goal = BAND_TRY if plain is None else max(BAND_TRY, 1.0 - (1.0 - SHADOW_SHARE) * (1.0 - max(plain, 0.0)))
     patch, ox, oy = _patch(grey, x, y, radius + 3)
     u, v = _disc_offsets(radius, half=True)
@@ -359,8 +385,9 @@ def shadowed_centre(grey: np.ndarray, x: float, y: float, radius: float, iterati
         return 1.0 - float(np.sum((a - b) ** 2)) / total if total > 0 else 0.0
 
     best = None
-    for band in (None, 1.0):
-        for p in _starts(model, c0, radius, band):
+    for band in ((None,) if shadow is not None else (None, 1.0)):
+        starts = [np.concatenate([c0, shadow[2:]])] if shadow is not None else _starts(model, c0, radius, band)
+        for p in starts:
             fit = _shadow_fit(model, p, iterations)
             if np.hypot(fit[0][0] - c0[0], fit[0][1] - c0[1]) > reach or fit[3] is None:
                 continue
@@ -383,7 +410,7 @@ def deshadowed(grey: np.ndarray, x: float, y: float, reach: float, shadow: np.nd
     patch, ox, oy = _patch(grey, x, y, reach)
     yy, xx = np.mgrid[0:patch.shape[0], 0:patch.shape[1]] + 0.5
     p = np.concatenate([[0.0, 0.0], shadow[2:]])
-    factor = _shadow_terms(xx + ox - x, yy + oy - y, p)[0]
+    factor = _shadow_terms(xx + ox - x, yy + oy - y, p, derivatives=False)[0]
     return (patch / np.maximum(factor, 0.05)).astype(np.float32), ox, oy
 
 
@@ -421,12 +448,11 @@ def aligned_centre(grey: np.ndarray, x: float, y: float, template: np.ndarray, i
     converged = False
     for it in range(iterations):
         px, py = cx + u, cy + v
-        vals = img(px, py)
+        vals, gx, gy = img.with_gradient(px, py)
         if it == 0:  # start from the least-squares gain and offset
             design = np.column_stack([t, np.ones_like(t)])
             gain, offset = np.linalg.lstsq(design, vals, rcond=None)[0]
         res = vals - (gain * t + offset)
-        gx, gy = img.gradient(px, py)
         step, normal = _solve(np.column_stack([gx, gy, -t, -np.ones_like(t)]), res)
         if step is None:
             break
@@ -840,7 +866,7 @@ def stable_sigma(grey: np.ndarray, shaded: Refined, footprint: float, plain: flo
     refit does not converge. Two more fits: the search asks only for hits that would be validated."""
     spread = 0.0
     for k in SHADOW_RADII:
-        again = shadowed_centre(grey, shaded.x, shaded.y, k * footprint, plain=plain)
+        again = shadowed_centre(grey, shaded.x, shaded.y, k * footprint, plain=plain, shadow=shaded.shadow)
         if not again.converged:
             return None
         spread = max(spread, math.hypot(again.x - shaded.x, again.y - shaded.y))

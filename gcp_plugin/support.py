@@ -117,13 +117,14 @@ def _outline_strength(grad: np.ndarray, cx: float, cy: float, half: np.ndarray, 
 def _symmetry_peak(image: np.ndarray) -> Tuple[float, float]:
     """The point about which the crop is most nearly symmetric under a half turn, to the pixel: the
     peak of the image convolved with itself (weighted towards the crop's middle, where the target is)."""
-    from scipy.signal import fftconvolve
-
     h, w = image.shape
     yy, xx = np.mgrid[0:h, 0:w] + 0.5
     weight = np.exp(-0.5 * (((xx - w / 2.0) / (0.35 * w)) ** 2 + ((yy - h / 2.0) / (0.35 * h)) ** 2))
     a = (image - float(image.mean())) * weight
-    conv = fftconvolve(a, a, mode="full")
+    # the full self-convolution through numpy's FFT (scipy.signal costs half a second to import)
+    shape = (2 * h - 1, 2 * w - 1)
+    spectrum = np.fft.rfft2(a, shape)
+    conv = np.fft.irfft2(spectrum * spectrum, shape)
     # only centres within a quarter of the crop from its middle
     ny, nx = np.mgrid[0:conv.shape[0], 0:conv.shape[1]]
     far = (np.abs(nx / 2.0 + 0.5 - w / 2.0) > 0.25 * w) | (np.abs(ny / 2.0 + 0.5 - h / 2.0) > 0.25 * h)

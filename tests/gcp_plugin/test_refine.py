@@ -215,12 +215,15 @@ def test_a_shadow_centre_that_moves_with_its_disc_is_as_uncertain_as_it_moves(mo
     from gcp_detect.gcp_plugin import refine as refine_module
     from gcp_detect.gcp_plugin.refine import Refined, stable_sigma
 
-    shaded = Refined(10.0, 10.0, 0.02, True, 0.999)
+    shaded = Refined(10.0, 10.0, 0.02, True, 0.999, np.array([7.0, 7.0, 0.4, 1.0, 2.0, 1.5, 0.0]))
+
+    def refit(grey, x, y, radius, plain=None, shadow=None):
+        assert shadow is shaded.shadow  # fitted again from the shadow found, not searched afresh
+        dx, dy, converged = moves[round(radius / 40.0, 2)]
+        return Refined(x + dx, y + dy, 0.01, converged)
+
     moves = {0.28: (0.15, 0.0, True), 0.42: (0.0, -0.05, True)}
-    monkeypatch.setattr(refine_module, "shadowed_centre",
-                        lambda grey, x, y, radius, plain=None: Refined(x + moves[round(radius / 40.0, 2)][0],
-                                                                        y + moves[round(radius / 40.0, 2)][1],
-                                                                        0.01, moves[round(radius / 40.0, 2)][2]))
+    monkeypatch.setattr(refine_module, "shadowed_centre", refit)
     assert stable_sigma(None, shaded, 40.0, 0.99) == pytest.approx(0.15)
     moves[0.28] = (0.001, 0.0, True)
     moves[0.42] = (0.0, 0.001, True)
