@@ -41,6 +41,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(HERE), "build", "pkgroot"))
 
 from gcp_detect.gcp_plugin import coded, synthetic  # noqa: E402
 from gcp_detect.gcp_plugin import synthetic_frames as sf  # noqa: E402
+from gcp_detect.gcp_plugin.gate import MAX_CODED_SIGMA_PX  # noqa: E402
 from gcp_detect.gcp_plugin.synthetic import Shape  # noqa: E402
 
 WIDTH, HEIGHT, FOCAL_PX = 5472, 3648, 3650.0
@@ -159,7 +160,7 @@ def frame(side_px: float = 36.0, pitch: float = -90.0, blur: float = 0.8, noise:
 
 class Tally:
     def __init__(self):
-        self.before, self.after, self.sigma = [], [], []
+        self.before, self.after, self.sigma, self.validated = [], [], [], []
         self.wrong = self.missed = self.total = self.fallback = self.partial = 0
         self.cpu = 0.0
         self.timed = 0
@@ -190,6 +191,8 @@ class Tally:
                 taken.add(j)
                 errors.append(d[j])
                 if found is after:
+                    if m.sigma_px is not None and m.sigma_px <= MAX_CODED_SIGMA_PX:  # what the gate validates
+                        self.validated.append(d[j])
                     self.sigma.append(m.sigma_px if m.sigma_px is not None else np.nan)
                     self.fallback += 0 if m.edge_fit else 1
                     self.partial += 1 if 0 < m.edge_sides < 4 else 0
@@ -203,9 +206,11 @@ class Tally:
         b, a = np.array(self.before), np.array(self.after)
         ratio = rms(np.array(self.sigma)) / rms(a) if len(a) else float("nan")
         per = 1000.0 * self.cpu / max(1, self.timed)
+        v = np.array(self.validated)
         return (f"| {name} | {self.total - self.missed}/{self.total} | {self.wrong} | {rms(b):.3f} | "
                 f"{(b.max() if len(b) else float('nan')):.3f} | {rms(a):.3f} | {(a.max() if len(a) else float('nan')):.3f} | "
-                f"{self.partial} | {self.fallback} | {ratio:.2f} | {per:.1f} |")
+                f"{self.partial} | {self.fallback} | {ratio:.2f} | {len(v)} | {rms(v):.3f} | "
+                f"{(v.max() if len(v) else float('nan')):.3f} | {per:.1f} |")
 
 
 def conditions(n: int, ss: int, cache: str, only: str = ""):
@@ -265,8 +270,8 @@ def main() -> int:
     ap.add_argument("--out", default=os.path.join(os.path.dirname(HERE), "build", "bench"), help="render cache folder")
     args = ap.parse_args()
     print("| condition | found | wrong ID | before RMSE px | before max | after RMSE px | after max | 1-3 sides fitted "
-          "| kept cv2 corners | sigma / RMSE | refine ms/marker |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "| kept cv2 corners | sigma / RMSE | validated | validated RMSE | validated max | refine ms/marker |")
+    print("| --- " * 14 + "|")
     total = Tally()
     for name, kind, images in conditions(args.markers, args.ss, os.path.join(args.out, f"coded_{args.markers}_{args.ss}"),
                                           args.only):
@@ -276,7 +281,7 @@ def main() -> int:
         for img, truth in images:
             tally.add(img, truth, kind)
         print(tally.row(name), flush=True)
-        for attr in ("before", "after", "sigma"):
+        for attr in ("before", "after", "sigma", "validated"):
             getattr(total, attr).extend(getattr(tally, attr))
         for attr in ("wrong", "missed", "total", "fallback", "partial", "cpu", "timed"):
             setattr(total, attr, getattr(total, attr) + getattr(tally, attr))

@@ -772,7 +772,7 @@ def _gate_reasons(c, min_threshold: float) -> List[str]:
 
     reasons = []
     if weak(c.score, c.sigma_px, c.symmetry, c.edge, min_threshold, c.shadow, c.extent, c.continuation,
-            None if c.marker_id is not None else c.footprint):
+            None if c.marker_id is not None else c.footprint, coded=c.marker_id is not None):
         reasons.append("low_confidence")
     if c.ambiguous:
         reasons.append("ambiguous")

@@ -53,8 +53,15 @@ MAX_CONTINUATION_SCORE = 0.5
 SMALL_FOOTPRINT_PX, MIN_SMALL_SCORE = 16.0, 0.88
 
 
+# A coded marker's centre comes from its four border lines (coded.refine_edges: 0.01-0.1 px, its sigma
+# honest to about 1x); when that fit fails the centre is cv2's corners', 0.3 px RMS and up to 1.1 px
+# off (benchmarks/coded.py: 20 px markers blurred 1.5 px), its sigma at least coded.FALLBACK_SIGMA_PX.
+# Such a centre is for review: the bar keeps every border-line fit and no fallback.
+MAX_CODED_SIGMA_PX = 0.25
+
+
 def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bool = False,
-         extent_score=None, continuation_score=None, footprint_px=None) -> bool:
+         extent_score=None, continuation_score=None, footprint_px=None, coded: bool = False) -> bool:
     """Whether a verified hit is too weak, uncertain, asymmetric or blunt to validate."""
     small = footprint_px is not None and footprint_px < SMALL_FOOTPRINT_PX
     return (
@@ -62,7 +69,7 @@ def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bo
         or score < min_threshold + LOW_CONFIDENCE_MARGIN
         or (small and score < MIN_SMALL_SCORE)
         or sigma_px is None
-        or sigma_px > (MAX_SHADOW_SIGMA_PX if shadow else MAX_SIGMA_PX)
+        or sigma_px > (MAX_SHADOW_SIGMA_PX if shadow else MAX_CODED_SIGMA_PX if coded else MAX_SIGMA_PX)
         or (symmetry is not None and symmetry < (MIN_SHADOW_SYMMETRY if shadow else MIN_SYMMETRY))
         or (edge_score is not None and edge_score < MIN_EDGE_SCORE)
         or (extent_score is not None and extent_score < MIN_EXTENT_SCORE)
@@ -204,7 +211,7 @@ def apply_gate(records: Sequence[Detection], georef=None, aoi: Optional[Aoi] = N
         if aoi_ok is not None and not aoi_ok[i]:
             reasons.append("outside_aoi")
         if weak(r.score, r.sigma_px, r.symmetry, r.edge_score, min_threshold, r.shadow_edge, r.extent_score,
-                r.continuation_score, r.footprint_px):
+                r.continuation_score, r.footprint_px, coded=r.marker_id is not None):
             reasons.append("low_confidence")
         if r.ambiguous:
             reasons.append("ambiguous")

@@ -205,6 +205,11 @@ def test_fallback_keeps_cv2_corners_and_says_so():
     assert a.sigma_px is not None and a.sigma_px >= coded.FALLBACK_SIGMA_PX
     assert np.hypot(a.x - shapes[0].x, a.y - shapes[0].y) < 1.0
     assert after[12].edge_sides == 4 and after[12].sigma_px < 0.05  # the other one, wholly inside, is refined
+    # cv2's corners are for review (0.3 px RMS, up to 1.1 px off), the border-line fit is validated
+    from gcp_detect.gcp_plugin.gate import weak
+
+    assert weak(0.95, a.sigma_px, None, None, 0.75, coded=True)
+    assert not weak(0.95, after[12].sigma_px, None, None, 0.75, coded=True)
     quad = dict(coded._detect(coded._to_uint8(img), "aruco_4x4_50", 7))[11]
     with pytest.raises(coded.EdgeFitFailed, match="image edge"):
         coded.refine_edges(img, quad, coded.marker_bits("aruco_4x4_50", 11))
