@@ -30,6 +30,7 @@ from typing import Iterator, Optional
 
 import cv2
 
+THREADS_ENV = "GCP_DETECT_THREADS"  # set (to 1) to search tiles in threads, never in forked processes
 _CANCEL = None  # in a worker process: the run's shared cancel flag (a multiprocessing Event)
 
 
@@ -93,6 +94,8 @@ def _process_context():
     mid-read): on Linux, from the main thread, and not in the QGIS desktop, whose map canvas reads
     rasters in threads of its own (its algorithms, run in background tasks, use threads).
     """
+    if os.environ.get(THREADS_ENV, "").strip().lower() not in ("", "0", "no", "false"):
+        return None  # the user's way out, should a fork ever hang where this rule did not foresee it
     if not sys.platform.startswith("linux") or threading.current_thread() is not threading.main_thread():
         return None
     desktop = sys.modules.get("qgis.utils")

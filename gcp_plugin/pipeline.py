@@ -403,7 +403,10 @@ def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, ca
         # the jobs' cancel check: the caller's own in threads, the pool's shared flag in worker
         # processes, none on a remote cluster (it cannot call back into this process)
         check = None if params.scheduler else getattr(pool, "cancel_check", cancelled)
-        futures = {pool.submit(tile_job, job.path, t, plan, params, check, job.factor): t for t in job.tiles}
+        # the largest tiles first, the edge tiles' slivers last: the workers then finish together
+        # (the results are taken in tile order whatever the order they ran in)
+        order = sorted(job.tiles, key=lambda t: -t.width * t.height)
+        futures = {pool.submit(tile_job, job.path, t, plan, params, check, job.factor): t for t in order}
         pending = set(futures)
         try:
             while pending:

@@ -53,6 +53,10 @@ def test_threads_where_a_fork_is_not_safe(monkeypatch, outside_desktop):
     assert kinds == ["2 threads"]
     with task_pool(1, jobs=8, processes=True) as pool:
         assert pool_kind(pool) == "1 thread"
+    monkeypatch.setitem(sys.modules, "qgis.utils", types.SimpleNamespace(iface=None))
+    monkeypatch.setenv("GCP_DETECT_THREADS", "1")  # the user's way out
+    with task_pool(2, jobs=8, processes=True) as pool:
+        assert pool_kind(pool) == "2 threads"
 
 
 def _kind_here():
