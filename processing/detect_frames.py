@@ -455,8 +455,10 @@ class DetectFramesAlgorithm(GcpAlgorithm):
                 if m.get("image_path") is not None:
                     predicted[m["gcp_name"]] = predicted.get(m["gcp_name"], 0) + 1
             for m in missing:
-                sink.addFeature(missing_frame_feature(m, points[m["gcp_name"]], predicted.get(m["gcp_name"], 0),
-                                                      fields), FAST_INSERT)
+                feat = missing_frame_feature(m, points[m["gcp_name"]], predicted.get(m["gcp_name"], 0), fields)
+                if not sink.addFeature(feat, FAST_INSERT):  # a layer holds every point or the run fails
+                    raise QgsProcessingException(self.tr("could not write a row to {key}: {error}").format(
+                        key="MISSING", error=sink.lastError()))
             outputs["MISSING"] = dest_id
             StylePostProcessor.attach(context, dest_id, "missing.qml", name(self.tr("Surveyed GCPs not observed")))
         return outputs

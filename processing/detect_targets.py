@@ -353,7 +353,7 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             gcps_crs = self.parameterAsCrs(parameters, "GCPS_CRS", context)
             with engine_errors():
                 tie_to_survey(result, ControlParams(
-                    gcps or None, (gcps_crs.authid() or gcps_crs.toWkt()) if gcps and gcps_crs.isValid() else None,
+                    gcps or None, crs_text(gcps_crs) if gcps and gcps_crs.isValid() else None,
                     heights, self.parameterAsDouble(parameters, "MATCH_RADIUS_M", context),
                     self.parameterAsDouble(parameters, "RESIDUAL_BUDGET_M", context), survey=survey,
                 ))
@@ -425,6 +425,8 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
             feat = QgsFeature(fields)
             feat.setAttributes([p.name, float(p.x), float(p.y), None if p.z is None else float(p.z), "not_found"])
             feat.setGeometry(QgsGeometry.fromPointXY(QgsPointXY(p.x, p.y)))
-            sink.addFeature(feat, FAST_INSERT)
+            if not sink.addFeature(feat, FAST_INSERT):  # a layer holds every point or the run fails
+                raise QgsProcessingException(self.tr("could not write a point to {key}: {error}").format(
+                    key="MISSING", error=sink.lastError()))
         StylePostProcessor.attach(context, dest_id, "missing.qml")
         return {"MISSING": dest_id}

@@ -329,3 +329,26 @@ def test_detect_frames_through_qgis_process(qgis_process_runner, block, tmp_path
     lines = open(results["ODM_GCP_LIST"], encoding="utf-8").read().splitlines()
     assert len(lines) == 1 + layer.featureCount()
     assert json.loads(open(results["AUDIT_JSON"], encoding="utf-8").read())["versions"]["qgis"].startswith("3.")
+
+
+def test_missing_layer_write_failure_fails_the_run(gcp_provider, block, tmp_path, monkeypatch):
+    """A MISSING row the sink refuses stops the run with a message, as for OBSERVATIONS and REVIEW."""
+    from gcp_detect.processing.detect_frames import DetectFramesAlgorithm
+    from qgis.core import QgsProcessingException
+
+    real = DetectFramesAlgorithm.parameterAsSink
+
+    class Refusing:
+        def addFeature(self, feature, flags=None):  # noqa: N802 (QGIS's name)
+            return False
+
+        def lastError(self):  # noqa: N802 (QGIS's name)
+            return "disk full (test)"
+
+    def sink_for(self, parameters, name, *args):
+        sink, dest = real(self, parameters, name, *args)
+        return (Refusing() if name == "MISSING" else sink), dest
+
+    monkeypatch.setattr(DetectFramesAlgorithm, "parameterAsSink", sink_for)
+    with pytest.raises(QgsProcessingException, match="could not write a row to MISSING: disk full"):
+        run(params(block, tmp_path / "out"))

@@ -248,3 +248,70 @@ def test_loaded_layers_carry_the_run_in_their_names(gcp_provider, scenes, tmp_pa
         assert names == {"VALIDATED": "Validated markers (blockA utm)", "REVIEW": "Markers for review (blockA utm)"}
     finally:
         project.removeAllMapLayers()
+
+
+def test_user_defined_survey_crs_reaches_the_engine(gcp_provider, scenes, tmp_path):
+    """A GCPS_CRS that QGIS knows only as a user CRS (USER:n, no EPSG code) reaches the engine as its
+    definition, not as the bare id pyproj cannot read: the survey in it ties to the markers."""
+    from pyproj import Transformer
+    from qgis.core import QgsApplication, QgsCoordinateReferenceSystem
+
+    from .conftest import write_survey
+
+    proj = "+proj=tmerc +lat_0=0 +lon_0=15 +k=1 +x_0=400000 +y_0=0 +datum=WGS84 +units=m +no_defs"
+    user = QgsCoordinateReferenceSystem.fromProj(proj)
+    assert user.isValid() and not user.authid().upper().startswith("EPSG:")
+    if not user.authid():  # not saved by an earlier run in this profile
+        QgsApplication.createDatabase()  # the test profile's user CRS database (qgis.db), if not there yet
+        srsid = user.saveAsUserCrs("gcp detect test survey CRS")
+        assert srsid > 0, "the user CRS database is not writable"
+        user = QgsCoordinateReferenceSystem(f"USER:{srsid}")
+    assert user.isValid() and user.authid().startswith("USER:")
+    plain = write_survey(scenes["utm"], tmp_path / "utm.csv")
+    to_user = Transformer.from_crs("EPSG:32633", proj, always_xy=True)
+    rows = plain.read_text(encoding="utf-8").splitlines()
+    out = [rows[0]]
+    for row in rows[1:]:
+        name, e, n, h = row.split(",")
+        x, y = to_user.transform(float(e), float(n))
+        out.append(f"{name},{x:.4f},{y:.4f},{h}")
+    survey = tmp_path / "user.csv"
+    survey.write_text("\n".join(out) + "\n", encoding="utf-8")
+    res = run(base_params(scenes["utm"], scenes["template"], tmp_path, GCPS=str(survey), GCPS_CRS=user.authid(),
+                          MISSING="TEMPORARY_OUTPUT"))
+    names = {f["gcp_name"] for f in res["VALIDATED"].getFeatures()}
+    assert names == {f"P{k}" for k in range(1, len(scenes["utm"].targets))}
+    assert all(f["residual_m"] < 0.01 for f in res["VALIDATED"].getFeatures())
+
+
+class _RefusingSink:
+    """A feature sink that refuses every feature, as a full disk or a locked file does."""
+
+    def __init__(self, sink):
+        self.sink = sink
+
+    def addFeature(self, feature, flags=None):  # noqa: N802 (QGIS's name)
+        return False
+
+    def lastError(self):  # noqa: N802 (QGIS's name)
+        return "disk full (test)"
+
+
+def test_missing_layer_write_failure_fails_the_run(gcp_provider, scenes, tmp_path, monkeypatch):
+    """A MISSING point the sink refuses stops the run with a message, as for VALIDATED and REVIEW."""
+    from gcp_detect.processing.detect_targets import DetectTargetsAlgorithm
+    from qgis.core import QgsProcessingException
+
+    from .conftest import write_survey
+
+    survey = write_survey(scenes["utm"], tmp_path / "gcps.csv", ["GONE,500003.0000,4999997.0000,199"])
+    real = DetectTargetsAlgorithm.parameterAsSink
+
+    def sink_for(self, parameters, name, *args):
+        sink, dest = real(self, parameters, name, *args)
+        return (_RefusingSink(sink) if name == "MISSING" else sink), dest
+
+    monkeypatch.setattr(DetectTargetsAlgorithm, "parameterAsSink", sink_for)
+    with pytest.raises(QgsProcessingException, match="could not write a point to MISSING: disk full"):
+        run(base_params(scenes["utm"], scenes["template"], tmp_path, GCPS=str(survey), GCPS_CRS="EPSG:32633",
+                        MISSING="TEMPORARY_OUTPUT"))
