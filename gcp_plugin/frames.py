@@ -105,6 +105,17 @@ class FramesParams:
             raise InputError(f"max_workers must be at least 1, got {self.max_workers}")
         if not 16 <= self.chip_px <= 1024:
             raise InputError(f"chip_px must be between 16 and 1024, got {self.chip_px}")
+        if self.max_candidates_per_window < 1:
+            raise InputError(f"max_candidates_per_window must be at least 1, got {self.max_candidates_per_window}")
+        self.detect_params().check()  # what each window is searched with: k_sigma and the rest, as for orthophotos
+
+    def detect_params(self):
+        """The :class:`pipeline.DetectParams` every search window of a frame is searched with."""
+        from .pipeline import DetectParams
+
+        return DetectParams(min_threshold=self.min_threshold, k_sigma=self.k_sigma, rotation=self.rotation,
+                            max_candidates_per_tile=self.max_candidates_per_window, coded=self.coded,
+                            gcp_pattern=self.gcp_pattern, id_mapping=self.id_mapping, max_workers=1)
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -332,8 +343,6 @@ def frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
 
 
 def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
-    from .pipeline import DetectParams
-
     params = ctx.params
     pose = read_pose(path)
     placed = place_pose(pose, _to_local(ctx.crs_wkt), ctx.ground_z, params.altitude, params.takeoff_z)
@@ -368,10 +377,7 @@ def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
         return out
     grey = decode_grey(path, pose.width, pose.height)
     out.decoded = True
-    dp = DetectParams(min_threshold=params.min_threshold, k_sigma=params.k_sigma, rotation=params.rotation,
-                      max_candidates_per_tile=params.max_candidates_per_window, coded=params.coded,
-                      gcp_pattern=params.gcp_pattern, id_mapping=params.id_mapping, max_workers=1)
-    searcher = _Searcher(grey, ctx, dp)
+    searcher = _Searcher(grey, ctx, params.detect_params())
     ranges = {i: _size_range(sizes[i], depth[i], unc) if sizes[i] else (0.0, 0.0) for i in idx}
     pad = {i: 0.75 * ranges[i][1] + 2 * max(2.0, 0.075 * ranges[i][1]) + 6 for i in idx}
     tol0 = {i: max(6.0, 0.5 * (sizes[i] or 12.0)) for i in idx}
