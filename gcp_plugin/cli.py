@@ -17,10 +17,11 @@ from .targets import BUILTIN_TARGETS
 
 
 class _Bar:
-    """A one-line progress bar on a terminal: tiles done of total, and the current file."""
+    """A one-line progress bar on a terminal: jobs (``unit``: tiles, frames) done of total, and the current file."""
 
-    def __init__(self, stream):
+    def __init__(self, stream, unit: str = "tiles"):
         self.stream = stream
+        self.unit = unit
         self.last = 0.0
 
     def __call__(self, done: int, total: int, label: str = "") -> None:
@@ -30,7 +31,7 @@ class _Bar:
         self.last = now
         width = 30
         filled = int(width * done / total) if total else width
-        self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} tiles  {label[:40]:<40}")
+        self.stream.write(f"\r[{'#' * filled}{'.' * (width - filled)}] {done}/{total} {self.unit}  {label[:40]:<40}")
         if done >= total:
             self.stream.write("\n")
         self.stream.flush()
@@ -102,6 +103,9 @@ def _parser() -> argparse.ArgumentParser:
     f.add_argument("--tilt-deg", type=float, default=3.0, help="pitch/roll uncertainty (default 3 deg)")
     f.add_argument("--local-crs", metavar="EPSG:n", help="projected CRS to work in (default: the survey's, or its UTM zone)")
     f.add_argument("--min-threshold", type=float, default=0.75, help="floor of the correlation cut-off (default 0.75)")
+    f.add_argument("--k-sigma", type=float, default=1.5,
+                   help="coarse cut-off = max(min_threshold - 0.05, mean + k*std of the response), never above "
+                        "min_threshold (default 1.5)")
     f.add_argument("--no-rotation", action="store_true", help="search axis-aligned targets only (faster)")
     f.add_argument("--max-workers", type=int, default=2, help="frames processed at once (default 2)")
     f.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler address: frames run on its workers")
@@ -202,7 +206,8 @@ def _frames(args) -> int:
         uncertainty=PoseUncertainty(horizontal_m=args.horizontal_m, vertical_m=args.vertical_m, yaw_deg=args.yaw_deg,
                                     tilt_deg=args.tilt_deg),
         altitude=args.altitude, takeoff_z=args.takeoff_height, target_size_m=size_m, min_threshold=args.min_threshold,
-        rotation=not args.no_rotation, max_workers=args.max_workers, scheduler=args.scheduler, local_crs=args.local_crs,
+        k_sigma=args.k_sigma, rotation=not args.no_rotation, max_workers=args.max_workers,
+        scheduler=(args.scheduler or "").strip() or None, local_crs=args.local_crs,
     )
     if coded:
         from .coded import read_id_mapping
@@ -220,7 +225,7 @@ def _frames(args) -> int:
         raise GcpError(f"{args.out}: output folder cannot be created ({exc.strerror})") from None
     show = not args.quiet and sys.stderr.isatty()
     warn = None if args.quiet else (lambda m: print(f"warning: {m}", file=sys.stderr))
-    result = run_frames(args.frames, templates, survey, params, progress=_Bar(sys.stderr) if show else None,
+    result = run_frames(args.frames, templates, survey, params, progress=_Bar(sys.stderr, "frames") if show else None,
                         on_warning=warn)
     skipped = [fr for fr in result.frames if fr["status"] != "ok"]
     if len(skipped) == len(result.frames):
