@@ -6,8 +6,10 @@ top-left corner of the top-left pixel, x to the right, y down.
 
 import csv
 import os
+import threading
+from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Dict, Iterable, List, Optional, Sequence
+from typing import Callable, Dict, Iterable, Iterator, List, Optional, Sequence
 
 from .atomic import atomic_open
 from .control import is_control
@@ -112,15 +114,15 @@ def frame_row(d: Detection, orientation=None, chip=None) -> dict:
 
 
 def write_frame_csv(records: Iterable[Detection], path: str, orientations: Optional[Dict[str, Optional[int]]] = None,
-                    chips: Optional[Dict[int, str]] = None) -> int:
-    """Frame observations (or review rows) to ``path`` in the order given; ``chips`` maps id(record)
-    to the chip image's path (relative to the CSV's folder). Returns the number of rows."""
+                    chips: Optional[Callable[[Detection], Optional[str]]] = None) -> int:
+    """Frame observations (or review rows) to ``path`` in the order given; ``chips(record)`` is the
+    chip image's path (relative to the CSV's folder), or None. Returns the number of rows."""
     n = 0
     with atomic_open(path, "w", newline="") as fh:
         writer = csv.DictWriter(fh, fieldnames=list(FRAME_FIELDS), lineterminator="\n")
         writer.writeheader()
         for d in records:
-            row = frame_row(d, (orientations or {}).get(d.file), (chips or {}).get(id(d)))
+            row = frame_row(d, (orientations or {}).get(d.file), chips(d) if chips else None)
             writer.writerow({k: row[k] if k in FRAME_NUMERIC else csv_safe(row[k]) for k in FRAME_FIELDS})
             n += 1
     return n
@@ -160,6 +162,29 @@ class Written:
     path: str
     rows: int
     warnings: List[str] = field(default_factory=list)
+
+
+_DRY = threading.local()
+
+
+@contextmanager
+def dry_run() -> Iterator[None]:
+    """Inside it (in this thread), the control export writers check their data and build their
+    files but write nothing: an export the data cannot fill raises what the real write would."""
+    before = getattr(_DRY, "on", False)
+    _DRY.on = True
+    try:
+        yield
+    finally:
+        _DRY.on = before
+
+
+def _commit(path: str, text: str) -> None:
+    """Write one control export file (atomically), unless in :func:`dry_run`."""
+    if getattr(_DRY, "on", False):
+        return
+    with atomic_open(path, "w", newline="\n") as fh:
+        fh.write(text)
 
 
 def _crs(crs):
@@ -275,8 +300,7 @@ def write_odm_gcp_list(path: str, matches: Sequence, crs, image_name=os.path.bas
             )
     if header.startswith("+"):
         warnings.append(f"{path}: CRS written as a PROJ string ({header}); check its datum in ODM's log")
-    with atomic_open(path, "w", newline="\n") as fh:
-        fh.write("\n".join(lines) + "\n")
+    _commit(path, "\n".join(lines) + "\n")
     return Written(path, len(rows), warnings)
 
 
@@ -318,8 +342,7 @@ def write_metashape_reference(path: str, matches: Sequence, crs, accuracy_xy_m: 
         _check_text(p.name, "marker label", fmt, ",\"\r\n")
         z = "" if p.z is None else f"{p.z:.4f}"
         lines.append(",".join((p.name, _coord(p.x, geographic), _coord(p.y, geographic), z, axy, axy, az)))
-    with atomic_open(path, "w", newline="\n") as fh:
-        fh.write("\n".join(lines) + "\n")
+    _commit(path, "\n".join(lines) + "\n")
     return Written(path, len(points), [])
 
 
@@ -346,8 +369,7 @@ def write_metashape_projections(path: str, matches: Sequence, image_name=os.path
         _check_text(m.point.name, "marker label", fmt, ",\"\r\n")
         px, py = m.detection.pixel
         lines.append(f"{name},{m.point.name},{px:.3f},{py:.3f}")
-    with atomic_open(path, "w", newline="\n") as fh:
-        fh.write("\n".join(lines) + "\n")
+    _commit(path, "\n".join(lines) + "\n")
     return Written(path, len(rows), [])
 
 
@@ -387,8 +409,7 @@ def write_pix4d_gcps(path: str, matches: Sequence, crs, accuracy_horizontal_m: O
         a, b = (p.y, p.x) if north_first else (p.x, p.y)
         cells = [p.name, _coord(a, geographic), _coord(b, geographic), f"{p.z:.4f}"]
         lines.append(",".join(cells + (acc if accuracy_horizontal_m is not None else [])))
-    with atomic_open(path, "w", newline="\n") as fh:
-        fh.write("".join(line + "\n" for line in lines))
+    _commit(path, "".join(line + "\n" for line in lines))
     return Written(path, len(points), [])
 
 
@@ -413,8 +434,7 @@ def write_pix4d_marks(path: str, matches: Sequence, image_name=os.path.basename)
         px, py = m.detection.pixel
         sigma = "" if m.detection.sigma_px is None else f"{m.detection.sigma_px:.3f}"
         lines.append(f"{name},{m.point.name},{px:.3f},{py:.3f},{sigma}")
-    with atomic_open(path, "w", newline="\n") as fh:
-        fh.write("".join(line + "\n" for line in lines))
+    _commit(path, "".join(line + "\n" for line in lines))
     return Written(path, len(rows), [])
 
 
@@ -469,6 +489,5 @@ def write_qgis_points(path: str, matches: Sequence, crs, source_affine=AUTO) -> 
         lines.append(",".join((
             _coord(m.point.x, geographic), _coord(m.point.y, geographic), repr(float(sx)), repr(float(sy)), "1", "", "", "",
         )))
-    with atomic_open(path, "w", newline="\n") as fh:
-        fh.write("\n".join(lines) + "\n")
+    _commit(path, "\n".join(lines) + "\n")
     return Written(path, len(rows), [])

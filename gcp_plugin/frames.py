@@ -845,8 +845,7 @@ def _records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, cands, a
         rows.append(det)
     for det in rows:
         (out.observations if det.gcp_name is not None and det.predicted is not None else out.unassigned).append(det)
-    for p in out.predictions:
-        p["observed"] = any(d.gcp_name == p["gcp_name"] and d.status == VALIDATED for d in out.observations)
+    # "observed" is decided in run_frames, once the checks across frames have had their say.
     for n, det in enumerate(out.observations + out.unassigned):
         out.chips[n] = _chip(grey, det.pixel[0], det.pixel[1], params.chip_px)
 
@@ -977,7 +976,7 @@ class FramesResult:
     parameters: dict
     warnings: List[str]
     proj_data_dir: str
-    chips: Dict[int, bytes] = field(default_factory=dict)  # id(Detection) -> PNG
+    chips: Dict[tuple, bytes] = field(default_factory=dict)  # chip_key(Detection) -> PNG
     orientations: Dict[str, Optional[int]] = field(default_factory=dict)
 
     @property
@@ -1000,8 +999,14 @@ class FramesResult:
     def target_crs(self) -> str:
         return self.crs
 
+    def chip(self, d: Detection) -> Optional[bytes]:
+        """The PNG chip of detection ``d`` (None when it has none)."""
+        return self.chips.get(chip_key(d))
+
+    @property
     def association(self):
-        """The observations as an :class:`associate.Association` (for the export writers)."""
+        """The observations as an :class:`associate.Association` (for the export writers), an
+        attribute as ``RunResult.association`` is (built from the observations when read)."""
         from .associate import Association, Match
 
         points = self.local_survey.by_name()
@@ -1145,7 +1150,7 @@ def run_frames(
         orientations[o.path] = (o.pose or {}).get("orientation")
         for n, d in enumerate(o.observations + o.unassigned):
             if n in o.chips:
-                chips[id(d)] = o.chips[n]
+                chips[chip_key(d)] = o.chips[n]
         observations.extend(o.observations)
         unassigned.extend(o.unassigned)
         for p in o.predictions:
@@ -1205,6 +1210,12 @@ def parse_frame_exports(text: Optional[str]) -> Tuple[str, ...]:
     return parse_exports(text, FRAME_EXPORTS, "frame export")
 
 
+def chip_key(d: Detection) -> tuple:
+    """What a chip is filed under: the frame and the detected pixel (one detection per place and
+    frame), so that it follows its detection's data, not one Python object (a copy keeps its chip)."""
+    return (d.file, float(d.pixel[0]), float(d.pixel[1]))
+
+
 def chip_name(d: Detection) -> str:
     """The chip's file name: the frame's file name (extension included, so DJI_0001.JPG and
     DJI_0001.TIF differ), the GCP (or 'unassigned') and the rounded pixel."""
@@ -1216,39 +1227,21 @@ def chip_name(d: Detection) -> str:
 def export_refusal(result: FramesResult, project_id: str, fmt: str) -> Optional[str]:
     """Why the data of ``result`` cannot be written as ``fmt`` (None when it can).
 
-    Found by writing the export once into a temporary folder with the real writers, so the
-    reasons are theirs (nothing validated, Pix4D without surveyed heights, an image name the
-    format refuses...). A failure of the temporary folder itself is no reason of the data: None
-    (the real write then decides)."""
-    import tempfile
-
+    Decided from the data: the real writers check the observations and build the files inside
+    :func:`export.dry_run`, which writes nothing, so the reasons are theirs (nothing validated,
+    Pix4D without surveyed heights, an image name the format refuses...)."""
+    from .export import dry_run
     from .pipeline import export_paths, write_control_exports
 
-    association = result.association()
+    association = result.association
     if not association.exportable:
         return "no observation is validated: nothing to write; review the run, then export the markers"
     try:
-        with tempfile.TemporaryDirectory(prefix="gcp_frames_check_") as tmp:
-            try:
-                write_control_exports(association, fmt, export_paths(tmp, project_id, fmt), result.survey.height_kind)
-            except (InputError, OutputError) as exc:
-                if _from_os(exc):
-                    return None
-                return str(exc).replace(tmp + os.sep, "")
-    except OSError:
-        return None
+        with dry_run():
+            write_control_exports(association, fmt, export_paths("", project_id, fmt), result.survey.height_kind)
+    except (InputError, OutputError) as exc:
+        return str(exc)
     return None
-
-
-def _from_os(exc: BaseException) -> bool:
-    """Whether an engine error was raised for an OSError (the file system, not the data)."""
-    seen = set()
-    while exc is not None and id(exc) not in seen:
-        if isinstance(exc, OSError):
-            return True
-        seen.add(id(exc))
-        exc = exc.__cause__ or exc.__context__
-    return False
 
 
 def write_frame_outputs(result: FramesResult, out_dir: str, project_id: str, formats: Sequence[str] = (),
@@ -1340,20 +1333,20 @@ def _write_frame_outputs(result, out_dir, project_id, formats, refused, staging,
     review = result.review
     chip_paths = {}
     for d in review:
-        png = result.chips.get(id(d))
+        png = result.chip(d)
         if png:
             name = chip_name(d)
             with atomic_open(os.path.join(staging, name), "wb") as fh:
                 fh.write(png)
-            chip_paths[id(d)] = os.path.relpath(os.path.join(paths["chips"], name), out_dir)
+            chip_paths[chip_key(d)] = os.path.relpath(os.path.join(paths["chips"], name), out_dir)
     exports = []
     n = write_frame_csv(result.exported, paths["observations"], result.orientations)
     exports.append(export_entry("frames_observations", paths["observations"], n, paths["audit"]))
-    n = write_frame_csv(review, paths["review"], result.orientations, chip_paths)
+    n = write_frame_csv(review, paths["review"], result.orientations, lambda d: chip_paths.get(chip_key(d)))
     exports.append(export_entry("frames_review", paths["review"], n, paths["audit"]))
     n = write_missing_csv(result.missing, paths["missing"])
     exports.append(export_entry("frames_missing", paths["missing"], n, paths["audit"]))
-    association = result.association()
+    association = result.association
     height_kind = result.survey.height_kind
     skipped = []
     for fmt in formats:
@@ -1377,4 +1370,5 @@ def _write_frame_outputs(result, out_dir, project_id, formats, refused, staging,
 
 
 __all__ = ["FramesParams", "FramesResult", "run_frames", "write_frame_outputs", "frame_output_paths",
-           "parse_frame_exports", "export_refusal", "repeated_names", "frame_job", "associate_frame", "associate_coded"]
+           "parse_frame_exports", "export_refusal", "chip_key", "chip_name", "repeated_names", "frame_job",
+           "associate_frame", "associate_coded"]

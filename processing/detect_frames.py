@@ -437,7 +437,7 @@ class DetectFramesAlgorithm(GcpAlgorithm):
             if sink is None:
                 raise QgsProcessingException(self.invalidSinkError(parameters, key))
             for d in records:
-                chip = os.path.join(paths["chips"], chip_name(d)) if key == "REVIEW" and result.chips.get(id(d)) \
+                chip = os.path.join(paths["chips"], chip_name(d)) if key == "REVIEW" and result.chip(d) \
                     else None
                 feat = frame_feature(d, fields, points.get(d.gcp_name), result.orientations.get(d.file), chip)
                 if not sink.addFeature(feat, FAST_INSERT):

@@ -440,6 +440,7 @@ def test_a_repeated_file_name_is_skipped_naming_both_paths(block, tmp_path):
 
 def test_chips_replace_the_previous_runs_only_when_the_outputs_are_written(block, tmp_path, monkeypatch):
     from gcp_detect.gcp_plugin import audit
+    from gcp_detect.gcp_plugin.frames import chip_key
 
     result = _run(block)
     assert result.review and result.chips
@@ -466,7 +467,7 @@ def test_chips_replace_the_previous_runs_only_when_the_outputs_are_written(block
     assert listed == first
     # A run with nothing for review removes the chips folder.
     for o in result.review:
-        result.chips.pop(id(o), None)
+        result.chips.pop(chip_key(o), None)
     write_frame_outputs(result, str(tmp_path), "blk")
     assert not chips.exists() and not [n for n in os.listdir(tmp_path) if n.startswith(".")]
 
@@ -522,3 +523,42 @@ def test_a_lone_observation_nothing_checks_goes_to_review():
     flagged = [(o.index, d.gcp_name) for o in outcomes for d in o.observations if d.reasons]
     assert flagged == [(0, "GCP1")]
     assert outcomes[0].observations[0].status == REVIEW and outcomes[0].observations[0].reason == "unconfirmed_observation"
+
+
+def test_result_association_chips_and_export_refusals_from_the_data(block, tmp_path, monkeypatch):
+    """``FramesResult.association`` is an attribute, as ``RunResult.association``; a chip belongs to
+    its detection's data (a copy finds it); whether an export can be written is decided without
+    writing anything anywhere."""
+    import copy
+    import tempfile
+
+    from gcp_detect.gcp_plugin import atomic, export
+    from gcp_detect.gcp_plugin.associate import Association
+    from gcp_detect.gcp_plugin.frames import export_refusal
+
+    d, scene, frames = block
+    result = _run(block)
+    assert isinstance(result.association, Association) and result.association.exportable
+    assert len(result.association.matches) == len(result.observations)
+    review = result.review
+    assert review and all(result.chip(r) for r in review)
+    assert [result.chip(copy.copy(r)) for r in review] == [result.chip(r) for r in review]
+
+    def no_writing(*args, **kwargs):
+        raise AssertionError("an export check wrote a file")
+
+    for module, name in ((tempfile, "TemporaryDirectory"), (tempfile, "mkdtemp"), (export, "atomic_open"),
+                         (atomic, "atomic_open")):
+        monkeypatch.setattr(module, name, no_writing)
+    assert export_refusal(result, "blk", "odm") is None
+    assert export_refusal(result, "blk", "metashape") is None
+    sf.write_survey(str(tmp_path / "flat.csv"), scene, heights=False)
+    monkeypatch.undo()
+    flat = run_frames([str(d)], resolve_templates([], "checkerboard", "0.6m"), read_survey(str(tmp_path / "flat.csv"), CRS))
+    for module, name in ((tempfile, "TemporaryDirectory"), (tempfile, "mkdtemp"), (export, "atomic_open"),
+                         (atomic, "atomic_open")):
+        monkeypatch.setattr(module, name, no_writing)
+    reason = export_refusal(flat, "blk", "pix4d")
+    assert reason and "no surveyed height" in reason
+    assert export_refusal(flat, "blk", "metashape") is None
+    assert sorted(os.listdir(tmp_path)) == ["flat.csv"]
