@@ -87,6 +87,10 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
         read_control = frame_control_from_layers if frames else control_from_layers
         with engine_errors():
             matches, decisions, crs = read_control(validated, review, feedback, (validated_label, review_label))
+            if not matches:  # before any folder is made or file written
+                raise QgsProcessingException(self.tr(
+                    "no marker to export: {label} holds no validated marker and no REVIEW row is accepted").format(
+                    label=validated_label))
             if fmt in ("metashape", "pix4d"):
                 make_folders(os.path.join(out, "x"))
                 paths = export_paths(out, project, fmt)
@@ -109,7 +113,5 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
                 "exports": entries,
             }
             write_audit(doc, audit_path)
-        if not matches:
-            raise QgsProcessingException(self.tr("no marker to export"))
         feedback.pushInfo(self.tr("{n} markers written as {fmt}").format(n=len(matches), fmt=fmt))
         return {"OUTPUT": out, "AUDIT_JSON": audit_path}

@@ -89,3 +89,24 @@ def test_accuracy_report_page(surveyed_run, tmp_path):
     html = out.read_text(encoding="utf-8")
     assert "NSSDA" in html and "P1" in html
     assert list(tmp_path.glob("report_*.png"))
+
+
+def test_nothing_to_export_is_refused_before_anything_is_written(surveyed_run, tmp_path):
+    """A VALIDATED layer without control (every marker rejected by the operator) and no accepted review
+    row: one message saying so, no folder made and no audit written."""
+    from qgis.core import QgsProcessingException
+
+    import processing
+
+    _, res = surveyed_run
+    validated = res["VALIDATED"]
+    validated.startEditing()
+    index = validated.fields().indexOf("accept")
+    for f in validated.getFeatures():
+        validated.changeAttributeValue(f.id(), index, False)
+    assert validated.commitChanges()
+    out = tmp_path / "control"
+    with pytest.raises(QgsProcessingException, match="no marker to export: .* no validated marker"):
+        processing.run("gcp:exportmarkers", {"VALIDATED": validated, "FORMAT": "metashape", "OUTPUT": str(out),
+                                             "AUDIT_JSON": str(tmp_path / "audit" / "export.json")})
+    assert not out.exists() and not (tmp_path / "audit").exists()
