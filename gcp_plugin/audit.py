@@ -60,7 +60,9 @@ def _stats(values: List[float]) -> Dict[str, Optional[float]]:
 
 
 def build_audit(result, project_id: str, exports: List[dict], extra_versions=None) -> dict:
-    """The audit document of a finished run (``result`` is a :class:`pipeline.RunResult`)."""
+    """The audit document of a finished run: ``result`` is a :class:`pipeline.RunResult` or a
+    :class:`frames.FramesResult` (what is read: ``records``, ``exported``, ``inputs``, ``parameters``,
+    ``warnings``, ``proj_data_dir``); ``exports`` are :func:`export_entry` dicts."""
     records = result.records
     exported_ids = {id(r) for r in result.exported}
     counts: Dict[str, int] = {}
@@ -166,7 +168,8 @@ def control_section(survey, association, report: Optional[dict] = None) -> dict:
     ``survey`` is the :class:`survey.Survey` as read (its file, CRS, height kind, columns),
     ``association`` the :class:`associate.Association`, ``report`` the optional
     :func:`report.build_report` / :func:`report.write_report` dict, whose statistics are kept.
-    Unknown values stay None. The lead adds it to the audit document, e.g. as ``doc["control"]``.
+    Unknown values stay None. The callers add it to the audit document as ``doc["control"]``
+    (:func:`pipeline.write_outputs`, :func:`frames.write_frame_outputs`).
     """
     section = {
         "survey": {

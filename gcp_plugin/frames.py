@@ -938,7 +938,7 @@ def unconfirmed_check(outcomes: Sequence[FrameOutcome]) -> None:
 def _disagreeing(values: Sequence[Tuple[int, float, float]], clean: Sequence[bool], dist, tol: float) -> List[int]:
     """Indices of ``values`` ([(index, value, slack)]) that do not agree with the consensus of the
     clean ones (see :func:`cross_frame_check`); two agree when ``dist`` of their values is at most
-    ``tol`` plus their slacks. None when fewer than two are clean. Of two groups of the same
+    ``tol`` plus their slacks. Empty (``[]``) when fewer than two are clean. Of two groups of the same
     size, the tighter one is the consensus (then the lower index: deterministic)."""
     ref = [v for v in values if clean[v[0]]]
     if len(ref) < 2:

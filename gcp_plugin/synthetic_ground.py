@@ -163,7 +163,7 @@ class Paint:
     mode: str = "paint"
     width: float = 1.0
     wear: float = 0.0
-    label: str = ""  # what it is (lane, dash, zebra, arrow, crack, patch, ...), for the lead's experiments
+    label: str = ""  # what it is (lane, dash, zebra, arrow, crack, patch, ...), named in the test and benchmark reports
 
     def bbox(self) -> Tuple[float, float, float, float]:
         xs = [p[0] for p in self.points]
