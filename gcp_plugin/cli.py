@@ -61,8 +61,9 @@ def _parser() -> argparse.ArgumentParser:
                    help="tile overlap in px; default: what the largest template needs (at least 64; 256 for coded targets)")
     d.add_argument("--max-workers", type=int, default=4, help="tiles read and matched at once (default 4)")
     d.add_argument("--scheduler", metavar="ADDRESS",
-                   help="a Dask scheduler (tcp://host:8786): tiles run on its workers, which need the engine and "
-                        "the rasters under the same paths (needs dask[distributed])")
+                   help="a Dask scheduler (tls://host:8786 with Dask's TLS configuration, or tcp://host:8786 on a trusted "
+                        "network): tiles run on its workers, which need the engine and the rasters under the same "
+                        "paths (needs dask[distributed])")
     d.add_argument("--min-threshold", type=float, default=0.75, help="floor of the correlation cut-off (default 0.75)")
     d.add_argument("--k-sigma", type=float, default=1.5, help="cut-off = max(min_threshold, mean + k*std of the response) (default 1.5)")
     d.add_argument("--scales", default="1.0,0.75,0.5",
@@ -108,7 +109,8 @@ def _parser() -> argparse.ArgumentParser:
                         "min_threshold (default 1.5)")
     f.add_argument("--no-rotation", action="store_true", help="search axis-aligned targets only (faster)")
     f.add_argument("--max-workers", type=int, default=2, help="frames processed at once (default 2)")
-    f.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler address: frames run on its workers")
+    f.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler address (tls://host:8786, or tcp:// on a trusted network): "
+                                                          "frames run on its workers")
     f.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
 
     v = sub.add_parser("verify", help="check an audit log; exit 1 when the run must not be trusted")

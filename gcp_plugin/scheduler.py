@@ -1,7 +1,7 @@
 """The Dask backend of :func:`executor.task_pool`: jobs run on the workers of a Dask cluster.
 
 ``dask_executor(address)`` connects a ``dask.distributed.Client`` to the scheduler at ``address``
-(``tcp://host:8786``), checks that its workers can run the jobs, and yields a
+(``tcp://host:8786``, or ``tls://host:8786``), checks that its workers can run the jobs, and yields a
 :class:`concurrent.futures.Executor` that submits to them. The client is closed on exit.
 
 What travels: the job function by reference (its module path, e.g.
@@ -12,6 +12,12 @@ checked when connecting, the first on every worker (with the engine's version, a
 sources and the modules the jobs import lazily), and fail with one line naming the scheduler; a worker that fails later turns
 into one :class:`GcpError` as well. Arguments larger than ``SCATTER_BYTES`` once pickled (the
 search plan with its template banks) are sent to every worker once, not with each job.
+
+Security: a Dask scheduler runs the pickled code any client that reaches its port sends it, so a
+plain ``tcp://`` scheduler belongs on a trusted network only. A ``tls://`` address encrypts and
+authenticates with certificates: the client's come from Dask's security configuration
+(``distributed.comm.tls.ca-file``, ``distributed.comm.tls.client.cert``, ``...client.key``, e.g.
+``DASK_DISTRIBUTED__COMM__TLS__CA_FILE``); without them the run stops with one line naming them.
 
 Dask is optional: it is imported here only, when a scheduler is given. The connection timeout is
 Dask's ``distributed.comm.timeouts.connect`` (30 s by default; environment variable
@@ -217,6 +223,22 @@ class ClusterExecutor(cf.Executor):
             self._client.cancel(shared)  # release the scattered arguments on the workers
 
 
+TLS_SETTINGS = ("distributed.comm.tls.ca-file", "distributed.comm.tls.client.cert")
+
+
+def _env_name(key: str) -> str:
+    """The environment variable Dask reads a configuration key from."""
+    return "DASK_" + key.upper().replace(".", "__").replace("-", "_")
+
+
+def _missing_tls_settings() -> List[str]:
+    """The TLS settings a client of a tls:// scheduler needs that Dask's configuration lacks (the
+    client key may be inside the certificate file, so it is not required)."""
+    import dask.config
+
+    return [k for k in TLS_SETTINGS if not dask.config.get(k, None)]
+
+
 @contextmanager
 def dask_executor(address: str) -> Iterator[cf.Executor]:
     """An Executor whose jobs run on the workers of the Dask scheduler at ``address``."""
@@ -226,13 +248,22 @@ def dask_executor(address: str) -> Iterator[cf.Executor]:
     except ImportError:
         raise InputError(f"scheduler {address}: the Dask backend needs dask.distributed, which is not installed "
                          f"in this Python; install it with {INSTALL}, or leave the scheduler empty to run here") from None
+    tls = address.lower().startswith("tls://")
+    if tls:
+        missing = _missing_tls_settings()
+        if missing:
+            raise InputError(f"scheduler {address}: a tls:// scheduler needs the CA and this client's certificate in "
+                             f"Dask's security configuration; not set: {', '.join(missing)} (environment "
+                             f"{', '.join(_env_name(k) for k in missing)}; README: Running a block on a Dask cluster)")
     timeout = _connect_timeout()
     with _quiet_distributed():
         try:
             client = Client(address, timeout=timeout, set_as_default=False)
         except Exception as exc:
-            raise InputError(f"scheduler {address} cannot be reached ({first_line(exc)}); check the address "
-                             f"(tcp://host:8786) and that `dask scheduler` runs there") from None
+            hint = ("check the address (tls://host:8786), that `dask scheduler` runs there with TLS, and that "
+                    "its CA signed this client's certificate (distributed.comm.tls.*)") if tls else \
+                "check the address (tcp://host:8786, or tls://host:8786) and that `dask scheduler` runs there"
+            raise InputError(f"scheduler {address} cannot be reached ({first_line(exc)}); {hint}") from None
     try:
         check_workers(client, address, timeout)
         pool = ClusterExecutor(client, address)

@@ -243,7 +243,8 @@ class DetectFramesAlgorithm(GcpAlgorithm):
         )
         self.add(
             QgsProcessingParameterString("SCHEDULER", self.tr("Dask scheduler"), "", optional=True),
-            "Address of a Dask scheduler (tcp://host:8786): the frames run on its workers, which need the engine "
+            "Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or "
+            "tcp://host:8786 on a trusted network only. The frames run on its workers, which need the engine "
             "and the frames under the same paths. Empty: run here.", True,
         )
         self.add(

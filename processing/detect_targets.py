@@ -167,9 +167,11 @@ class DetectTargetsAlgorithm(GcpAlgorithm):
         )
         self.add(
             QgsProcessingParameterString("SCHEDULER", self.tr("Dask scheduler"), "", optional=True),
-            "Address of a Dask scheduler (tcp://host:8786): the tiles run on its workers instead of here, with "
-            "the same results. Every worker needs the engine (see the README) and must read the rasters under "
-            "the same paths; only paths and parameters are sent, never pixels. Empty: run here.", True,
+            "Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or "
+            "tcp://host:8786 on a trusted network only (a plain scheduler runs code from anyone who reaches its port). "
+            "The tiles run on its workers instead of here, with the same results. Every worker needs the engine "
+            "(see the README) and must read the rasters under the same paths; only paths and parameters are sent, "
+            "never pixels. Empty: run here.", True,
         )
         self.add(
             QgsProcessingParameterNumber("MIN_THRESHOLD", self.tr("Minimum correlation"), NUMBER_DOUBLE,

@@ -295,3 +295,61 @@ class BadInputs:
 def bad_inputs(tmp_path_factory):
     """:class:`BadInputs` in a session folder."""
     return BadInputs(tmp_path_factory.mktemp("bad_inputs"))
+
+
+# --- TLS certificates for the Dask tests (issue 15): made in the test, never stored
+
+
+class TlsCerts:
+    """A CA (``ca``) and one certificate for 127.0.0.1 / localhost it signs (``cert``, ``key``): PEM files."""
+
+    def __init__(self, ca, cert, key):
+        self.ca, self.cert, self.key = ca, cert, key
+
+    def security(self):
+        """A ``distributed.security.Security`` for a scheduler and workers that speak TLS only."""
+        from distributed.security import Security
+
+        return Security(tls_ca_file=self.ca, tls_scheduler_cert=self.cert, tls_scheduler_key=self.key,
+                        tls_worker_cert=self.cert, tls_worker_key=self.key, tls_client_cert=self.cert,
+                        tls_client_key=self.key, require_encryption=True)
+
+    def client_config(self) -> dict:
+        """Dask's security configuration of a client, as DASK_DISTRIBUTED__COMM__TLS__... variables set it."""
+        return {"distributed.comm.tls.ca-file": self.ca, "distributed.comm.tls.client.cert": self.cert,
+                "distributed.comm.tls.client.key": self.key, "distributed.comm.require-encryption": True}
+
+
+@pytest.fixture(scope="session")
+def tls_certs(tmp_path_factory):
+    x509 = pytest.importorskip("cryptography.x509", reason="cryptography is not installed: no certificates to make")
+    import datetime
+    import ipaddress
+
+    from cryptography.hazmat.primitives import hashes, serialization
+    from cryptography.hazmat.primitives.asymmetric import ec
+    from cryptography.x509.oid import NameOID
+
+    def certificate(subject, issuer, public_key, signing_key, ca):
+        now = datetime.datetime.now(datetime.timezone.utc)
+        builder = (x509.CertificateBuilder().subject_name(subject).issuer_name(issuer).public_key(public_key)
+                   .serial_number(x509.random_serial_number()).not_valid_before(now - datetime.timedelta(minutes=5))
+                   .not_valid_after(now + datetime.timedelta(days=1))
+                   .add_extension(x509.BasicConstraints(ca=ca, path_length=None), critical=True))
+        if not ca:
+            builder = builder.add_extension(x509.SubjectAlternativeName(
+                [x509.DNSName("localhost"), x509.IPAddress(ipaddress.ip_address("127.0.0.1"))]), critical=False)
+        return builder.sign(signing_key, hashes.SHA256())
+
+    folder = tmp_path_factory.mktemp("tls")
+    ca_key, key = ec.generate_private_key(ec.SECP256R1()), ec.generate_private_key(ec.SECP256R1())
+    ca_name = x509.Name([x509.NameAttribute(NameOID.COMMON_NAME, "gcp-detect test CA")])
+    ca = certificate(ca_name, ca_name, ca_key.public_key(), ca_key, True)
+    leaf = certificate(x509.Name([x509.NameAttribute(NameOID.COMMON_NAME, "127.0.0.1")]), ca_name, key.public_key(),
+                       ca_key, False)
+    paths = folder / "ca.pem", folder / "cert.pem", folder / "key.pem"
+    paths[0].write_bytes(ca.public_bytes(serialization.Encoding.PEM))
+    paths[1].write_bytes(leaf.public_bytes(serialization.Encoding.PEM))
+    paths[2].write_bytes(key.private_bytes(serialization.Encoding.PEM, serialization.PrivateFormat.PKCS8,
+                                           serialization.NoEncryption()))
+    return TlsCerts(*(str(p) for p in paths))

@@ -27,7 +27,7 @@ def test_scheduler_is_an_optional_advanced_parameter(gcp_provider):
     assert param.flags() & FLAG_ADVANCED
     assert param.flags() & QgsProcessingParameterDefinition.Flag.FlagOptional
     assert not param.defaultValue()
-    assert "tcp://host:8786" in param.help()
+    assert "tcp://host:8786" in param.help() and "tls://host:8786" in param.help()
 
 
 def test_a_run_on_a_cluster_gives_the_local_outputs(gcp_provider, scenes, tmp_path, cluster):
@@ -56,3 +56,18 @@ def test_an_unreachable_scheduler_is_a_processing_exception(gcp_provider, scenes
     message = str(err.value)
     assert "scheduler tcp://127.0.0.1:9 cannot be reached" in message and "Traceback" not in message
     assert not (tmp_path / "audit.json").exists()
+
+
+def test_a_tls_scheduler_address_is_taken(gcp_provider, scenes, tmp_path, tls_certs):
+    """SCHEDULER=tls://... (with Dask's TLS configuration for the client) runs on a TLS-only cluster."""
+    scene = scenes["utm"]
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, protocol="tls://", host="127.0.0.1",
+                      security=tls_certs.security(), dashboard_address=":0") as tls, \
+            dask.config.set(tls_certs.client_config()):
+        assert tls.scheduler_address.startswith("tls://")
+        remote = run(base_params(scene, scenes["template"], tmp_path, SCHEDULER=f" {tls.scheduler_address} "))
+        assert tls.scheduler.task_prefixes["tile_job"].state_counts["memory"] == 9
+    doc = json.loads((tmp_path / "audit.json").read_text(encoding="utf-8"))
+    assert doc["parameters"]["scheduler"] == tls.scheduler_address
+    recall, false_hits, _ = scene.score(layer_pixels(remote["VALIDATED"]))
+    assert recall >= 0.95 and false_hits == 0
