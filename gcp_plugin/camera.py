@@ -129,21 +129,28 @@ def camera_rotation(yaw_deg: float, pitch_deg: float, roll_deg: float) -> np.nda
     camera axes written in world coordinates, so a world vector ``d`` has camera coordinates
     ``R @ d``.
 
-    Angles (DJI, Tait-Bryan Z-Y-X in north-east-down): ``yaw`` the heading of the optical axis,
-    degrees clockwise from north; ``pitch`` 0 at the horizon, -90 straight down; ``roll`` about
-    the optical axis, positive right side down. Hence a nadir frame (pitch -90) with yaw 0 has
-    the top of the image facing north, with yaw 90 facing east; at pitch -80 the camera looks
-    10 degrees ahead of nadir towards the yaw direction (the top of the image sees farther).
+    Angles (DJI XMP), read as OpenDroneMap reads them (``opendm/photo.py``, ``compute_opk``), since
+    the exports feed ODM and the photogrammetry tools that share its reading: Tait-Bryan Z-Y-X in
+    north-east-down on a body of a *nadir* camera whose x axis is the top of the image, y the
+    image's right and z the optical axis (down), turned by ``yaw``, then ``pitch + 90``, then
+    ``roll``. ``yaw`` is the heading of the top of the image, degrees clockwise from north;
+    ``pitch`` 0 at the horizon, -90 straight down (the camera then looks ``pitch + 90`` degrees
+    ahead of nadir, towards the yaw direction); ``roll`` turns the camera about the image's top
+    axis, positive right side down: a nadir camera with a roll looks sideways (a roll of +5 deg
+    sees the ground 5 deg to the left of nadir), it does not turn the image about its centre.
+    Hence a nadir frame (pitch -90) with yaw 0 has the top of the image facing north, with yaw 90
+    facing east; at pitch -80 the camera looks 10 degrees ahead of nadir (the top of the image
+    sees farther). Without a roll this is also DJI's own Z-Y-X reading of yaw and pitch.
     """
-    y, p, r = (math.radians(float(v)) for v in (yaw_deg, pitch_deg, roll_deg))
+    y, p, r = (math.radians(float(v)) for v in (yaw_deg, pitch_deg + 90.0, roll_deg))
     cy, sy, cp, sp, cr, sr = math.cos(y), math.sin(y), math.cos(p), math.sin(p), math.cos(r), math.sin(r)
     rz = np.array([[cy, -sy, 0.0], [sy, cy, 0.0], [0.0, 0.0, 1.0]])
     ry = np.array([[cp, 0.0, sp], [0.0, 1.0, 0.0], [-sp, 0.0, cp]])
     rx = np.array([[1.0, 0.0, 0.0], [0.0, cr, -sr], [0.0, sr, cr]])
-    body_to_ned = rz @ ry @ rx  # columns: body forward, right, down in north-east-down
+    body_to_ned = rz @ ry @ rx  # columns: image top, image right, optical axis in north-east-down
     ned_to_enu = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
-    forward, right, down = (ned_to_enu @ body_to_ned).T
-    return np.stack([right, down, forward])  # camera x = body right, y = body down, z = body forward
+    top, right, forward = (ned_to_enu @ body_to_ned).T
+    return np.stack([right, -top, forward])  # camera x = image right, y = image down, z = optical axis
 
 
 # ---------------------------------------------------------------------------------- the camera

@@ -146,18 +146,24 @@ def make_scene(crs: str = "EPSG:32633", centre: Tuple[float, float] = (650000.0,
 # -------------------------------------------------------------------------------- camera geometry
 
 def look_vectors(yaw_grid_deg: float, pitch_deg: float, roll_deg: float):
-    """(right, down, forward) unit vectors in x east, y north, z up, from DJI angles (yaw from grid north).
+    """(right, down, forward) unit vectors in x east, y north, z up, from DJI angles (yaw from grid north),
+    read as OpenDroneMap reads them (see :func:`camera.camera_rotation`, derived here with vectors).
 
-    Forward points along the heading, tilted by the pitch (0 horizon, -90 down); right is the
-    horizontal direction 90 degrees clockwise from the heading; down = forward x right; a
-    positive roll turns right towards down about the forward axis.
+    Start from a nadir camera whose image top faces the heading; the pitch tilts the optical axis
+    from straight down towards the heading by ``pitch + 90`` (pitch 0: the horizon, -90: down),
+    carrying the image top with it; the roll then turns the optical axis and the image's right
+    about the image top, positive right side down (a nadir camera looks to the left of nadir).
+    The image's down is minus its top, whatever the roll.
     """
-    y, p, r = (math.radians(v) for v in (yaw_grid_deg, pitch_deg, roll_deg))
-    forward = np.array([math.sin(y) * math.cos(p), math.cos(y) * math.cos(p), math.sin(p)])
-    right = np.array([math.cos(y), -math.sin(y), 0.0])
-    down = np.cross(forward, right)
-    right, down = math.cos(r) * right + math.sin(r) * down, -math.sin(r) * right + math.cos(r) * down
-    return right, down, forward
+    y, t, r = (math.radians(v) for v in (yaw_grid_deg, pitch_deg + 90.0, roll_deg))
+    heading = np.array([math.sin(y), math.cos(y), 0.0])
+    up = np.array([0.0, 0.0, 1.0])
+    side = np.array([math.cos(y), -math.sin(y), 0.0])  # 90 degrees clockwise from the heading
+    axis = -math.cos(t) * up + math.sin(t) * heading  # the optical axis before the roll
+    top = math.cos(t) * heading + math.sin(t) * up
+    right = math.cos(r) * side + math.sin(r) * axis
+    forward = -math.sin(r) * side + math.cos(r) * axis
+    return right, -top, forward
 
 
 def grid_yaw(crs: str, x: float, y: float, true_yaw_deg: float) -> float:

@@ -56,8 +56,10 @@ def test_oblique_pitch_minus_80_looks_ahead_towards_yaw():
 def test_horizon_and_roll():
     right, down, forward = _axes(0.0, 0.0)
     assert forward == pytest.approx(N, abs=1e-12) and down == pytest.approx(-U, abs=1e-12)
-    right, down, forward = _axes(0.0, 0.0, 90.0)  # roll right 90: the right side points down
-    assert right == pytest.approx(-U, abs=1e-12) and forward == pytest.approx(N, abs=1e-12)
+    # Roll turns about the image's top axis (here up): roll right 90 turns the view to the left (west).
+    right, down, forward = _axes(0.0, 0.0, 90.0)
+    assert right == pytest.approx(N, abs=1e-12) and forward == pytest.approx(-E, abs=1e-12)
+    assert down == pytest.approx(-U, abs=1e-12)
     for angles in ((12.0, -70.0, 5.0), (-140.0, -90.0, -3.0)):
         r = camera_rotation(*angles)
         assert r @ r.T == pytest.approx(np.eye(3), abs=1e-12) and np.linalg.det(r) == pytest.approx(1.0)
@@ -241,3 +243,42 @@ def test_meridian_convergence_sign_agrees_with_pyproj(lon, lat):
     assert ours == pytest.approx(-by_hand, abs=0.02 * abs(by_hand) + 1e-3)
     if lat > 0 and lon > 15.0:
         assert ours < 0  # east of the central meridian, north: true north is west of grid north
+
+
+def test_roll_tilts_a_nadir_camera_sideways():
+    """A nadir camera with a roll looks to the side (positive: right side down, so it sees the ground
+    to the left of nadir); the image is not turned about its centre: its top still faces the heading."""
+    r = math.radians(8.0)
+    right, down, forward = _axes(0.0, -90.0, 8.0)
+    assert forward == pytest.approx(-math.sin(r) * E - math.cos(r) * U, abs=1e-12)
+    assert right == pytest.approx(math.cos(r) * E - math.sin(r) * U, abs=1e-12)
+    assert down == pytest.approx(-N, abs=1e-12)
+    cam = make_camera(0.0, 0.0, 40.0, 0.0, -90.0, 8.0, 1000.0, 1000, 700)
+    uv, _ = cam.project(np.array([[-40.0 * math.tan(r), 0.0, 0.0]]))
+    assert uv[0] == pytest.approx([500.0, 350.0], abs=1e-9)
+
+
+def _opendm_camera_to_ned(yaw_deg, pitch_deg, roll_deg):
+    """OpenDroneMap's reading of DJI angles (opendm/photo.py, compute_opk), written out here: the
+    Z-Y-X direction cosine matrix of (yaw, pitch + 90, roll) (Baeumker), times the swap from the
+    photogrammetric camera (x right, y top of the image, z backwards) to a body whose x is the top
+    of the image, y its right and z down. Columns: the camera's x, y, z in north-east-down."""
+    y, p, r = (math.radians(v) for v in (yaw_deg, pitch_deg + 90.0, roll_deg))
+    cy, sy, cp, sp, cr, sr = math.cos(y), math.sin(y), math.cos(p), math.sin(p), math.cos(r), math.sin(r)
+    cnb = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                    [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                    [-sp, cp * sr, cp * cr]])
+    cbb = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+    return cnb @ cbb
+
+
+@pytest.mark.parametrize("angles", [(0.0, -90.0, 0.0), (0.0, -90.0, 6.0), (37.0, -90.0, -4.0), (120.0, -75.0, 3.0),
+                                    (-60.0, -45.0, 12.0), (200.0, -88.0, 1.5)])
+def test_angles_are_read_as_opendronemap_reads_them(angles):
+    """The engine's camera axes are ODM's: x right = ODM's x, y down = -ODM's y, optical axis = -ODM's z."""
+    ned_to_enu = np.array([[0.0, 1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, -1.0]])
+    odm = ned_to_enu @ _opendm_camera_to_ned(*angles)
+    right, down, forward = _axes(*angles)
+    assert right == pytest.approx(odm[:, 0], abs=1e-12)
+    assert down == pytest.approx(-odm[:, 1], abs=1e-12)
+    assert forward == pytest.approx(-odm[:, 2], abs=1e-12)
