@@ -1019,8 +1019,9 @@ class FramesResult:
 
 
 def local_crs_for(survey, wanted: Optional[str] = None):
-    """The run's local projected CRS: ``wanted``, else the survey's when projected, else its UTM zone."""
-    from .georef import TransformerCache, parse_crs, utm_crs_for
+    """The run's local projected CRS: ``wanted``, else the survey's when projected and measuring
+    ground metres there (:func:`georef.metric_true`; not Web Mercator), else its UTM zone."""
+    from .georef import TransformerCache, metric_true, parse_crs, utm_crs_for
 
     if wanted:
         crs = parse_crs(wanted, "local CRS")
@@ -1028,12 +1029,13 @@ def local_crs_for(survey, wanted: Optional[str] = None):
             raise InputError(f"local CRS {wanted} is not projected; choose a projected CRS such as a UTM zone")
         return crs
     src = parse_crs(survey.crs, f"{survey.path}: survey CRS")
-    if src.is_projected:
+    mean = float(np.mean([p.x for p in survey.points])), float(np.mean([p.y for p in survey.points]))
+    if src.is_projected and metric_true(src, *mean)[0]:
         return src
     from pyproj import CRS
 
     geo = TransformerCache().get(src, CRS.from_epsg(4326))
-    lon, lat = geo.transform(float(np.mean([p.x for p in survey.points])), float(np.mean([p.y for p in survey.points])))
+    lon, lat = geo.transform(*mean)
     return utm_crs_for(lon, lat, src.geodetic_crs)
 
 
@@ -1073,7 +1075,7 @@ def run_frames(
     label)`` after each frame; ``cancelled()`` polled between frames.
     """
     from .executor import task_pool
-    from .georef import TransformerCache, crs_label
+    from .georef import TransformerCache, crs_label, parse_crs
     from .projdata import ensure_proj_data
     from .survey import survey_to_crs
 
@@ -1110,6 +1112,9 @@ def run_frames(
             on_warning(message)
 
     ground_z = float(np.median(heights)) if heights else 0.0
+    if not params.local_crs and parse_crs(survey.crs).is_projected and crs_label(local) != crs_label(parse_crs(survey.crs)):
+        warn(f"{survey.path}: the survey's CRS {crs_label(parse_crs(survey.crs))} does not measure ground metres "
+             f"there; the run works in {crs_label(local)} (ground metres)")
     if not heights:
         warn(f"{survey.path}: no surveyed heights; the GCPs are taken to lie at the take-off height "
              f"(relative altitudes) or at height 0 (absolute altitudes), and exports write no height")

@@ -109,15 +109,54 @@ class TransformerCache:
         return self._cache[key]
 
 
+# A projected CRS whose scale differs from 1 by more than this at a raster's centre does not measure
+# ground metres (Web Mercator: 1.56 at 50 deg N); UTM stays within 0.1 % inside its zones.
+SCALE_TOLERANCE = 0.005
+
+
+def scale_factor(crs, x: float, y: float) -> Optional[float]:
+    """The point scale (projected units per ground metre: the larger of the meridional and the
+    parallel scale) of the projected ``crs`` at its coordinates (x, y); None when PROJ cannot say."""
+    from pyproj import Proj
+
+    try:
+        proj = Proj(crs)
+        lon, lat = proj(x, y, inverse=True)
+        factors = proj.get_factors(lon, lat)
+        k = max(float(factors.meridional_scale), float(factors.parallel_scale), key=lambda v: abs(v - 1.0))
+    except Exception:  # an exotic CRS PROJ cannot take apart: no statement rather than a wrong one
+        return None
+    return k if math.isfinite(k) and k > 0 else None
+
+
+def metric_true(crs, x: float, y: float) -> Tuple[bool, Optional[float]]:
+    """(whether distances in the projected ``crs`` at (x, y) are ground metres within
+    SCALE_TOLERANCE, and its scale there). A CRS whose unit is not the metre never is."""
+    unit = crs.axis_info[0].unit_name if crs.axis_info else "metre"
+    k = scale_factor(crs, x, y)
+    if unit not in ("metre", "meter"):
+        return False, k
+    return (k is None or abs(k - 1.0) <= SCALE_TOLERANCE), k
+
+
+def _scale_text(crs, k: Optional[float]) -> str:
+    unit = crs.axis_info[0].unit_name if crs.axis_info else "unknown"
+    if unit not in ("metre", "meter"):
+        return f"its unit is the {unit}"
+    return f"{k:.4g} of its units per ground metre" if k else "scale unknown"
+
+
 @dataclass
 class Georef:
-    """How one raster's pixels map to the target CRS."""
+    """How one raster's pixels map to the target CRS. ``note``: what the audit should know of the
+    choice (a target CRS that does not measure ground metres), or None."""
 
     source_crs: object  # pyproj CRS
     target_crs: object  # pyproj CRS
     affine: Tuple[float, float, float, float, float, float]
     to_target: object
     to_lonlat: object
+    note: Optional[str] = None
 
     @property
     def source_label(self) -> str:
@@ -170,8 +209,12 @@ class Georef:
 def build_georef(info: RasterInfo, target_crs: Optional[str], cache: TransformerCache) -> Georef:
     """The georeference of a georeferenced raster, with the target CRS chosen or checked.
 
-    The target is ``target_crs`` when given, else the raster's CRS when it is projected, else
-    the UTM zone at the raster's centre. A geographic target is refused: markers need metres.
+    The target is ``target_crs`` when given, else the raster's CRS when it is projected and
+    measures ground metres (:func:`metric_true` at the raster's centre), else the UTM zone at the
+    raster's centre: a raster in Web Mercator (EPSG:3857) gets its UTM zone, so that residuals,
+    the match radius and the residual budget are ground metres, and ``note`` says so. A given
+    target that does not measure ground metres is kept, with a ``note`` giving its scale. A
+    geographic target is refused: markers need metres.
     """
     ensure_proj_data()
     from pyproj import CRS
@@ -189,13 +232,26 @@ def build_georef(info: RasterInfo, target_crs: Optional[str], cache: Transformer
             )
     else:
         target = None
+    a, b, c, d, e, f = info.transform
+    cx, cy = info.width / 2.0, info.height / 2.0
+    sx, sy = a * cx + b * cy + c, d * cx + e * cy + f
+    note = None
     try:
-        if target is None and source.is_projected:
-            target = source
-        elif target is None:
-            a, b, c, d, e, f = info.transform
-            cx, cy = info.width / 2.0, info.height / 2.0
-            sx, sy = a * cx + b * cy + c, d * cx + e * cy + f
+        if target is not None:
+            true, k = metric_true(target, *cache.get(source, target).transform(sx, sy))
+            if not true:
+                note = (f"{info.path}: target CRS {_short_label(target)} does not measure ground metres here "
+                        f"({_scale_text(target, k)}); residuals, the match radius and the residual budget are in "
+                        f"its units; leave the target CRS empty to work in the UTM zone")
+        elif source.is_projected:
+            true, k = metric_true(source, sx, sy)
+            if true:
+                target = source
+            else:
+                note = (f"{info.path}: the raster's CRS {_short_label(source)} does not measure ground metres "
+                        f"({_scale_text(source, k)}); markers, residuals, the match radius and the residual "
+                        f"budget are in the UTM zone at its centre ({{utm}}), in ground metres")
+        if target is None:
             to_ll = cache.get(source, CRS.from_epsg(4326))
             lon, lat = to_ll.transform(sx, sy)
             if not (math.isfinite(lon) and math.isfinite(lat)):
@@ -208,4 +264,16 @@ def build_georef(info: RasterInfo, target_crs: Optional[str], cache: Transformer
         reason = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise CrsError(f"{info.path}: the raster's CRS {_short_label(source)} cannot be transformed by PROJ "
                        f"({reason})") from None
-    return Georef(source, target, info.transform, to_target, to_lonlat)
+    if note is not None:
+        note = note.replace("{utm}", _short_label(target))
+    return Georef(source, target, info.transform, to_target, to_lonlat, note)
+
+
+def mixed_crs_warning(path: str, georef: Georef, first_path: str, first_crs) -> str:
+    """The warning for a raster of a batch whose CRS is not that of the raster that chose the run's
+    target CRS (none was given): its markers are reprojected into that target, which a surveyor
+    may not expect, so the log and the audit name both files and CRSs."""
+    return (f"{path}: its CRS {_short_label(georef.source_crs)} is not that of {first_path} "
+            f"({_short_label(first_crs)}), which chose the run's target CRS {_short_label(georef.target_crs)}; "
+            f"its markers are reprojected into {_short_label(georef.target_crs)} (one run, one target CRS: set "
+            f"the target CRS to choose it, or run each CRS on its own)")

@@ -17,7 +17,7 @@ import numpy as np
 
 from .errors import Cancelled, CrsError, GcpError, InputError
 from .gate import MAX_CONTINUATION_SCORE, Aoi, apply_gate, weak
-from .georef import Georef, TransformerCache, build_georef, crs_label, parse_crs
+from .georef import Georef, TransformerCache, build_georef, crs_label, mixed_crs_warning, parse_crs
 from .io import (
     RasterInfo,
     Tile,
@@ -537,6 +537,7 @@ def run_detection(
     inputs: List[dict] = []
     cache = TransformerCache()
     run_target = params.target_crs
+    decided_by = None  # (path, CRS) of the raster that chose the run's target CRS, when none was given
     for path in paths:
         path = str(path)
         report = {"path": path, "status": "ok", "error": None}
@@ -559,9 +560,13 @@ def run_detection(
         try:
             if info.georeferenced:
                 georef = build_georef(info, run_target, cache)
+                if georef.note:
+                    warn(georef.note)
                 if run_target is None:
                     # One run, one target CRS: the first georeferenced raster decides it for all.
-                    run_target = georef.target_crs.to_wkt()
+                    run_target, decided_by = georef.target_crs.to_wkt(), (path, georef.source_crs)
+                elif decided_by is not None and not georef.source_crs.equals(decided_by[1], ignore_axis_order=True):
+                    warn(mixed_crs_warning(path, georef, *decided_by))
                 report["target_crs"] = georef.target_label
             job = _FileJob(path, info, [], report)
             if params.coded:
