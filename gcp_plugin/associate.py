@@ -27,9 +27,8 @@ run's target CRS, see :func:`survey.survey_to_crs`). Per image (``Detection.file
    - ``residual_exceeds_budget``: a match whose residual exceeds ``residual_budget_m``.
 
 ``residual_m`` is the horizontal distance between detection and surveyed point in the target
-CRS, ``dz_m`` = ``Detection.height_m`` minus the surveyed height, where both are known. A
-detection from an orthophoto has no height, so ``dz_m`` stays None unless a caller sets
-``height_m`` (e.g. from a DSM, in the survey's height system: no conversion is applied).
+CRS. There is no vertical residual: neither an orthophoto nor a raw frame measures a target's
+height (a frame's ground position is taken at the surveyed height), so none is reported.
 
 Surveyed points found in no image are returned in :attr:`Association.missing`.
 Run it once on the gate's output: it edits the records in place, as the gate does.
@@ -60,7 +59,6 @@ class Match:
     residual_m: Optional[float]
     dx_m: Optional[float]
     dy_m: Optional[float]
-    dz_m: Optional[float]
     by_code: bool
 
     @property
@@ -102,7 +100,7 @@ class Association:
             "matches": [
                 {
                     "name": m.point.name, "file": m.image, "pixel": [float(v) for v in m.detection.pixel],
-                    "residual_m": m.residual_m, "dx_m": m.dx_m, "dy_m": m.dy_m, "dz_m": m.dz_m,
+                    "residual_m": m.residual_m, "dx_m": m.dx_m, "dy_m": m.dy_m,
                     "by_code": m.by_code, "status": m.detection.status, "reason": m.detection.reason,
                 }
                 for m in self.matches
@@ -164,18 +162,16 @@ def _check_crs(detections: Sequence[Detection], survey: Survey) -> None:
 
 
 def _match(point: SurveyPoint, d: Detection, by_code: bool) -> Match:
-    dx = dy = residual = dz = None
+    dx = dy = residual = None
     if d.projected is not None:
         dx, dy = d.projected[0] - point.x, d.projected[1] - point.y
         residual = float(np.hypot(dx, dy))
-    if d.height_m is not None and point.z is not None:
-        dz = float(d.height_m - point.z)
-    d.gcp_name, d.residual_m, d.dz_m = point.name, residual, dz
-    return Match(point, d, residual, dx, dy, dz, by_code)
+    d.gcp_name, d.residual_m = point.name, residual
+    return Match(point, d, residual, dx, dy, by_code)
 
 
 def tie(point: SurveyPoint, d: Detection, by_code: bool = False) -> Match:
-    """Tie one detection to one surveyed point (sets gcp_name, residual_m, dz_m): for the operator's
+    """Tie one detection to one surveyed point (sets gcp_name, residual_m): for the operator's
     corrections, which are re-measured outside :func:`associate`."""
     return _match(point, d, by_code)
 
@@ -198,7 +194,7 @@ def _image(dets: List[Detection], points: Sequence[SurveyPoint], by_name: Dict[s
             continue
         name = next((c for c in codes if c in by_name), None)
         if name is None:
-            d.residual_m = d.dz_m = None
+            d.residual_m = None
             add_reason(d, "unmatched_detection")
         else:
             coded.setdefault(name, []).append(d)
@@ -212,7 +208,7 @@ def _image(dets: List[Detection], points: Sequence[SurveyPoint], by_name: Dict[s
         if m.residual_m is not None and m.residual_m > radius:
             add_reason(m.detection, "code_far_from_survey")
         for d in group[1:]:
-            d.residual_m = d.dz_m = None
+            d.residual_m = None
             add_reason(d, "duplicate")
 
     placed = [d for d in plain if d.projected is not None]
@@ -252,7 +248,7 @@ def _image(dets: List[Detection], points: Sequence[SurveyPoint], by_name: Dict[s
     for i, d in enumerate(placed):
         if i in assigned:
             continue
-        d.gcp_name, d.residual_m, d.dz_m = None, None, None
+        d.gcp_name, d.residual_m = None, None
         if id(d) in rivals_seen:
             continue
         if len(matched_xy) and np.hypot(*(matched_xy - np.asarray(d.projected)).T).min() <= dup_radius:
@@ -272,7 +268,7 @@ def associate(
 ) -> Association:
     """Tie ``detections`` (gated, in ``survey.crs``) to the surveyed points; see the module docstring.
 
-    Sets ``gcp_name``, ``residual_m``, ``dz_m`` and the review reasons of the records in place
+    Sets ``gcp_name``, ``residual_m`` and the review reasons of the records in place
     and returns the :class:`Association` (matches in the order of ``detections``, surveyed
     points found nowhere, unmatched detections). Raises :class:`CrsError` when a detection's
     target CRS is not the survey's and :class:`InputError` for a parameter out of range.

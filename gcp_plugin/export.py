@@ -18,7 +18,7 @@ from .records import Detection
 
 CSV_FIELDS = (
     "image_path", "pixel_x", "pixel_y", "projected_x", "projected_y", "target_crs",
-    "lon", "lat", "confidence", "scale", "template", "gcp_name", "residual_m", "dz_m",
+    "lon", "lat", "confidence", "scale", "template", "gcp_name", "residual_m",
     "status", "reason",
 )
 
@@ -26,7 +26,7 @@ _FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
 
 # Cells the engine formats from numbers: never a formula, so a minus sign stays a minus sign.
 NUMERIC_FIELDS = frozenset((
-    "pixel_x", "pixel_y", "projected_x", "projected_y", "lon", "lat", "confidence", "scale", "residual_m", "dz_m",
+    "pixel_x", "pixel_y", "projected_x", "projected_y", "lon", "lat", "confidence", "scale", "residual_m",
 ))
 
 
@@ -65,7 +65,6 @@ def csv_row(d: Detection) -> dict:
         "template": d.template,
         "gcp_name": d.gcp_name,
         "residual_m": _fmt(d.residual_m, 4),
-        "dz_m": _fmt(d.dz_m, 4),
         "status": d.status,
         "reason": d.reason,
     }

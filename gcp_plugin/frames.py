@@ -1010,7 +1010,7 @@ class FramesResult:
         from .associate import Association, Match
 
         points = self.local_survey.by_name()
-        matches = [Match(points[d.gcp_name], d, None, None, None, None, d.marker_id is not None)
+        matches = [Match(points[d.gcp_name], d, None, None, None, d.marker_id is not None)
                    for d in self.observations]
         seen = {d.gcp_name for d in self.exported}
         return Association(matches=matches, missing=[p for p in self.local_survey.points if p.name not in seen],

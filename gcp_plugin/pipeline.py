@@ -661,7 +661,7 @@ def tie_to_survey(result: RunResult, control: ControlParams) -> None:
     """Read the survey (or take ``control.survey``), move it into the run's target CRS and
     associate it with the detections.
 
-    Sets ``gcp_name``, ``residual_m``, ``dz_m`` and review reasons on the records in place; the
+    Sets ``gcp_name``, ``residual_m`` and review reasons on the records in place; the
     records without a map position (no georeference) take no part and stay in review.
     """
     from .associate import associate

@@ -66,12 +66,9 @@ class Detection:
     target_crs: Optional[str] = None
     # The ID a coded-target detector read (matched against survey point names); None for plain targets.
     marker_id: Optional[str] = None
-    # Height of the marker (e.g. sampled from a DSM); an orthophoto gives none, so dz_m stays None.
-    height_m: Optional[float] = None
     gcp_name: Optional[str] = None
     surveyed: Optional[Tuple[float, float, Optional[float]]] = None  # the tied survey point, target CRS
-    residual_m: Optional[float] = None
-    dz_m: Optional[float] = None
+    residual_m: Optional[float] = None  # horizontal: no detection measures a height, so there is no dz
     status: str = REVIEW
     reason: Optional[str] = None
     reasons: List[str] = field(default_factory=list)

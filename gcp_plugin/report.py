@@ -5,8 +5,9 @@ target CRS): RMSE x, y and radial, mean and max radial error, the mean offset (b
 NSSDA horizontal accuracy at 95 % confidence, 1.7308 x RMSE_r (FGDC-STD-007.3-1998). That
 factor assumes RMSE_x and RMSE_y are about equal; ``nssda_assumption_holds`` says whether
 RMSE_min / RMSE_max >= 0.6, the standard's own test, and ``notes`` say when it fails or when
-fewer than 20 points were used (the standard's minimum). With heights on both sides the
-vertical RMSE and NSSDA 1.9600 x RMSE_z are given too.
+fewer than 20 points were used (the standard's minimum). There is no vertical accuracy: no
+detection measures a target's height (an orthophoto has none; a raw frame's ground position is
+taken at the surveyed height), and a vertical statistic from nothing would be a stub.
 
 Which matches count: every match with a horizontal residual whose identity is not in doubt
 (:data:`DOUBTFUL_IDENTITY`). Matches that exceed the residual budget *do* count, so the report
@@ -31,7 +32,6 @@ from .atomic import atomic_open
 from .errors import GcpError, OutputError
 
 NSSDA_HORIZONTAL_95 = 1.7308
-NSSDA_VERTICAL_95 = 1.9600
 NSSDA_MIN_RATIO = 0.6
 NSSDA_MIN_POINTS = 20
 # A match with one of these reasons has an uncertain identity: its residual says nothing about accuracy.
@@ -52,8 +52,7 @@ def accuracy_stats(matches: Sequence) -> Dict[str, object]:
     stats: Dict[str, object] = {
         "points": len(used), "rmse_x_m": None, "rmse_y_m": None, "rmse_r_m": None, "mean_error_m": None,
         "max_error_m": None, "mean_dx_m": None, "mean_dy_m": None, "nssda_horizontal_95_m": None,
-        "nssda_rmse_ratio": None, "nssda_assumption_holds": None, "vertical_points": 0, "rmse_z_m": None,
-        "mean_dz_m": None, "nssda_vertical_95_m": None, "notes": [],
+        "nssda_rmse_ratio": None, "nssda_assumption_holds": None, "notes": [],
     }
     notes: List[str] = stats["notes"]  # type: ignore[assignment]
     if not used:
@@ -77,13 +76,7 @@ def accuracy_stats(matches: Sequence) -> Dict[str, object]:
         )
     if len(used) < NSSDA_MIN_POINTS:
         notes.append(f"{len(used)} points; the NSSDA asks for at least {NSSDA_MIN_POINTS} check points")
-    dz = np.array([m.dz_m for m in used if m.dz_m is not None], dtype=np.float64)
-    stats["vertical_points"] = int(dz.size)
-    if dz.size:
-        rz = _rms(dz)
-        stats.update(rmse_z_m=rz, mean_dz_m=float(dz.mean()), nssda_vertical_95_m=NSSDA_VERTICAL_95 * rz)
-    else:
-        notes.append("no vertical residual (detections carry no height): vertical accuracy is unknown")
+    notes.append("horizontal accuracy only: no detection measures a target's height")
     return stats
 
 
@@ -97,7 +90,7 @@ def build_report(association, title: str = "GCP accuracy report") -> dict:
             "survey_x": m.point.x, "survey_y": m.point.y, "survey_z": m.point.z,
             "detected_x": d.projected[0] if d.projected is not None else None,
             "detected_y": d.projected[1] if d.projected is not None else None,
-            "dx_m": m.dx_m, "dy_m": m.dy_m, "residual_m": m.residual_m, "dz_m": m.dz_m,
+            "dx_m": m.dx_m, "dy_m": m.dy_m, "residual_m": m.residual_m,
             "by_code": m.by_code, "status": d.status, "reason": d.reason, "used": used_in_statistics(m),
         })
     return {
@@ -256,13 +249,12 @@ _STAT_LABELS = (
     ("points", "points used"), ("rmse_x_m", "RMSE x (m)"), ("rmse_y_m", "RMSE y (m)"), ("rmse_r_m", "RMSE radial (m)"),
     ("mean_error_m", "mean error (m)"), ("max_error_m", "max error (m)"), ("mean_dx_m", "mean dx (m)"),
     ("mean_dy_m", "mean dy (m)"), ("nssda_horizontal_95_m", "NSSDA horizontal 95 % (m) = 1.7308 x RMSE_r"),
-    ("nssda_rmse_ratio", "RMSE_min / RMSE_max"), ("vertical_points", "points with dz"), ("rmse_z_m", "RMSE z (m)"),
-    ("nssda_vertical_95_m", "NSSDA vertical 95 % (m) = 1.9600 x RMSE_z"),
+    ("nssda_rmse_ratio", "RMSE_min / RMSE_max"),
 )
 _POINT_COLUMNS = (
     ("name", "GCP"), ("file", "image"), ("pixel_x", "pixel x"), ("pixel_y", "pixel y"), ("survey_x", "survey x"),
     ("survey_y", "survey y"), ("survey_z", "survey z"), ("dx_m", "dx (m)"), ("dy_m", "dy (m)"),
-    ("residual_m", "residual (m)"), ("dz_m", "dz (m)"), ("status", "status"), ("reason", "reason"), ("used", "used"),
+    ("residual_m", "residual (m)"), ("status", "status"), ("reason", "reason"), ("used", "used"),
 )
 
 

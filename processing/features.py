@@ -46,7 +46,6 @@ FIELD_SPECS = (
     ("survey_y", "float", lambda d: d.surveyed[1] if d.surveyed else None),
     ("survey_z", "float", lambda d: d.surveyed[2] if d.surveyed else None),
     ("residual_m", "float", lambda d: d.residual_m),
-    ("dz_m", "float", lambda d: d.dz_m),
     ("status", "str", lambda d: d.status),
     ("reason", "str", lambda d: d.reason),
     ("accept", "bool", lambda d: None),
@@ -467,7 +466,7 @@ def frame_control_from_layers(observations, review, feedback, labels=("OBSERVATI
                         angle_deg=_attr(feat, "angle_deg"), sigma_px=None if moved else _attr(feat, "sigma_px"),
                         marker_id=_attr(feat, "marker_id"), status=VALIDATED, gcp_name=name,
                         predicted=None if None in pred else (float(pred[0]), float(pred[1])), surveyed=own)
-        matches.append(Match(SurveyPoint(name, own[0], own[1], own[2], 0), det, None, None, None, None,
+        matches.append(Match(SurveyPoint(name, own[0], own[1], own[2], 0), det, None, None, None,
                              det.marker_id is not None))
         dx, dy = _attr(feat, "detected_x"), _attr(feat, "detected_y")
         decisions.append({

@@ -56,7 +56,7 @@ DECISION = ("Your decision", ("accept", "note"))
 ORTHO_GROUPS = (
     DECISION,
     ("Why it is here", ("status", "reason", "gcp_name")),
-    ("Measurement", ("score", "sigma_px", "residual_m", "dz_m", "scale", "angle_deg", "template")),
+    ("Measurement", ("score", "sigma_px", "residual_m", "scale", "angle_deg", "template")),
     ("Position", ("file", "pixel_x", "pixel_y", "projected_x", "projected_y", "lon", "lat", "survey_x", "survey_y",
                   "survey_z", "source_crs", "target_crs")),
 )
@@ -78,7 +78,7 @@ FRAME_EDITABLE = ("accept", "note", "pixel_x", "pixel_y", "gcp_name", "survey_x"
 # Labels in the form and the attribute table (the field names stay what the algorithms read).
 ALIASES = {
     "accept": "Accept as control", "note": "Note", "status": "Status", "reason": "Reason", "reasons": "All reasons",
-    "gcp_name": "GCP", "score": "Score", "sigma_px": "Sigma (px)", "residual_m": "Residual (m)", "dz_m": "dz (m)",
+    "gcp_name": "GCP", "score": "Score", "sigma_px": "Sigma (px)", "residual_m": "Residual (m)",
     "scale": "Scale", "angle_deg": "Angle (°)", "template": "Template", "file": "Raster", "image": "Frame",
     "pixel_x": "Pixel x", "pixel_y": "Pixel y", "detected_x": "Detected x (px)", "detected_y": "Detected y (px)",
     "predicted_x": "Predicted x (px)", "predicted_y": "Predicted y (px)", "offset_px": "Offset from prediction (px)",
@@ -89,7 +89,7 @@ ALIASES = {
 }
 # Decimals of the read-only measurements (an editable number keeps its plain editor: a rounding spin box
 # would write its rounded value back).
-PRECISION = {"score": 3, "sigma_px": 3, "residual_m": 3, "dz_m": 3, "scale": 3, "angle_deg": 1, "pixel_x": 2,
+PRECISION = {"score": 3, "sigma_px": 3, "residual_m": 3, "scale": 3, "angle_deg": 1, "pixel_x": 2,
              "pixel_y": 2, "detected_x": 2, "detected_y": 2, "predicted_x": 2, "predicted_y": 2, "offset_px": 2,
              "projected_x": 3, "projected_y": 3, "lon": 7, "lat": 7, "survey_x": 3, "survey_y": 3, "survey_z": 3}
 CHECKBOX = ("CheckBox", {"CheckedState": "", "UncheckedState": "", "TextDisplayMethod": 0})

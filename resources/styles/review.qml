@@ -1,122 +1,122 @@
 <!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>
-<qgis maxScale="0" labelsEnabled="1" simplifyDrawingHints="1" styleCategories="AllStyleCategories" symbologyReferenceScale="-1" simplifyAlgorithm="0" simplifyMaxScale="1" readOnly="0" simplifyDrawingTol="1" simplifyLocal="1" hasScaleBasedVisibilityFlag="0" minScale="100000000" version="3.22.16-Białowieża">
+<qgis simplifyDrawingTol="1" simplifyAlgorithm="0" simplifyMaxScale="1" maxScale="0" minScale="100000000" simplifyLocal="1" hasScaleBasedVisibilityFlag="0" readOnly="0" styleCategories="AllStyleCategories" version="3.22.16-Białowieża" symbologyReferenceScale="-1" simplifyDrawingHints="1" labelsEnabled="1">
   <flags>
     <Identifiable>1</Identifiable>
     <Removable>1</Removable>
     <Searchable>1</Searchable>
     <Private>0</Private>
   </flags>
-  <temporal startExpression="" endField="" durationField="" startField="" accumulate="0" enabled="0" fixedDuration="0" endExpression="" mode="0" durationUnit="min" limitMode="0">
+  <temporal limitMode="0" endField="" startField="" mode="0" accumulate="0" endExpression="" durationField="" durationUnit="min" startExpression="" fixedDuration="0" enabled="0">
     <fixedRange>
       <start></start>
       <end></end>
     </fixedRange>
   </temporal>
-  <renderer-v2 forceraster="0" type="singleSymbol" referencescale="-1" symbollevels="0" enableorderby="0">
+  <renderer-v2 enableorderby="0" referencescale="-1" forceraster="0" symbollevels="0" type="singleSymbol">
     <symbols>
-      <symbol clip_to_extent="1" type="marker" name="0" force_rhr="0" alpha="1">
+      <symbol alpha="1" force_rhr="0" name="0" clip_to_extent="1" type="marker">
         <data_defined_properties>
           <Option type="Map">
-            <Option value="" type="QString" name="name"/>
+            <Option value="" name="name" type="QString"/>
             <Option name="properties"/>
-            <Option value="collection" type="QString" name="type"/>
+            <Option value="collection" name="type" type="QString"/>
           </Option>
         </data_defined_properties>
-        <layer locked="0" pass="0" enabled="1" class="SimpleMarker">
+        <layer class="SimpleMarker" locked="0" pass="0" enabled="1">
           <Option type="Map">
-            <Option value="0" type="QString" name="angle"/>
-            <Option value="square" type="QString" name="cap_style"/>
-            <Option value="0,0,0,0" type="QString" name="color"/>
-            <Option value="1" type="QString" name="horizontal_anchor_point"/>
-            <Option value="bevel" type="QString" name="joinstyle"/>
-            <Option value="circle" type="QString" name="name"/>
-            <Option value="0,0" type="QString" name="offset"/>
-            <Option value="3x:0,0,0,0,0,0" type="QString" name="offset_map_unit_scale"/>
-            <Option value="MM" type="QString" name="offset_unit"/>
-            <Option value="215,25,28,255" type="QString" name="outline_color"/>
-            <Option value="solid" type="QString" name="outline_style"/>
-            <Option value="0.6" type="QString" name="outline_width"/>
-            <Option value="3x:0,0,0,0,0,0" type="QString" name="outline_width_map_unit_scale"/>
-            <Option value="MM" type="QString" name="outline_width_unit"/>
-            <Option value="diameter" type="QString" name="scale_method"/>
-            <Option value="4" type="QString" name="size"/>
-            <Option value="3x:0,0,0,0,0,0" type="QString" name="size_map_unit_scale"/>
-            <Option value="MM" type="QString" name="size_unit"/>
-            <Option value="1" type="QString" name="vertical_anchor_point"/>
+            <Option value="0" name="angle" type="QString"/>
+            <Option value="square" name="cap_style" type="QString"/>
+            <Option value="0,0,0,0" name="color" type="QString"/>
+            <Option value="1" name="horizontal_anchor_point" type="QString"/>
+            <Option value="bevel" name="joinstyle" type="QString"/>
+            <Option value="circle" name="name" type="QString"/>
+            <Option value="0,0" name="offset" type="QString"/>
+            <Option value="3x:0,0,0,0,0,0" name="offset_map_unit_scale" type="QString"/>
+            <Option value="MM" name="offset_unit" type="QString"/>
+            <Option value="215,25,28,255" name="outline_color" type="QString"/>
+            <Option value="solid" name="outline_style" type="QString"/>
+            <Option value="0.6" name="outline_width" type="QString"/>
+            <Option value="3x:0,0,0,0,0,0" name="outline_width_map_unit_scale" type="QString"/>
+            <Option value="MM" name="outline_width_unit" type="QString"/>
+            <Option value="diameter" name="scale_method" type="QString"/>
+            <Option value="4" name="size" type="QString"/>
+            <Option value="3x:0,0,0,0,0,0" name="size_map_unit_scale" type="QString"/>
+            <Option value="MM" name="size_unit" type="QString"/>
+            <Option value="1" name="vertical_anchor_point" type="QString"/>
           </Option>
-          <prop v="0" k="angle"/>
-          <prop v="square" k="cap_style"/>
-          <prop v="0,0,0,0" k="color"/>
-          <prop v="1" k="horizontal_anchor_point"/>
-          <prop v="bevel" k="joinstyle"/>
-          <prop v="circle" k="name"/>
-          <prop v="0,0" k="offset"/>
-          <prop v="3x:0,0,0,0,0,0" k="offset_map_unit_scale"/>
-          <prop v="MM" k="offset_unit"/>
-          <prop v="215,25,28,255" k="outline_color"/>
-          <prop v="solid" k="outline_style"/>
-          <prop v="0.6" k="outline_width"/>
-          <prop v="3x:0,0,0,0,0,0" k="outline_width_map_unit_scale"/>
-          <prop v="MM" k="outline_width_unit"/>
-          <prop v="diameter" k="scale_method"/>
-          <prop v="4" k="size"/>
-          <prop v="3x:0,0,0,0,0,0" k="size_map_unit_scale"/>
-          <prop v="MM" k="size_unit"/>
-          <prop v="1" k="vertical_anchor_point"/>
+          <prop k="angle" v="0"/>
+          <prop k="cap_style" v="square"/>
+          <prop k="color" v="0,0,0,0"/>
+          <prop k="horizontal_anchor_point" v="1"/>
+          <prop k="joinstyle" v="bevel"/>
+          <prop k="name" v="circle"/>
+          <prop k="offset" v="0,0"/>
+          <prop k="offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
+          <prop k="offset_unit" v="MM"/>
+          <prop k="outline_color" v="215,25,28,255"/>
+          <prop k="outline_style" v="solid"/>
+          <prop k="outline_width" v="0.6"/>
+          <prop k="outline_width_map_unit_scale" v="3x:0,0,0,0,0,0"/>
+          <prop k="outline_width_unit" v="MM"/>
+          <prop k="scale_method" v="diameter"/>
+          <prop k="size" v="4"/>
+          <prop k="size_map_unit_scale" v="3x:0,0,0,0,0,0"/>
+          <prop k="size_unit" v="MM"/>
+          <prop k="vertical_anchor_point" v="1"/>
           <data_defined_properties>
             <Option type="Map">
-              <Option value="" type="QString" name="name"/>
+              <Option value="" name="name" type="QString"/>
               <Option name="properties"/>
-              <Option value="collection" type="QString" name="type"/>
+              <Option value="collection" name="type" type="QString"/>
             </Option>
           </data_defined_properties>
         </layer>
-        <layer locked="0" pass="0" enabled="1" class="SimpleMarker">
+        <layer class="SimpleMarker" locked="0" pass="0" enabled="1">
           <Option type="Map">
-            <Option value="0" type="QString" name="angle"/>
-            <Option value="square" type="QString" name="cap_style"/>
-            <Option value="215,25,28,255" type="QString" name="color"/>
-            <Option value="1" type="QString" name="horizontal_anchor_point"/>
-            <Option value="bevel" type="QString" name="joinstyle"/>
-            <Option value="cross" type="QString" name="name"/>
-            <Option value="0,0" type="QString" name="offset"/>
-            <Option value="3x:0,0,0,0,0,0" type="QString" name="offset_map_unit_scale"/>
-            <Option value="MM" type="QString" name="offset_unit"/>
-            <Option value="215,25,28,255" type="QString" name="outline_color"/>
-            <Option value="solid" type="QString" name="outline_style"/>
-            <Option value="0.4" type="QString" name="outline_width"/>
-            <Option value="3x:0,0,0,0,0,0" type="QString" name="outline_width_map_unit_scale"/>
-            <Option value="MM" type="QString" name="outline_width_unit"/>
-            <Option value="diameter" type="QString" name="scale_method"/>
-            <Option value="6" type="QString" name="size"/>
-            <Option value="3x:0,0,0,0,0,0" type="QString" name="size_map_unit_scale"/>
-            <Option value="MM" type="QString" name="size_unit"/>
-            <Option value="1" type="QString" name="vertical_anchor_point"/>
+            <Option value="0" name="angle" type="QString"/>
+            <Option value="square" name="cap_style" type="QString"/>
+            <Option value="215,25,28,255" name="color" type="QString"/>
+            <Option value="1" name="horizontal_anchor_point" type="QString"/>
+            <Option value="bevel" name="joinstyle" type="QString"/>
+            <Option value="cross" name="name" type="QString"/>
+            <Option value="0,0" name="offset" type="QString"/>
+            <Option value="3x:0,0,0,0,0,0" name="offset_map_unit_scale" type="QString"/>
+            <Option value="MM" name="offset_unit" type="QString"/>
+            <Option value="215,25,28,255" name="outline_color" type="QString"/>
+            <Option value="solid" name="outline_style" type="QString"/>
+            <Option value="0.4" name="outline_width" type="QString"/>
+            <Option value="3x:0,0,0,0,0,0" name="outline_width_map_unit_scale" type="QString"/>
+            <Option value="MM" name="outline_width_unit" type="QString"/>
+            <Option value="diameter" name="scale_method" type="QString"/>
+            <Option value="6" name="size" type="QString"/>
+            <Option value="3x:0,0,0,0,0,0" name="size_map_unit_scale" type="QString"/>
+            <Option value="MM" name="size_unit" type="QString"/>
+            <Option value="1" name="vertical_anchor_point" type="QString"/>
           </Option>
-          <prop v="0" k="angle"/>
-          <prop v="square" k="cap_style"/>
-          <prop v="215,25,28,255" k="color"/>
-          <prop v="1" k="horizontal_anchor_point"/>
-          <prop v="bevel" k="joinstyle"/>
-          <prop v="cross" k="name"/>
-          <prop v="0,0" k="offset"/>
-          <prop v="3x:0,0,0,0,0,0" k="offset_map_unit_scale"/>
-          <prop v="MM" k="offset_unit"/>
-          <prop v="215,25,28,255" k="outline_color"/>
-          <prop v="solid" k="outline_style"/>
-          <prop v="0.4" k="outline_width"/>
-          <prop v="3x:0,0,0,0,0,0" k="outline_width_map_unit_scale"/>
-          <prop v="MM" k="outline_width_unit"/>
-          <prop v="diameter" k="scale_method"/>
-          <prop v="6" k="size"/>
-          <prop v="3x:0,0,0,0,0,0" k="size_map_unit_scale"/>
-          <prop v="MM" k="size_unit"/>
-          <prop v="1" k="vertical_anchor_point"/>
+          <prop k="angle" v="0"/>
+          <prop k="cap_style" v="square"/>
+          <prop k="color" v="215,25,28,255"/>
+          <prop k="horizontal_anchor_point" v="1"/>
+          <prop k="joinstyle" v="bevel"/>
+          <prop k="name" v="cross"/>
+          <prop k="offset" v="0,0"/>
+          <prop k="offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
+          <prop k="offset_unit" v="MM"/>
+          <prop k="outline_color" v="215,25,28,255"/>
+          <prop k="outline_style" v="solid"/>
+          <prop k="outline_width" v="0.4"/>
+          <prop k="outline_width_map_unit_scale" v="3x:0,0,0,0,0,0"/>
+          <prop k="outline_width_unit" v="MM"/>
+          <prop k="scale_method" v="diameter"/>
+          <prop k="size" v="6"/>
+          <prop k="size_map_unit_scale" v="3x:0,0,0,0,0,0"/>
+          <prop k="size_unit" v="MM"/>
+          <prop k="vertical_anchor_point" v="1"/>
           <data_defined_properties>
             <Option type="Map">
-              <Option value="" type="QString" name="name"/>
+              <Option value="" name="name" type="QString"/>
               <Option name="properties"/>
-              <Option value="collection" type="QString" name="type"/>
+              <Option value="collection" name="type" type="QString"/>
             </Option>
           </data_defined_properties>
         </layer>
@@ -127,96 +127,96 @@
   </renderer-v2>
   <labeling type="simple">
     <settings calloutType="simple">
-      <text-style fontSizeMapUnitScale="3x:0,0,0,0,0,0" textOpacity="1" fontFamily="DejaVu LGC Sans" fontStrikeout="0" allowHtml="0" fontSize="9" capitalization="0" textColor="215,25,28,255" fontKerning="1" fieldName="coalesce(&quot;gcp_name&quot; || ': ', '') || represent_value(&quot;reason&quot;)" legendString="Aa" fontSizeUnit="Point" fontUnderline="0" useSubstitutions="0" namedStyle="" textOrientation="horizontal" previewBkgrdColor="255,255,255,255" fontWeight="50" multilineHeight="1" fontWordSpacing="0" fontItalic="0" fontLetterSpacing="0" isExpression="1" blendMode="0">
+      <text-style fontWeight="50" fontLetterSpacing="0" fontWordSpacing="0" allowHtml="0" useSubstitutions="0" fontSize="9" blendMode="0" legendString="Aa" fontStrikeout="0" textColor="215,25,28,255" fontSizeUnit="Point" fontFamily="DejaVu LGC Sans" textOrientation="horizontal" fontSizeMapUnitScale="3x:0,0,0,0,0,0" capitalization="0" fontUnderline="0" previewBkgrdColor="255,255,255,255" fontKerning="1" multilineHeight="1" isExpression="1" textOpacity="1" fontItalic="0" namedStyle="" fieldName="coalesce(&quot;gcp_name&quot; || ': ', '') || represent_value(&quot;reason&quot;)">
         <families/>
-        <text-buffer bufferNoFill="1" bufferColor="255,255,255,255" bufferDraw="1" bufferSizeMapUnitScale="3x:0,0,0,0,0,0" bufferJoinStyle="128" bufferSize="0.80000000000000004" bufferSizeUnits="MM" bufferBlendMode="0" bufferOpacity="1"/>
-        <text-mask maskSizeUnits="MM" maskType="0" maskSize="1.5" maskOpacity="1" maskSizeMapUnitScale="3x:0,0,0,0,0,0" maskJoinStyle="128" maskedSymbolLayers="" maskEnabled="0"/>
-        <background shapeSVGFile="" shapeRotationType="0" shapeBorderColor="128,128,128,255" shapeOpacity="1" shapeRotation="0" shapeOffsetMapUnitScale="3x:0,0,0,0,0,0" shapeSizeUnit="MM" shapeOffsetUnit="MM" shapeJoinStyle="64" shapeBlendMode="0" shapeFillColor="255,255,255,255" shapeSizeX="0" shapeOffsetX="0" shapeSizeMapUnitScale="3x:0,0,0,0,0,0" shapeRadiiY="0" shapeSizeY="0" shapeBorderWidthUnit="MM" shapeSizeType="0" shapeDraw="0" shapeRadiiMapUnitScale="3x:0,0,0,0,0,0" shapeOffsetY="0" shapeBorderWidthMapUnitScale="3x:0,0,0,0,0,0" shapeRadiiX="0" shapeRadiiUnit="MM" shapeType="0" shapeBorderWidth="0">
-          <symbol clip_to_extent="1" type="fill" name="fillSymbol" force_rhr="0" alpha="1">
+        <text-buffer bufferColor="255,255,255,255" bufferSize="0.80000000000000004" bufferSizeUnits="MM" bufferBlendMode="0" bufferOpacity="1" bufferJoinStyle="128" bufferSizeMapUnitScale="3x:0,0,0,0,0,0" bufferDraw="1" bufferNoFill="1"/>
+        <text-mask maskType="0" maskEnabled="0" maskSizeUnits="MM" maskedSymbolLayers="" maskSizeMapUnitScale="3x:0,0,0,0,0,0" maskOpacity="1" maskSize="1.5" maskJoinStyle="128"/>
+        <background shapeRadiiUnit="MM" shapeRadiiY="0" shapeRotation="0" shapeFillColor="255,255,255,255" shapeOffsetX="0" shapeBorderWidthUnit="MM" shapeRadiiX="0" shapeRotationType="0" shapeDraw="0" shapeSizeType="0" shapeBlendMode="0" shapeOffsetY="0" shapeBorderWidthMapUnitScale="3x:0,0,0,0,0,0" shapeOffsetMapUnitScale="3x:0,0,0,0,0,0" shapeSVGFile="" shapeRadiiMapUnitScale="3x:0,0,0,0,0,0" shapeSizeX="0" shapeBorderWidth="0" shapeJoinStyle="64" shapeSizeMapUnitScale="3x:0,0,0,0,0,0" shapeType="0" shapeSizeY="0" shapeBorderColor="128,128,128,255" shapeSizeUnit="MM" shapeOffsetUnit="MM" shapeOpacity="1">
+          <symbol alpha="1" force_rhr="0" name="fillSymbol" clip_to_extent="1" type="fill">
             <data_defined_properties>
               <Option type="Map">
-                <Option value="" type="QString" name="name"/>
+                <Option value="" name="name" type="QString"/>
                 <Option name="properties"/>
-                <Option value="collection" type="QString" name="type"/>
+                <Option value="collection" name="type" type="QString"/>
               </Option>
             </data_defined_properties>
-            <layer locked="0" pass="0" enabled="1" class="SimpleFill">
+            <layer class="SimpleFill" locked="0" pass="0" enabled="1">
               <Option type="Map">
-                <Option value="3x:0,0,0,0,0,0" type="QString" name="border_width_map_unit_scale"/>
-                <Option value="255,255,255,255" type="QString" name="color"/>
-                <Option value="bevel" type="QString" name="joinstyle"/>
-                <Option value="0,0" type="QString" name="offset"/>
-                <Option value="3x:0,0,0,0,0,0" type="QString" name="offset_map_unit_scale"/>
-                <Option value="MM" type="QString" name="offset_unit"/>
-                <Option value="128,128,128,255" type="QString" name="outline_color"/>
-                <Option value="no" type="QString" name="outline_style"/>
-                <Option value="0" type="QString" name="outline_width"/>
-                <Option value="MM" type="QString" name="outline_width_unit"/>
-                <Option value="solid" type="QString" name="style"/>
+                <Option value="3x:0,0,0,0,0,0" name="border_width_map_unit_scale" type="QString"/>
+                <Option value="255,255,255,255" name="color" type="QString"/>
+                <Option value="bevel" name="joinstyle" type="QString"/>
+                <Option value="0,0" name="offset" type="QString"/>
+                <Option value="3x:0,0,0,0,0,0" name="offset_map_unit_scale" type="QString"/>
+                <Option value="MM" name="offset_unit" type="QString"/>
+                <Option value="128,128,128,255" name="outline_color" type="QString"/>
+                <Option value="no" name="outline_style" type="QString"/>
+                <Option value="0" name="outline_width" type="QString"/>
+                <Option value="MM" name="outline_width_unit" type="QString"/>
+                <Option value="solid" name="style" type="QString"/>
               </Option>
-              <prop v="3x:0,0,0,0,0,0" k="border_width_map_unit_scale"/>
-              <prop v="255,255,255,255" k="color"/>
-              <prop v="bevel" k="joinstyle"/>
-              <prop v="0,0" k="offset"/>
-              <prop v="3x:0,0,0,0,0,0" k="offset_map_unit_scale"/>
-              <prop v="MM" k="offset_unit"/>
-              <prop v="128,128,128,255" k="outline_color"/>
-              <prop v="no" k="outline_style"/>
-              <prop v="0" k="outline_width"/>
-              <prop v="MM" k="outline_width_unit"/>
-              <prop v="solid" k="style"/>
+              <prop k="border_width_map_unit_scale" v="3x:0,0,0,0,0,0"/>
+              <prop k="color" v="255,255,255,255"/>
+              <prop k="joinstyle" v="bevel"/>
+              <prop k="offset" v="0,0"/>
+              <prop k="offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
+              <prop k="offset_unit" v="MM"/>
+              <prop k="outline_color" v="128,128,128,255"/>
+              <prop k="outline_style" v="no"/>
+              <prop k="outline_width" v="0"/>
+              <prop k="outline_width_unit" v="MM"/>
+              <prop k="style" v="solid"/>
               <data_defined_properties>
                 <Option type="Map">
-                  <Option value="" type="QString" name="name"/>
+                  <Option value="" name="name" type="QString"/>
                   <Option name="properties"/>
-                  <Option value="collection" type="QString" name="type"/>
+                  <Option value="collection" name="type" type="QString"/>
                 </Option>
               </data_defined_properties>
             </layer>
           </symbol>
         </background>
-        <shadow shadowOffsetDist="1" shadowOffsetMapUnitScale="3x:0,0,0,0,0,0" shadowOffsetUnit="MM" shadowColor="0,0,0,255" shadowRadiusMapUnitScale="3x:0,0,0,0,0,0" shadowUnder="0" shadowOffsetAngle="135" shadowOffsetGlobal="1" shadowRadius="1.5" shadowRadiusUnit="MM" shadowBlendMode="6" shadowRadiusAlphaOnly="0" shadowDraw="0" shadowOpacity="0.69999999999999996" shadowScale="100"/>
+        <shadow shadowRadius="1.5" shadowOffsetGlobal="1" shadowOffsetUnit="MM" shadowRadiusUnit="MM" shadowOffsetAngle="135" shadowColor="0,0,0,255" shadowUnder="0" shadowRadiusMapUnitScale="3x:0,0,0,0,0,0" shadowOpacity="0.69999999999999996" shadowRadiusAlphaOnly="0" shadowScale="100" shadowBlendMode="6" shadowOffsetDist="1" shadowDraw="0" shadowOffsetMapUnitScale="3x:0,0,0,0,0,0"/>
         <dd_properties>
           <Option type="Map">
-            <Option value="" type="QString" name="name"/>
+            <Option value="" name="name" type="QString"/>
             <Option name="properties"/>
-            <Option value="collection" type="QString" name="type"/>
+            <Option value="collection" name="type" type="QString"/>
           </Option>
         </dd_properties>
         <substitutions/>
       </text-style>
-      <text-format wrapChar="" multilineAlign="3" reverseDirectionSymbol="0" autoWrapLength="0" decimals="3" leftDirectionSymbol="&lt;" placeDirectionSymbol="0" plussign="0" addDirectionSymbol="0" rightDirectionSymbol=">" useMaxLineLengthForAutoWrap="1" formatNumbers="0"/>
-      <placement priority="5" repeatDistanceMapUnitScale="3x:0,0,0,0,0,0" placement="0" lineAnchorPercent="0.5" polygonPlacementFlags="2" distMapUnitScale="3x:0,0,0,0,0,0" overrunDistance="0" fitInPolygonOnly="0" repeatDistanceUnits="MM" repeatDistance="0" predefinedPositionOrder="TR,TL,BR,BL,R,L,TSR,BSR" geometryGenerator="" dist="0" overrunDistanceMapUnitScale="3x:0,0,0,0,0,0" quadOffset="4" geometryGeneratorType="PointGeometry" centroidInside="0" distUnits="MM" offsetUnits="MM" lineAnchorType="0" offsetType="0" layerType="UnknownGeometry" rotationUnit="AngleDegrees" maxCurvedCharAngleOut="-25" overrunDistanceUnit="MM" rotationAngle="0" maxCurvedCharAngleIn="25" xOffset="0" yOffset="0" placementFlags="10" lineAnchorClipping="0" geometryGeneratorEnabled="0" labelOffsetMapUnitScale="3x:0,0,0,0,0,0" centroidWhole="0" preserveRotation="1"/>
-      <rendering scaleVisibility="0" fontLimitPixelSize="0" limitNumLabels="0" obstacleFactor="1" maxNumLabels="2000" labelPerPart="0" displayAll="0" upsidedownLabels="0" scaleMin="0" minFeatureSize="0" zIndex="0" scaleMax="0" unplacedVisibility="0" obstacle="1" obstacleType="1" fontMaxPixelSize="10000" fontMinPixelSize="0" drawLabels="1" mergeLines="0"/>
+      <text-format autoWrapLength="0" reverseDirectionSymbol="0" multilineAlign="3" leftDirectionSymbol="&lt;" rightDirectionSymbol=">" decimals="3" wrapChar="" useMaxLineLengthForAutoWrap="1" addDirectionSymbol="0" formatNumbers="0" placeDirectionSymbol="0" plussign="0"/>
+      <placement dist="0" predefinedPositionOrder="TR,TL,BR,BL,R,L,TSR,BSR" centroidInside="0" overrunDistanceUnit="MM" geometryGeneratorEnabled="0" polygonPlacementFlags="2" fitInPolygonOnly="0" repeatDistanceUnits="MM" overrunDistance="0" layerType="UnknownGeometry" labelOffsetMapUnitScale="3x:0,0,0,0,0,0" priority="5" offsetType="0" maxCurvedCharAngleIn="25" preserveRotation="1" quadOffset="4" overrunDistanceMapUnitScale="3x:0,0,0,0,0,0" geometryGenerator="" distUnits="MM" geometryGeneratorType="PointGeometry" xOffset="0" lineAnchorPercent="0.5" yOffset="0" maxCurvedCharAngleOut="-25" centroidWhole="0" repeatDistanceMapUnitScale="3x:0,0,0,0,0,0" lineAnchorClipping="0" placement="0" rotationAngle="0" rotationUnit="AngleDegrees" lineAnchorType="0" placementFlags="10" distMapUnitScale="3x:0,0,0,0,0,0" offsetUnits="MM" repeatDistance="0"/>
+      <rendering displayAll="0" scaleVisibility="0" upsidedownLabels="0" fontMaxPixelSize="10000" mergeLines="0" scaleMin="0" minFeatureSize="0" obstacle="1" zIndex="0" unplacedVisibility="0" maxNumLabels="2000" obstacleType="1" fontMinPixelSize="0" drawLabels="1" labelPerPart="0" fontLimitPixelSize="0" obstacleFactor="1" scaleMax="0" limitNumLabels="0"/>
       <dd_properties>
         <Option type="Map">
-          <Option value="" type="QString" name="name"/>
+          <Option value="" name="name" type="QString"/>
           <Option name="properties"/>
-          <Option value="collection" type="QString" name="type"/>
+          <Option value="collection" name="type" type="QString"/>
         </Option>
       </dd_properties>
       <callout type="simple">
         <Option type="Map">
-          <Option value="pole_of_inaccessibility" type="QString" name="anchorPoint"/>
-          <Option value="0" type="int" name="blendMode"/>
-          <Option type="Map" name="ddProperties">
-            <Option value="" type="QString" name="name"/>
+          <Option value="pole_of_inaccessibility" name="anchorPoint" type="QString"/>
+          <Option value="0" name="blendMode" type="int"/>
+          <Option name="ddProperties" type="Map">
+            <Option value="" name="name" type="QString"/>
             <Option name="properties"/>
-            <Option value="collection" type="QString" name="type"/>
+            <Option value="collection" name="type" type="QString"/>
           </Option>
-          <Option value="false" type="bool" name="drawToAllParts"/>
-          <Option value="0" type="QString" name="enabled"/>
-          <Option value="point_on_exterior" type="QString" name="labelAnchorPoint"/>
-          <Option value="&lt;symbol clip_to_extent=&quot;1&quot; type=&quot;line&quot; name=&quot;symbol&quot; force_rhr=&quot;0&quot; alpha=&quot;1&quot;>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;layer locked=&quot;0&quot; pass=&quot;0&quot; enabled=&quot;1&quot; class=&quot;SimpleLine&quot;>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;align_dash_pattern&quot;/>&lt;Option value=&quot;square&quot; type=&quot;QString&quot; name=&quot;capstyle&quot;/>&lt;Option value=&quot;5;2&quot; type=&quot;QString&quot; name=&quot;customdash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;customdash_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;customdash_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;draw_inside_polygon&quot;/>&lt;Option value=&quot;bevel&quot; type=&quot;QString&quot; name=&quot;joinstyle&quot;/>&lt;Option value=&quot;60,60,60,255&quot; type=&quot;QString&quot; name=&quot;line_color&quot;/>&lt;Option value=&quot;solid&quot; type=&quot;QString&quot; name=&quot;line_style&quot;/>&lt;Option value=&quot;0.3&quot; type=&quot;QString&quot; name=&quot;line_width&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;line_width_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;ring_filter&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;use_custom_dash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;width_map_unit_scale&quot;/>&lt;/Option>&lt;prop v=&quot;0&quot; k=&quot;align_dash_pattern&quot;/>&lt;prop v=&quot;square&quot; k=&quot;capstyle&quot;/>&lt;prop v=&quot;5;2&quot; k=&quot;customdash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;customdash_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;customdash_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;dash_pattern_offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;dash_pattern_offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;draw_inside_polygon&quot;/>&lt;prop v=&quot;bevel&quot; k=&quot;joinstyle&quot;/>&lt;prop v=&quot;60,60,60,255&quot; k=&quot;line_color&quot;/>&lt;prop v=&quot;solid&quot; k=&quot;line_style&quot;/>&lt;prop v=&quot;0.3&quot; k=&quot;line_width&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;line_width_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;ring_filter&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_end&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_end_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_start&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_start_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;prop v=&quot;0&quot; k=&quot;use_custom_dash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;width_map_unit_scale&quot;/>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;/layer>&lt;/symbol>" type="QString" name="lineSymbol"/>
-          <Option value="0" type="double" name="minLength"/>
-          <Option value="3x:0,0,0,0,0,0" type="QString" name="minLengthMapUnitScale"/>
-          <Option value="MM" type="QString" name="minLengthUnit"/>
-          <Option value="0" type="double" name="offsetFromAnchor"/>
-          <Option value="3x:0,0,0,0,0,0" type="QString" name="offsetFromAnchorMapUnitScale"/>
-          <Option value="MM" type="QString" name="offsetFromAnchorUnit"/>
-          <Option value="0" type="double" name="offsetFromLabel"/>
-          <Option value="3x:0,0,0,0,0,0" type="QString" name="offsetFromLabelMapUnitScale"/>
-          <Option value="MM" type="QString" name="offsetFromLabelUnit"/>
+          <Option value="false" name="drawToAllParts" type="bool"/>
+          <Option value="0" name="enabled" type="QString"/>
+          <Option value="point_on_exterior" name="labelAnchorPoint" type="QString"/>
+          <Option value="&lt;symbol alpha=&quot;1&quot; force_rhr=&quot;0&quot; name=&quot;symbol&quot; clip_to_extent=&quot;1&quot; type=&quot;line&quot;>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; name=&quot;name&quot; type=&quot;QString&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; name=&quot;type&quot; type=&quot;QString&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;layer class=&quot;SimpleLine&quot; locked=&quot;0&quot; pass=&quot;0&quot; enabled=&quot;1&quot;>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;0&quot; name=&quot;align_dash_pattern&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;square&quot; name=&quot;capstyle&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;5;2&quot; name=&quot;customdash&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;customdash_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;customdash_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;dash_pattern_offset&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;dash_pattern_offset_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;dash_pattern_offset_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;draw_inside_polygon&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;bevel&quot; name=&quot;joinstyle&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;60,60,60,255&quot; name=&quot;line_color&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;solid&quot; name=&quot;line_style&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0.3&quot; name=&quot;line_width&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;line_width_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;offset&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;offset_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;offset_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;ring_filter&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;trim_distance_end&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;trim_distance_end_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;trim_distance_end_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;trim_distance_start&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;trim_distance_start_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;trim_distance_start_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;tweak_dash_pattern_on_corners&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;use_custom_dash&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;width_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;/Option>&lt;prop k=&quot;align_dash_pattern&quot; v=&quot;0&quot;/>&lt;prop k=&quot;capstyle&quot; v=&quot;square&quot;/>&lt;prop k=&quot;customdash&quot; v=&quot;5;2&quot;/>&lt;prop k=&quot;customdash_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;customdash_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;dash_pattern_offset&quot; v=&quot;0&quot;/>&lt;prop k=&quot;dash_pattern_offset_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;dash_pattern_offset_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;draw_inside_polygon&quot; v=&quot;0&quot;/>&lt;prop k=&quot;joinstyle&quot; v=&quot;bevel&quot;/>&lt;prop k=&quot;line_color&quot; v=&quot;60,60,60,255&quot;/>&lt;prop k=&quot;line_style&quot; v=&quot;solid&quot;/>&lt;prop k=&quot;line_width&quot; v=&quot;0.3&quot;/>&lt;prop k=&quot;line_width_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;offset&quot; v=&quot;0&quot;/>&lt;prop k=&quot;offset_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;offset_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;ring_filter&quot; v=&quot;0&quot;/>&lt;prop k=&quot;trim_distance_end&quot; v=&quot;0&quot;/>&lt;prop k=&quot;trim_distance_end_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;trim_distance_end_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;trim_distance_start&quot; v=&quot;0&quot;/>&lt;prop k=&quot;trim_distance_start_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;trim_distance_start_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;tweak_dash_pattern_on_corners&quot; v=&quot;0&quot;/>&lt;prop k=&quot;use_custom_dash&quot; v=&quot;0&quot;/>&lt;prop k=&quot;width_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; name=&quot;name&quot; type=&quot;QString&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; name=&quot;type&quot; type=&quot;QString&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;/layer>&lt;/symbol>" name="lineSymbol" type="QString"/>
+          <Option value="0" name="minLength" type="double"/>
+          <Option value="3x:0,0,0,0,0,0" name="minLengthMapUnitScale" type="QString"/>
+          <Option value="MM" name="minLengthUnit" type="QString"/>
+          <Option value="0" name="offsetFromAnchor" type="double"/>
+          <Option value="3x:0,0,0,0,0,0" name="offsetFromAnchorMapUnitScale" type="QString"/>
+          <Option value="MM" name="offsetFromAnchorUnit" type="QString"/>
+          <Option value="0" name="offsetFromLabel" type="double"/>
+          <Option value="3x:0,0,0,0,0,0" name="offsetFromLabelMapUnitScale" type="QString"/>
+          <Option value="MM" name="offsetFromLabelUnit" type="QString"/>
         </Option>
       </callout>
     </settings>
@@ -227,13 +227,13 @@
   <blendMode>0</blendMode>
   <featureBlendMode>0</featureBlendMode>
   <layerOpacity>1</layerOpacity>
-  <geometryOptions geometryPrecision="0" removeDuplicateNodes="0">
+  <geometryOptions removeDuplicateNodes="0" geometryPrecision="0">
     <activeChecks type="StringList">
       <Option value="" type="QString"/>
     </activeChecks>
     <checkConfiguration/>
   </geometryOptions>
-  <legend type="default-vector" showLabelLegend="0"/>
+  <legend showLabelLegend="0" type="default-vector"/>
   <referencedLayers/>
   <fieldConfiguration>
     <field name="file" configurationFlags="None">
@@ -247,12 +247,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="2" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="2" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -261,12 +261,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="2" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="2" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -275,12 +275,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="3" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -289,12 +289,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="3" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -303,12 +303,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="7" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="7" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -317,12 +317,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="7" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="7" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -331,12 +331,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="3" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -345,12 +345,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="3" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -359,12 +359,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="1" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="1" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -373,12 +373,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="3" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -415,12 +415,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="3" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -429,12 +429,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="3" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -443,12 +443,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="3" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -457,26 +457,12 @@
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
-          </Option>
-        </config>
-      </editWidget>
-    </field>
-    <field name="dz_m" configurationFlags="None">
-      <editWidget type="Range">
-        <config>
-          <Option type="Map">
-            <Option value="true" type="bool" name="AllowNull"/>
-            <Option value="1e+15" type="double" name="Max"/>
-            <Option value="-1e+15" type="double" name="Min"/>
-            <Option value="3" type="int" name="Precision"/>
-            <Option value="1" type="double" name="Step"/>
-            <Option value="SpinBox" type="QString" name="Style"/>
+            <Option value="true" name="AllowNull" type="bool"/>
+            <Option value="1e+15" name="Max" type="double"/>
+            <Option value="-1e+15" name="Min" type="double"/>
+            <Option value="3" name="Precision" type="int"/>
+            <Option value="1" name="Step" type="double"/>
+            <Option value="SpinBox" name="Style" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -492,51 +478,51 @@
       <editWidget type="ValueMap">
         <config>
           <Option type="Map">
-            <Option type="List" name="map">
+            <Option name="map" type="List">
               <Option type="Map">
-                <Option value="no_georeference" type="QString" name="Raster without georeference"/>
+                <Option value="no_georeference" name="Raster without georeference" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="nodata" type="QString" name="Target touches empty pixels"/>
+                <Option value="nodata" name="Target touches empty pixels" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="out_of_crs_area" type="QString" name="Outside the CRS's area of use"/>
+                <Option value="out_of_crs_area" name="Outside the CRS's area of use" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="outside_aoi" type="QString" name="Outside the area of interest"/>
+                <Option value="outside_aoi" name="Outside the area of interest" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="low_confidence" type="QString" name="Weak or uncertain match"/>
+                <Option value="low_confidence" name="Weak or uncertain match" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="ambiguous" type="QString" name="Could be another target type"/>
+                <Option value="ambiguous" name="Could be another target type" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="duplicate" type="QString" name="Second hit on one target"/>
+                <Option value="duplicate" name="Second hit on one target" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="unmatched_detection" type="QString" name="No surveyed point nearby"/>
+                <Option value="unmatched_detection" name="No surveyed point nearby" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="code_far_from_survey" type="QString" name="Code names a distant GCP"/>
+                <Option value="code_far_from_survey" name="Code names a distant GCP" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="ambiguous_match" type="QString" name="Identity uncertain"/>
+                <Option value="ambiguous_match" name="Identity uncertain" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="residual_exceeds_budget" type="QString" name="Too far from its surveyed point"/>
+                <Option value="residual_exceeds_budget" name="Too far from its surveyed point" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="frame_fit_outlier" type="QString" name="Disagrees with the frame's other GCPs"/>
+                <Option value="frame_fit_outlier" name="Disagrees with the frame's other GCPs" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="inconsistent_across_frames" type="QString" name="Looks different in other frames"/>
+                <Option value="inconsistent_across_frames" name="Looks different in other frames" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="unassigned_detection" type="QString" name="Target not predicted here"/>
+                <Option value="unassigned_detection" name="Target not predicted here" type="QString"/>
               </Option>
               <Option type="Map">
-                <Option value="unconfirmed_observation" type="QString" name="Seen once, nothing to check it"/>
+                <Option value="unconfirmed_observation" name="Seen once, nothing to check it" type="QString"/>
               </Option>
             </Option>
           </Option>
@@ -547,9 +533,9 @@
       <editWidget type="CheckBox">
         <config>
           <Option type="Map">
-            <Option value="" type="QString" name="CheckedState"/>
-            <Option value="0" type="int" name="TextDisplayMethod"/>
-            <Option value="" type="QString" name="UncheckedState"/>
+            <Option value="" name="CheckedState" type="QString"/>
+            <Option value="0" name="TextDisplayMethod" type="int"/>
+            <Option value="" name="UncheckedState" type="QString"/>
           </Option>
         </config>
       </editWidget>
@@ -563,82 +549,79 @@
     </field>
   </fieldConfiguration>
   <aliases>
-    <alias name="Raster" field="file" index="0"/>
-    <alias name="Pixel x" field="pixel_x" index="1"/>
-    <alias name="Pixel y" field="pixel_y" index="2"/>
-    <alias name="Easting" field="projected_x" index="3"/>
-    <alias name="Northing" field="projected_y" index="4"/>
-    <alias name="Longitude" field="lon" index="5"/>
-    <alias name="Latitude" field="lat" index="6"/>
-    <alias name="Score" field="score" index="7"/>
-    <alias name="Scale" field="scale" index="8"/>
-    <alias name="Angle (°)" field="angle_deg" index="9"/>
-    <alias name="Sigma (px)" field="sigma_px" index="10"/>
-    <alias name="Template" field="template" index="11"/>
-    <alias name="Raster CRS" field="source_crs" index="12"/>
-    <alias name="Target CRS" field="target_crs" index="13"/>
-    <alias name="GCP" field="gcp_name" index="14"/>
-    <alias name="Surveyed x" field="survey_x" index="15"/>
-    <alias name="Surveyed y" field="survey_y" index="16"/>
-    <alias name="Surveyed height" field="survey_z" index="17"/>
-    <alias name="Residual (m)" field="residual_m" index="18"/>
-    <alias name="dz (m)" field="dz_m" index="19"/>
-    <alias name="Status" field="status" index="20"/>
-    <alias name="Reason" field="reason" index="21"/>
-    <alias name="Accept as control" field="accept" index="22"/>
-    <alias name="Note" field="note" index="23"/>
+    <alias name="Raster" index="0" field="file"/>
+    <alias name="Pixel x" index="1" field="pixel_x"/>
+    <alias name="Pixel y" index="2" field="pixel_y"/>
+    <alias name="Easting" index="3" field="projected_x"/>
+    <alias name="Northing" index="4" field="projected_y"/>
+    <alias name="Longitude" index="5" field="lon"/>
+    <alias name="Latitude" index="6" field="lat"/>
+    <alias name="Score" index="7" field="score"/>
+    <alias name="Scale" index="8" field="scale"/>
+    <alias name="Angle (°)" index="9" field="angle_deg"/>
+    <alias name="Sigma (px)" index="10" field="sigma_px"/>
+    <alias name="Template" index="11" field="template"/>
+    <alias name="Raster CRS" index="12" field="source_crs"/>
+    <alias name="Target CRS" index="13" field="target_crs"/>
+    <alias name="GCP" index="14" field="gcp_name"/>
+    <alias name="Surveyed x" index="15" field="survey_x"/>
+    <alias name="Surveyed y" index="16" field="survey_y"/>
+    <alias name="Surveyed height" index="17" field="survey_z"/>
+    <alias name="Residual (m)" index="18" field="residual_m"/>
+    <alias name="Status" index="19" field="status"/>
+    <alias name="Reason" index="20" field="reason"/>
+    <alias name="Accept as control" index="21" field="accept"/>
+    <alias name="Note" index="22" field="note"/>
   </aliases>
   <defaults>
-    <default expression="" applyOnUpdate="0" field="file"/>
-    <default expression="" applyOnUpdate="0" field="pixel_x"/>
-    <default expression="" applyOnUpdate="0" field="pixel_y"/>
-    <default expression="" applyOnUpdate="0" field="projected_x"/>
-    <default expression="" applyOnUpdate="0" field="projected_y"/>
-    <default expression="" applyOnUpdate="0" field="lon"/>
-    <default expression="" applyOnUpdate="0" field="lat"/>
-    <default expression="" applyOnUpdate="0" field="score"/>
-    <default expression="" applyOnUpdate="0" field="scale"/>
-    <default expression="" applyOnUpdate="0" field="angle_deg"/>
-    <default expression="" applyOnUpdate="0" field="sigma_px"/>
-    <default expression="" applyOnUpdate="0" field="template"/>
-    <default expression="" applyOnUpdate="0" field="source_crs"/>
-    <default expression="" applyOnUpdate="0" field="target_crs"/>
-    <default expression="" applyOnUpdate="0" field="gcp_name"/>
-    <default expression="" applyOnUpdate="0" field="survey_x"/>
-    <default expression="" applyOnUpdate="0" field="survey_y"/>
-    <default expression="" applyOnUpdate="0" field="survey_z"/>
-    <default expression="" applyOnUpdate="0" field="residual_m"/>
-    <default expression="" applyOnUpdate="0" field="dz_m"/>
-    <default expression="" applyOnUpdate="0" field="status"/>
-    <default expression="" applyOnUpdate="0" field="reason"/>
-    <default expression="" applyOnUpdate="0" field="accept"/>
-    <default expression="" applyOnUpdate="0" field="note"/>
+    <default applyOnUpdate="0" expression="" field="file"/>
+    <default applyOnUpdate="0" expression="" field="pixel_x"/>
+    <default applyOnUpdate="0" expression="" field="pixel_y"/>
+    <default applyOnUpdate="0" expression="" field="projected_x"/>
+    <default applyOnUpdate="0" expression="" field="projected_y"/>
+    <default applyOnUpdate="0" expression="" field="lon"/>
+    <default applyOnUpdate="0" expression="" field="lat"/>
+    <default applyOnUpdate="0" expression="" field="score"/>
+    <default applyOnUpdate="0" expression="" field="scale"/>
+    <default applyOnUpdate="0" expression="" field="angle_deg"/>
+    <default applyOnUpdate="0" expression="" field="sigma_px"/>
+    <default applyOnUpdate="0" expression="" field="template"/>
+    <default applyOnUpdate="0" expression="" field="source_crs"/>
+    <default applyOnUpdate="0" expression="" field="target_crs"/>
+    <default applyOnUpdate="0" expression="" field="gcp_name"/>
+    <default applyOnUpdate="0" expression="" field="survey_x"/>
+    <default applyOnUpdate="0" expression="" field="survey_y"/>
+    <default applyOnUpdate="0" expression="" field="survey_z"/>
+    <default applyOnUpdate="0" expression="" field="residual_m"/>
+    <default applyOnUpdate="0" expression="" field="status"/>
+    <default applyOnUpdate="0" expression="" field="reason"/>
+    <default applyOnUpdate="0" expression="" field="accept"/>
+    <default applyOnUpdate="0" expression="" field="note"/>
   </defaults>
   <constraints>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="file"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="pixel_x"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="pixel_y"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="projected_x"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="projected_y"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="lon"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="lat"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="score"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="scale"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="angle_deg"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="sigma_px"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="template"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="source_crs"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="target_crs"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="gcp_name"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="survey_x"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="survey_y"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="survey_z"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="residual_m"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="dz_m"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="status"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="reason"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="accept"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="note"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="file" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="pixel_x" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="pixel_y" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="projected_x" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="projected_y" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="lon" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="lat" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="score" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="scale" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="angle_deg" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="sigma_px" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="template" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="source_crs" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="target_crs" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="gcp_name" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="survey_x" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="survey_y" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="survey_z" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="residual_m" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="status" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="reason" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="accept" constraints="0"/>
+    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="note" constraints="0"/>
   </constraints>
   <constraintExpressions>
     <constraint exp="" desc="" field="file"/>
@@ -660,7 +643,6 @@
     <constraint exp="" desc="" field="survey_y"/>
     <constraint exp="" desc="" field="survey_z"/>
     <constraint exp="" desc="" field="residual_m"/>
-    <constraint exp="" desc="" field="dz_m"/>
     <constraint exp="" desc="" field="status"/>
     <constraint exp="" desc="" field="reason"/>
     <constraint exp="" desc="" field="accept"/>
@@ -668,41 +650,40 @@
   </constraintExpressions>
   <expressionfields/>
   <attributeactions>
-    <actionsetting action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;, [% $id %])&#xa;" capture="0" type="1" shortTitle="Review marker" isEnabledOnlyWhenEditable="0" notificationMessage="" name="Review this marker in the GCP review panel" icon="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e01}">
-      <actionScope id="Canvas"/>
+    <actionsetting isEnabledOnlyWhenEditable="0" capture="0" name="Review this marker in the GCP review panel" notificationMessage="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e01}" shortTitle="Review marker" icon="" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;, [% $id %])&#xa;" type="1">
       <actionScope id="Feature"/>
+      <actionScope id="Canvas"/>
     </actionsetting>
-    <actionsetting action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;)&#xa;" capture="0" type="1" shortTitle="Review panel" isEnabledOnlyWhenEditable="0" notificationMessage="" name="Open the GCP review panel on this layer" icon="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e02}">
+    <actionsetting isEnabledOnlyWhenEditable="0" capture="0" name="Open the GCP review panel on this layer" notificationMessage="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e02}" shortTitle="Review panel" icon="" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;)&#xa;" type="1">
       <actionScope id="Layer"/>
     </actionsetting>
   </attributeactions>
-  <attributetableconfig sortExpression="" actionWidgetStyle="dropDown" sortOrder="0">
+  <attributetableconfig actionWidgetStyle="dropDown" sortExpression="" sortOrder="0">
     <columns>
-      <column hidden="0" type="field" name="accept" width="-1"/>
-      <column hidden="0" type="field" name="note" width="200"/>
-      <column hidden="0" type="field" name="gcp_name" width="-1"/>
-      <column hidden="0" type="field" name="status" width="-1"/>
-      <column hidden="0" type="field" name="reason" width="240"/>
-      <column hidden="0" type="field" name="score" width="-1"/>
-      <column hidden="0" type="field" name="sigma_px" width="-1"/>
-      <column hidden="0" type="field" name="residual_m" width="-1"/>
-      <column hidden="0" type="field" name="file" width="200"/>
-      <column hidden="0" type="field" name="pixel_x" width="-1"/>
-      <column hidden="0" type="field" name="pixel_y" width="-1"/>
-      <column hidden="0" type="field" name="projected_x" width="-1"/>
-      <column hidden="0" type="field" name="projected_y" width="-1"/>
-      <column hidden="0" type="field" name="lon" width="-1"/>
-      <column hidden="0" type="field" name="lat" width="-1"/>
-      <column hidden="0" type="field" name="scale" width="-1"/>
-      <column hidden="0" type="field" name="angle_deg" width="-1"/>
-      <column hidden="0" type="field" name="template" width="-1"/>
-      <column hidden="0" type="field" name="source_crs" width="-1"/>
-      <column hidden="0" type="field" name="target_crs" width="-1"/>
-      <column hidden="0" type="field" name="survey_x" width="-1"/>
-      <column hidden="0" type="field" name="survey_y" width="-1"/>
-      <column hidden="0" type="field" name="survey_z" width="-1"/>
-      <column hidden="0" type="field" name="dz_m" width="-1"/>
-      <column hidden="1" type="actions" width="-1"/>
+      <column name="accept" width="-1" hidden="0" type="field"/>
+      <column name="note" width="200" hidden="0" type="field"/>
+      <column name="gcp_name" width="-1" hidden="0" type="field"/>
+      <column name="status" width="-1" hidden="0" type="field"/>
+      <column name="reason" width="240" hidden="0" type="field"/>
+      <column name="score" width="-1" hidden="0" type="field"/>
+      <column name="sigma_px" width="-1" hidden="0" type="field"/>
+      <column name="residual_m" width="-1" hidden="0" type="field"/>
+      <column name="file" width="200" hidden="0" type="field"/>
+      <column name="pixel_x" width="-1" hidden="0" type="field"/>
+      <column name="pixel_y" width="-1" hidden="0" type="field"/>
+      <column name="projected_x" width="-1" hidden="0" type="field"/>
+      <column name="projected_y" width="-1" hidden="0" type="field"/>
+      <column name="lon" width="-1" hidden="0" type="field"/>
+      <column name="lat" width="-1" hidden="0" type="field"/>
+      <column name="scale" width="-1" hidden="0" type="field"/>
+      <column name="angle_deg" width="-1" hidden="0" type="field"/>
+      <column name="template" width="-1" hidden="0" type="field"/>
+      <column name="source_crs" width="-1" hidden="0" type="field"/>
+      <column name="target_crs" width="-1" hidden="0" type="field"/>
+      <column name="survey_x" width="-1" hidden="0" type="field"/>
+      <column name="survey_y" width="-1" hidden="0" type="field"/>
+      <column name="survey_z" width="-1" hidden="0" type="field"/>
+      <column width="-1" hidden="1" type="actions"/>
     </columns>
   </attributetableconfig>
   <conditionalstyles>
@@ -718,64 +699,62 @@
   <featformsuppress>0</featformsuppress>
   <editorlayout>tablayout</editorlayout>
   <attributeEditorForm>
-    <attributeEditorContainer showLabel="1" groupBox="1" name="Your decision" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
-      <attributeEditorField showLabel="1" name="accept" index="22"/>
-      <attributeEditorField showLabel="1" name="note" index="23"/>
+    <attributeEditorContainer groupBox="1" columnCount="1" visibilityExpressionEnabled="0" name="Your decision" showLabel="1" visibilityExpression="">
+      <attributeEditorField name="accept" index="21" showLabel="1"/>
+      <attributeEditorField name="note" index="22" showLabel="1"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" groupBox="1" name="Why it is here" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
-      <attributeEditorField showLabel="1" name="status" index="20"/>
-      <attributeEditorField showLabel="1" name="reason" index="21"/>
-      <attributeEditorField showLabel="1" name="gcp_name" index="14"/>
+    <attributeEditorContainer groupBox="1" columnCount="1" visibilityExpressionEnabled="0" name="Why it is here" showLabel="1" visibilityExpression="">
+      <attributeEditorField name="status" index="19" showLabel="1"/>
+      <attributeEditorField name="reason" index="20" showLabel="1"/>
+      <attributeEditorField name="gcp_name" index="14" showLabel="1"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" groupBox="1" name="Measurement" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
-      <attributeEditorField showLabel="1" name="score" index="7"/>
-      <attributeEditorField showLabel="1" name="sigma_px" index="10"/>
-      <attributeEditorField showLabel="1" name="residual_m" index="18"/>
-      <attributeEditorField showLabel="1" name="dz_m" index="19"/>
-      <attributeEditorField showLabel="1" name="scale" index="8"/>
-      <attributeEditorField showLabel="1" name="angle_deg" index="9"/>
-      <attributeEditorField showLabel="1" name="template" index="11"/>
+    <attributeEditorContainer groupBox="1" columnCount="1" visibilityExpressionEnabled="0" name="Measurement" showLabel="1" visibilityExpression="">
+      <attributeEditorField name="score" index="7" showLabel="1"/>
+      <attributeEditorField name="sigma_px" index="10" showLabel="1"/>
+      <attributeEditorField name="residual_m" index="18" showLabel="1"/>
+      <attributeEditorField name="scale" index="8" showLabel="1"/>
+      <attributeEditorField name="angle_deg" index="9" showLabel="1"/>
+      <attributeEditorField name="template" index="11" showLabel="1"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" groupBox="1" name="Position" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
-      <attributeEditorField showLabel="1" name="file" index="0"/>
-      <attributeEditorField showLabel="1" name="pixel_x" index="1"/>
-      <attributeEditorField showLabel="1" name="pixel_y" index="2"/>
-      <attributeEditorField showLabel="1" name="projected_x" index="3"/>
-      <attributeEditorField showLabel="1" name="projected_y" index="4"/>
-      <attributeEditorField showLabel="1" name="lon" index="5"/>
-      <attributeEditorField showLabel="1" name="lat" index="6"/>
-      <attributeEditorField showLabel="1" name="survey_x" index="15"/>
-      <attributeEditorField showLabel="1" name="survey_y" index="16"/>
-      <attributeEditorField showLabel="1" name="survey_z" index="17"/>
-      <attributeEditorField showLabel="1" name="source_crs" index="12"/>
-      <attributeEditorField showLabel="1" name="target_crs" index="13"/>
+    <attributeEditorContainer groupBox="1" columnCount="1" visibilityExpressionEnabled="0" name="Position" showLabel="1" visibilityExpression="">
+      <attributeEditorField name="file" index="0" showLabel="1"/>
+      <attributeEditorField name="pixel_x" index="1" showLabel="1"/>
+      <attributeEditorField name="pixel_y" index="2" showLabel="1"/>
+      <attributeEditorField name="projected_x" index="3" showLabel="1"/>
+      <attributeEditorField name="projected_y" index="4" showLabel="1"/>
+      <attributeEditorField name="lon" index="5" showLabel="1"/>
+      <attributeEditorField name="lat" index="6" showLabel="1"/>
+      <attributeEditorField name="survey_x" index="15" showLabel="1"/>
+      <attributeEditorField name="survey_y" index="16" showLabel="1"/>
+      <attributeEditorField name="survey_z" index="17" showLabel="1"/>
+      <attributeEditorField name="source_crs" index="12" showLabel="1"/>
+      <attributeEditorField name="target_crs" index="13" showLabel="1"/>
     </attributeEditorContainer>
   </attributeEditorForm>
   <editable>
-    <field editable="1" name="accept"/>
-    <field editable="0" name="angle_deg"/>
-    <field editable="0" name="dz_m"/>
-    <field editable="0" name="file"/>
-    <field editable="0" name="gcp_name"/>
-    <field editable="0" name="lat"/>
-    <field editable="0" name="lon"/>
-    <field editable="1" name="note"/>
-    <field editable="0" name="pixel_x"/>
-    <field editable="0" name="pixel_y"/>
-    <field editable="0" name="projected_x"/>
-    <field editable="0" name="projected_y"/>
-    <field editable="0" name="reason"/>
-    <field editable="0" name="residual_m"/>
-    <field editable="0" name="scale"/>
-    <field editable="0" name="score"/>
-    <field editable="0" name="sigma_px"/>
-    <field editable="0" name="source_crs"/>
-    <field editable="0" name="status"/>
-    <field editable="0" name="survey_x"/>
-    <field editable="0" name="survey_y"/>
-    <field editable="0" name="survey_z"/>
-    <field editable="0" name="target_crs"/>
-    <field editable="0" name="template"/>
+    <field name="accept" editable="1"/>
+    <field name="angle_deg" editable="0"/>
+    <field name="file" editable="0"/>
+    <field name="gcp_name" editable="0"/>
+    <field name="lat" editable="0"/>
+    <field name="lon" editable="0"/>
+    <field name="note" editable="1"/>
+    <field name="pixel_x" editable="0"/>
+    <field name="pixel_y" editable="0"/>
+    <field name="projected_x" editable="0"/>
+    <field name="projected_y" editable="0"/>
+    <field name="reason" editable="0"/>
+    <field name="residual_m" editable="0"/>
+    <field name="scale" editable="0"/>
+    <field name="score" editable="0"/>
+    <field name="sigma_px" editable="0"/>
+    <field name="source_crs" editable="0"/>
+    <field name="status" editable="0"/>
+    <field name="survey_x" editable="0"/>
+    <field name="survey_y" editable="0"/>
+    <field name="survey_z" editable="0"/>
+    <field name="target_crs" editable="0"/>
+    <field name="template" editable="0"/>
   </editable>
   <labelOnTop/>
   <reuseLastValue/>

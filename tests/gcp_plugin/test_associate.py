@@ -203,13 +203,25 @@ def test_detections_without_a_position(tmp_path):
     assert m.detection is coded and m.residual_m is None and m.dx_m is None and coded.gcp_name == "C"
 
 
-def test_dz_where_heights_allow(tmp_path):
+def test_no_vertical_residual_is_claimed(tmp_path):
+    """No detection measures a target's height (orthophoto or frame), so no output carries a dz that
+    could only ever be empty: not the records, the matches, the CSV, the layers nor the report."""
+    from dataclasses import fields
+
+    from gcp_detect.gcp_plugin.associate import Match
+    from gcp_detect.gcp_plugin.export import CSV_FIELDS
+    from gcp_detect.gcp_plugin.report import accuracy_stats
+
     survey = _survey(tmp_path, FOUR)
-    with_h, no_survey_h, no_det_h = _det(0.01, 0.0, height_m=100.125), _det(0.0, 10.01, height_m=55.0), _det(10.0, 0.01)
-    associate([with_h, no_survey_h, no_det_h], survey)
-    assert with_h.dz_m == pytest.approx(0.125)  # detection height minus surveyed height
-    assert no_survey_h.dz_m is None  # C has no surveyed height
-    assert no_det_h.dz_m is None  # an orthophoto gives no height: unknown, not 0
+    d = _det(0.01, 0.0)
+    result = associate([d], survey)
+    assert result.matches[0].residual_m == pytest.approx(0.01)
+    assert not {"height_m", "dz_m"} & {f.name for f in fields(Detection)}
+    assert "dz_m" not in {f.name for f in fields(Match)} and "dz_m" not in result.to_dict()["matches"][0]
+    assert "dz_m" not in CSV_FIELDS
+    stats = accuracy_stats(result.matches)
+    assert not [k for k in stats if "z_m" in k or "vertical" in k]
+    assert any("horizontal accuracy only" in n for n in stats["notes"])
 
 
 def test_survey_in_another_crs_is_refused(tmp_path):
@@ -248,7 +260,7 @@ def test_association_summary_is_json_ready(tmp_path):
     doc = json.loads(json.dumps(result.to_dict(), allow_nan=False))
     assert doc["matched"] == 1 and doc["exportable"] == 1 and doc["unmatched_detections"] == 1
     assert [p["name"] for p in doc["missing"]] == ["B", "C", "D"]
-    assert doc["matches"][0]["dz_m"] is None and doc["parameters"]["match_radius_m"] == 1.0
+    assert "dz_m" not in doc["matches"][0] and doc["parameters"]["match_radius_m"] == 1.0
 
 
 def test_a_real_run_ties_every_found_target_to_its_surveyed_point(tmp_path, ortho, ortho_run, sizes):

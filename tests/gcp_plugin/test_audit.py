@@ -88,8 +88,9 @@ def test_unknown_residuals_are_null_never_zero(run):
     assert doc["summary"]["residuals"] == {"count": 0, "mean_m": None, "max_m": None, "rmse_m": None}
     assert '"mean_m": null' in text and '"rmse_m": null' in text
     for d in doc["detections"]:
-        for key in ("residual_m", "dz_m", "gcp_name"):
+        for key in ("residual_m", "gcp_name"):
             assert d[key] is None, key
+        assert "dz_m" not in d and "height_m" not in d  # nothing measures a height: no field that is always null
         assert d["sigma_px"] is None or d["sigma_px"] > 0  # measured, or unknown: never a 0.0 stand-in
 
 

@@ -90,7 +90,7 @@ def test_status_is_read_without_case_or_spaces():
 def test_engine_exports_take_the_control_only():
     def match(status):
         d = Detection(file="a.tif", pixel=(1.0, 2.0), score=0.9, scale=1.0, template="t", status=status)
-        return Match(SurveyPoint("P", 0.0, 0.0, None, 0), d, 0.0, 0.0, 0.0, None, False)
+        return Match(SurveyPoint("P", 0.0, 0.0, None, 0), d, 0.0, 0.0, 0.0, False)
 
     a = Association(matches=[match("validated"), match("review"), match("validated")], missing=[], unmatched=[],
                     crs="EPSG:32633", height_kind=None)

@@ -30,7 +30,7 @@ def test_unknown_values_are_empty_cells_not_zero(tmp_path):
     path = tmp_path / "out.csv"
     write_csv([_detection()], str(path))
     (row,) = _rows(path)
-    for key in ("projected_x", "projected_y", "target_crs", "lon", "lat", "gcp_name", "residual_m", "dz_m", "reason"):
+    for key in ("projected_x", "projected_y", "target_crs", "lon", "lat", "gcp_name", "residual_m", "reason"):
         assert row[key] == "", key
     assert (row["pixel_x"], row["pixel_y"]) == ("1234.500", "88.250")
     assert (row["confidence"], row["scale"], row["status"]) == ("0.9753", "0.7500", "review")
@@ -39,12 +39,12 @@ def test_unknown_values_are_empty_cells_not_zero(tmp_path):
 def test_known_values_are_written_with_fixed_precision(tmp_path):
     path = tmp_path / "out.csv"
     d = _detection(projected=(512345.678912, 5012345.5), geographic=(15.123456789123, 45.5), target_crs="EPSG:32633",
-                   gcp_name="GCP 7", residual_m=0.01234, dz_m=0.5, status=VALIDATED)
+                   gcp_name="GCP 7", residual_m=0.01234, status=VALIDATED)
     write_csv([d], str(path))
     (row,) = _rows(path)
     assert (row["projected_x"], row["projected_y"]) == ("512345.6789", "5012345.5000")
     assert (row["lon"], row["lat"]) == ("15.123456789", "45.500000000")
-    assert (row["gcp_name"], row["residual_m"], row["dz_m"], row["status"]) == ("GCP 7", "0.0123", "0.5000", "validated")
+    assert (row["gcp_name"], row["residual_m"], row["status"]) == ("GCP 7", "0.0123", "validated")
 
 
 @pytest.mark.parametrize("text", ["=HYPERLINK(\"http://x\")", "+1+1", "-2+3", "@SUM(A1:A2)", "\tx"])

@@ -43,7 +43,7 @@ def _match(point, image, px, py, status=VALIDATED, sigma=0.125):
                   sigma_px=sigma, projected=(point.x + 0.01, point.y - 0.02), target_crs="EPSG:32633",
                   gcp_name=point.name, residual_m=math.hypot(0.01, 0.02), status=status,
                   reason=None if status == VALIDATED else "low_confidence")
-    return Match(point, d, d.residual_m, 0.01, -0.02, None, False)
+    return Match(point, d, d.residual_m, 0.01, -0.02, False)
 
 
 def _control(n_points=6, images_per_point=3, heights=True):

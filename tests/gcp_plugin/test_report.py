@@ -17,12 +17,12 @@ from gcp_detect.gcp_plugin.survey import SurveyPoint, read_survey
 E0, N0, PIXEL = 500000.0, 5000000.0, 0.02
 
 
-def _match(name, dx, dy, dz=None, reasons=(), file="none.tif", pixel=(10.0, 10.0), x=E0, y=N0):
+def _match(name, dx, dy, reasons=(), file="none.tif", pixel=(10.0, 10.0), x=E0, y=N0):
     reasons = list(reasons)
     d = Detection(file=file, pixel=pixel, score=0.9, scale=1.0, template="t", sigma_px=0.1,
                   projected=(x + dx, y + dy), target_crs="EPSG:32633", gcp_name=name, residual_m=math.hypot(dx, dy),
-                  dz_m=dz, status=REVIEW if reasons else VALIDATED, reasons=reasons, reason=reasons[0] if reasons else None)
-    return Match(SurveyPoint(name, x, y, None, 2), d, math.hypot(dx, dy), dx, dy, dz, False)
+                  status=REVIEW if reasons else VALIDATED, reasons=reasons, reason=reasons[0] if reasons else None)
+    return Match(SurveyPoint(name, x, y, None, 2), d, math.hypot(dx, dy), dx, dy, False)
 
 
 # dx = +-0.03, dy = +-0.04: RMSE_x 0.03, RMSE_y 0.04, RMSE_r 0.05, every radial error 0.05
@@ -39,7 +39,7 @@ def test_statistics_of_known_residuals():
     assert s["nssda_horizontal_95_m"] == pytest.approx(1.7308 * 0.05)
     assert s["nssda_rmse_ratio"] == pytest.approx(0.75) and s["nssda_assumption_holds"] is True
     assert any("at least 20 check points" in n for n in s["notes"])
-    assert s["rmse_z_m"] is None and s["nssda_vertical_95_m"] is None and s["vertical_points"] == 0
+    assert any("horizontal accuracy only" in n for n in s["notes"])
 
 
 def test_mean_and_max_differ_from_rmse():
@@ -48,13 +48,6 @@ def test_mean_and_max_differ_from_rmse():
     assert s["mean_error_m"] == pytest.approx(0.07 / 3) and s["max_error_m"] == pytest.approx(0.04)
     assert s["rmse_r_m"] == pytest.approx(math.sqrt((0.03 ** 2 + 0.04 ** 2) / 3))
     assert s["mean_dx_m"] == pytest.approx(0.01)
-
-
-def test_vertical_statistics_where_heights_are_known():
-    matches = [_match("A", 0.01, 0.0, dz=0.06), _match("B", 0.0, 0.01, dz=-0.08), _match("C", 0.0, 0.0)]
-    s = accuracy_stats(matches)
-    assert s["vertical_points"] == 2 and s["rmse_z_m"] == pytest.approx(math.sqrt((0.06 ** 2 + 0.08 ** 2) / 2))
-    assert s["nssda_vertical_95_m"] == pytest.approx(1.96 * s["rmse_z_m"]) and s["mean_dz_m"] == pytest.approx(-0.01)
 
 
 def test_unequal_x_and_y_errors_break_the_nssda_assumption():
@@ -66,7 +59,7 @@ def test_unequal_x_and_y_errors_break_the_nssda_assumption():
 def test_no_residual_means_unknown_accuracy_never_zero():
     s = accuracy_stats([])
     assert s["points"] == 0
-    for key in ("rmse_x_m", "rmse_y_m", "rmse_r_m", "mean_error_m", "max_error_m", "nssda_horizontal_95_m", "rmse_z_m"):
+    for key in ("rmse_x_m", "rmse_y_m", "rmse_r_m", "mean_error_m", "max_error_m", "nssda_horizontal_95_m"):
         assert s[key] is None, key
     assert s["nssda_assumption_holds"] is None and "accuracy is unknown" in s["notes"][0]
 
@@ -205,7 +198,7 @@ def test_report_dict_and_audit_section(tmp_path, scene):
     assoc = _scene_association(scene, with_missing=False)
     rep = build_report(assoc)
     assert [r["name"] for r in rep["points"]] == ["GCP<0>", "GCP<1>"] and all(r["used"] for r in rep["points"])
-    assert rep["points"][0]["dz_m"] is None and rep["points"][0]["survey_z"] is None
+    assert "dz_m" not in rep["points"][0] and rep["points"][0]["survey_z"] is None
     section = json.loads(json.dumps(control_section(survey, assoc, rep), allow_nan=False))
     assert section["survey"]["crs"] == "EPSG:32633" and section["survey"]["height_kind"] == "ellipsoidal"
     assert len(section["survey"]["sha256"]) == 64 and section["survey"]["points"] == 1
