@@ -338,167 +338,168 @@
         </message>
         <message>
             <location filename="../processing/detect_frames.py" line="246" />
-            <source>Address of a Dask scheduler (tcp://host:8786): the frames run on its workers, which need the engine and the frames under the same paths. Empty: run here.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="250" />
-            <source>Project id</source>
+            <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only. The frames run on its workers, which need the engine and the frames under the same paths. Empty: run here.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_frames.py" line="251" />
+            <source>Project id</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="252" />
             <source>Prefix of every file written into the output folder, and written into the audit log.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="254" />
+            <location filename="../processing/detect_frames.py" line="255" />
             <source>Exports</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="255" />
+            <location filename="../processing/detect_frames.py" line="256" />
             <source>Control files written with the run, from the validated observations: odm (OpenDroneMap gcp_list.txt, one line per observation), metashape (reference + marker projections), pix4d (GCPs + image marks); several allowed (EXPORTS=odm,pix4d). Skipped, with a warning, when no observation is validated (review the run and use Export markers).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="261" />
-            <location filename="../processing/detect_frames.py" line="434" />
+            <location filename="../processing/detect_frames.py" line="262" />
+            <location filename="../processing/detect_frames.py" line="435" />
             <source>Observations</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="262" />
+            <location filename="../processing/detect_frames.py" line="263" />
             <source>Validated observations, one row per GCP per frame: pixel_x/pixel_y in the frame, the tied GCP, score, sigma_px. The point is the raw pose's ground position: display only.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="266" />
-            <location filename="../processing/detect_frames.py" line="287" />
-            <location filename="../processing/detect_frames.py" line="435" />
+            <location filename="../processing/detect_frames.py" line="267" />
+            <location filename="../processing/detect_frames.py" line="288" />
+            <location filename="../processing/detect_frames.py" line="436" />
             <source>Observations for review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="267" />
+            <location filename="../processing/detect_frames.py" line="268" />
             <source>Doubtful observations and unassigned detections: predicted_x/predicted_y, reason, chip (a PNG around the detection). Correct pixel_x/pixel_y where needed and tick accept, then run Export markers.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="271" />
-            <location filename="../processing/detect_frames.py" line="288" />
-            <location filename="../processing/detect_frames.py" line="461" />
+            <location filename="../processing/detect_frames.py" line="272" />
+            <location filename="../processing/detect_frames.py" line="289" />
+            <location filename="../processing/detect_frames.py" line="464" />
             <source>Surveyed GCPs not observed</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="273" />
+            <location filename="../processing/detect_frames.py" line="274" />
             <source>Surveyed GCPs without a validated observation in any frame, at their surveyed position.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="276" />
+            <location filename="../processing/detect_frames.py" line="277" />
             <source>Output folder</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="277" />
+            <location filename="../processing/detect_frames.py" line="278" />
             <source>Receives PROJECT_ID_frames_audit.json, the observation, review and missing CSVs, the chips folder and the exports; a failed or cancelled run leaves earlier files as they were.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="280" />
+            <location filename="../processing/detect_frames.py" line="281" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="281" />
+            <location filename="../processing/detect_frames.py" line="282" />
             <source>OpenDroneMap gcp_list.txt</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="282" />
+            <location filename="../processing/detect_frames.py" line="283" />
             <source>Metashape reference</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="283" />
+            <location filename="../processing/detect_frames.py" line="284" />
             <source>Metashape marker projections</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="284" />
+            <location filename="../processing/detect_frames.py" line="285" />
             <source>Pix4D GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="285" />
+            <location filename="../processing/detect_frames.py" line="286" />
             <source>Pix4D image marks</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="286" />
+            <location filename="../processing/detect_frames.py" line="287" />
             <source>Validated observations</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="289" />
+            <location filename="../processing/detect_frames.py" line="290" />
             <source>Frames that could not be used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="290" />
+            <location filename="../processing/detect_frames.py" line="291" />
             <source>Local CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="295" />
-            <location filename="../processing/detect_frames.py" line="316" />
+            <location filename="../processing/detect_frames.py" line="296" />
+            <location filename="../processing/detect_frames.py" line="317" />
             <source>no frame given: give FRAMES (files) or FRAMES_FOLDER</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="313" />
+            <location filename="../processing/detect_frames.py" line="314" />
             <source>{folder}: frames folder not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="357" />
+            <location filename="../processing/detect_frames.py" line="358" />
             <source>raw frames need the target side in metres (TARGET_SIZE): the camera height and focal length turn it into pixels per frame</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="371" />
+            <location filename="../processing/detect_frames.py" line="372" />
             <source>raw frames need the surveyed GCPs: give GCPS (a CSV) or GCPS_LAYER (a point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="393" />
+            <location filename="../processing/detect_frames.py" line="394" />
             <source>none of the {n} frames could be used; first reason: {reason}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="397" />
+            <location filename="../processing/detect_frames.py" line="398" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="399" />
+            <location filename="../processing/detect_frames.py" line="400" />
             <source>no observation is validated: exports not written; review the run, then use Export markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="411" />
+            <location filename="../processing/detect_frames.py" line="412" />
             <source>{folder}: output folder cannot be created ({error})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="419" />
+            <location filename="../processing/detect_frames.py" line="420" />
             <source>{v} observations of {g} GCPs validated, {r} for review, {m} GCPs not observed, in {ok} of {n} frames; local CRS {crs}; audit {audit}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="444" />
+            <location filename="../processing/detect_frames.py" line="445" />
+            <location filename="../processing/detect_frames.py" line="461" />
             <source>could not write a row to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
@@ -657,233 +658,238 @@
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="170" />
-            <source>Address of a Dask scheduler (tcp://host:8786): the tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="175" />
-            <source>Minimum correlation</source>
+            <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only (a plain scheduler runs code from anyone who reaches its port). The tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_targets.py" line="177" />
+            <source>Minimum correlation</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="179" />
             <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="181" />
+            <location filename="../processing/detect_targets.py" line="183" />
             <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="183" />
+            <location filename="../processing/detect_targets.py" line="185" />
             <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="188" />
+            <location filename="../processing/detect_targets.py" line="190" />
             <source>Template scales</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="190" />
+            <location filename="../processing/detect_targets.py" line="192" />
             <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 1.3x.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="194" />
+            <location filename="../processing/detect_targets.py" line="196" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="195" />
+            <location filename="../processing/detect_targets.py" line="197" />
             <source>Project identifier written into the audit log.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="198" />
+            <location filename="../processing/detect_targets.py" line="200" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="199" />
+            <location filename="../processing/detect_targets.py" line="201" />
             <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="203" />
+            <location filename="../processing/detect_targets.py" line="205" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="204" />
+            <location filename="../processing/detect_targets.py" line="206" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="207" />
+            <location filename="../processing/detect_targets.py" line="209" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="208" />
+            <location filename="../processing/detect_targets.py" line="210" />
             <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="211" />
+            <location filename="../processing/detect_targets.py" line="213" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="213" />
+            <location filename="../processing/detect_targets.py" line="215" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="216" />
+            <location filename="../processing/detect_targets.py" line="218" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="218" />
+            <location filename="../processing/detect_targets.py" line="220" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="221" />
+            <location filename="../processing/detect_targets.py" line="223" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="223" />
+            <location filename="../processing/detect_targets.py" line="225" />
             <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="227" />
+            <location filename="../processing/detect_targets.py" line="229" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="229" />
+            <location filename="../processing/detect_targets.py" line="231" />
             <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="233" />
+            <location filename="../processing/detect_targets.py" line="235" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="235" />
+            <location filename="../processing/detect_targets.py" line="237" />
             <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="239" />
-            <location filename="../processing/detect_targets.py" line="259" />
-            <location filename="../processing/detect_targets.py" line="389" />
+            <location filename="../processing/detect_targets.py" line="241" />
+            <location filename="../processing/detect_targets.py" line="261" />
+            <location filename="../processing/detect_targets.py" line="391" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="240" />
+            <location filename="../processing/detect_targets.py" line="242" />
             <source>Markers that passed every check, in the target CRS.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="243" />
-            <location filename="../processing/detect_targets.py" line="260" />
-            <location filename="../processing/detect_targets.py" line="389" />
+            <location filename="../processing/detect_targets.py" line="245" />
+            <location filename="../processing/detect_targets.py" line="262" />
+            <location filename="../processing/detect_targets.py" line="391" />
             <source>Markers for review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="244" />
+            <location filename="../processing/detect_targets.py" line="246" />
             <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="247" />
-            <location filename="../processing/detect_targets.py" line="397" />
+            <location filename="../processing/detect_targets.py" line="249" />
+            <location filename="../processing/detect_targets.py" line="399" />
             <source>Surveyed GCPs not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="249" />
+            <location filename="../processing/detect_targets.py" line="251" />
             <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="252" />
+            <location filename="../processing/detect_targets.py" line="254" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="252" />
+            <location filename="../processing/detect_targets.py" line="254" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="253" />
+            <location filename="../processing/detect_targets.py" line="255" />
             <source>Audit JSON: summary, parameters, inputs with SHA-256, versions, every detection.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="256" />
+            <location filename="../processing/detect_targets.py" line="258" />
             <source>CSV files (*.csv)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="256" />
+            <location filename="../processing/detect_targets.py" line="258" />
             <source>Export CSV</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="257" />
+            <location filename="../processing/detect_targets.py" line="259" />
             <source>Validated markers as CSV (image_path, pixel_x, pixel_y, projected_x, projected_y, confidence, ...).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="261" />
+            <location filename="../processing/detect_targets.py" line="263" />
             <source>Target CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="271" />
-            <location filename="../processing/detect_targets.py" line="299" />
+            <location filename="../processing/detect_targets.py" line="273" />
+            <location filename="../processing/detect_targets.py" line="301" />
             <source>no input raster given</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="292" />
+            <location filename="../processing/detect_targets.py" line="294" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="346" />
+            <location filename="../processing/detect_targets.py" line="348" />
             <source>the AOI layer holds no polygon</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="365" />
+            <location filename="../processing/detect_targets.py" line="367" />
             <source>no input could be processed: </source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="369" />
+            <location filename="../processing/detect_targets.py" line="371" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="386" />
+            <location filename="../processing/detect_targets.py" line="388" />
             <source>could not write a marker to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="405" />
+            <location filename="../processing/detect_targets.py" line="407" />
             <source>{v} validated, {r} for review; target CRS {crs}; audit {audit}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_targets.py" line="431" />
+            <source>could not write a point to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -980,12 +986,12 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="113" />
-            <source>no marker to export</source>
+            <location filename="../processing/export_markers.py" line="91" />
+            <source>no marker to export: {label} holds no validated marker and no REVIEW row is accepted</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="114" />
+            <location filename="../processing/export_markers.py" line="116" />
             <source>{n} markers written as {fmt}</source>
             <translation type="unfinished" />
         </message>
