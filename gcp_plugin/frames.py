@@ -1112,9 +1112,10 @@ def run_frames(
             on_warning(message)
 
     ground_z = float(np.median(heights)) if heights else 0.0
-    if not params.local_crs and parse_crs(survey.crs).is_projected and crs_label(local) != crs_label(parse_crs(survey.crs)):
-        warn(f"{survey.path}: the survey's CRS {crs_label(parse_crs(survey.crs))} does not measure ground metres "
-             f"there; the run works in {crs_label(local)} (ground metres)")
+    surveyed_in = parse_crs(survey.crs)
+    if not params.local_crs and surveyed_in.is_projected and crs_label(local) != crs_label(surveyed_in):
+        warn(f"{survey.path}: the survey's CRS {crs_label(surveyed_in)} does not measure ground metres there; "
+             f"the run works in {crs_label(local)} (ground metres)")
     if not heights:
         warn(f"{survey.path}: no surveyed heights; the GCPs are taken to lie at the take-off height "
              f"(relative altitudes) or at height 0 (absolute altitudes), and exports write no height")
