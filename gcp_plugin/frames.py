@@ -105,6 +105,17 @@ class FramesParams:
             raise InputError(f"max_workers must be at least 1, got {self.max_workers}")
         if not 16 <= self.chip_px <= 1024:
             raise InputError(f"chip_px must be between 16 and 1024, got {self.chip_px}")
+        if self.max_candidates_per_window < 1:
+            raise InputError(f"max_candidates_per_window must be at least 1, got {self.max_candidates_per_window}")
+        self.detect_params().check()  # what each window is searched with: k_sigma and the rest, as for orthophotos
+
+    def detect_params(self):
+        """The :class:`pipeline.DetectParams` every search window of a frame is searched with."""
+        from .pipeline import DetectParams
+
+        return DetectParams(min_threshold=self.min_threshold, k_sigma=self.k_sigma, rotation=self.rotation,
+                            max_candidates_per_tile=self.max_candidates_per_window, coded=self.coded,
+                            gcp_pattern=self.gcp_pattern, id_mapping=self.id_mapping, max_workers=1)
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -332,8 +343,6 @@ def frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
 
 
 def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
-    from .pipeline import DetectParams
-
     params = ctx.params
     pose = read_pose(path)
     placed = place_pose(pose, _to_local(ctx.crs_wkt), ctx.ground_z, params.altitude, params.takeoff_z)
@@ -368,10 +377,7 @@ def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
         return out
     grey = decode_grey(path, pose.width, pose.height)
     out.decoded = True
-    dp = DetectParams(min_threshold=params.min_threshold, k_sigma=params.k_sigma, rotation=params.rotation,
-                      max_candidates_per_tile=params.max_candidates_per_window, coded=params.coded,
-                      gcp_pattern=params.gcp_pattern, id_mapping=params.id_mapping, max_workers=1)
-    searcher = _Searcher(grey, ctx, dp)
+    searcher = _Searcher(grey, ctx, params.detect_params())
     ranges = {i: _size_range(sizes[i], depth[i], unc) if sizes[i] else (0.0, 0.0) for i in idx}
     pad = {i: 0.75 * ranges[i][1] + 2 * max(2.0, 0.075 * ranges[i][1]) + 6 for i in idx}
     tol0 = {i: max(6.0, 0.5 * (sizes[i] or 12.0)) for i in idx}
@@ -839,8 +845,7 @@ def _records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, cands, a
         rows.append(det)
     for det in rows:
         (out.observations if det.gcp_name is not None and det.predicted is not None else out.unassigned).append(det)
-    for p in out.predictions:
-        p["observed"] = any(d.gcp_name == p["gcp_name"] and d.status == VALIDATED for d in out.observations)
+    # "observed" is decided in run_frames, once the checks across frames have had their say.
     for n, det in enumerate(out.observations + out.unassigned):
         out.chips[n] = _chip(grey, det.pixel[0], det.pixel[1], params.chip_px)
 
@@ -933,7 +938,7 @@ def unconfirmed_check(outcomes: Sequence[FrameOutcome]) -> None:
 def _disagreeing(values: Sequence[Tuple[int, float, float]], clean: Sequence[bool], dist, tol: float) -> List[int]:
     """Indices of ``values`` ([(index, value, slack)]) that do not agree with the consensus of the
     clean ones (see :func:`cross_frame_check`); two agree when ``dist`` of their values is at most
-    ``tol`` plus their slacks. None when fewer than two are clean. Of two groups of the same
+    ``tol`` plus their slacks. Empty (``[]``) when fewer than two are clean. Of two groups of the same
     size, the tighter one is the consensus (then the lower index: deterministic)."""
     ref = [v for v in values if clean[v[0]]]
     if len(ref) < 2:
@@ -971,7 +976,7 @@ class FramesResult:
     parameters: dict
     warnings: List[str]
     proj_data_dir: str
-    chips: Dict[int, bytes] = field(default_factory=dict)  # id(Detection) -> PNG
+    chips: Dict[tuple, bytes] = field(default_factory=dict)  # chip_key(Detection) -> PNG
     orientations: Dict[str, Optional[int]] = field(default_factory=dict)
 
     @property
@@ -994,12 +999,18 @@ class FramesResult:
     def target_crs(self) -> str:
         return self.crs
 
+    def chip(self, d: Detection) -> Optional[bytes]:
+        """The PNG chip of detection ``d`` (None when it has none)."""
+        return self.chips.get(chip_key(d))
+
+    @property
     def association(self):
-        """The observations as an :class:`associate.Association` (for the export writers)."""
+        """The observations as an :class:`associate.Association` (for the export writers), an
+        attribute as ``RunResult.association`` is (built from the observations when read)."""
         from .associate import Association, Match
 
         points = self.local_survey.by_name()
-        matches = [Match(points[d.gcp_name], d, None, None, None, None, d.marker_id is not None)
+        matches = [Match(points[d.gcp_name], d, None, None, None, d.marker_id is not None)
                    for d in self.observations]
         seen = {d.gcp_name for d in self.exported}
         return Association(matches=matches, missing=[p for p in self.local_survey.points if p.name not in seen],
@@ -1008,8 +1019,9 @@ class FramesResult:
 
 
 def local_crs_for(survey, wanted: Optional[str] = None):
-    """The run's local projected CRS: ``wanted``, else the survey's when projected, else its UTM zone."""
-    from .georef import TransformerCache, parse_crs, utm_crs_for
+    """The run's local projected CRS: ``wanted``, else the survey's when projected and measuring
+    ground metres there (:func:`georef.metric_true`; not Web Mercator), else its UTM zone."""
+    from .georef import TransformerCache, metric_true, parse_crs, utm_crs_for
 
     if wanted:
         crs = parse_crs(wanted, "local CRS")
@@ -1017,12 +1029,13 @@ def local_crs_for(survey, wanted: Optional[str] = None):
             raise InputError(f"local CRS {wanted} is not projected; choose a projected CRS such as a UTM zone")
         return crs
     src = parse_crs(survey.crs, f"{survey.path}: survey CRS")
-    if src.is_projected:
+    mean = float(np.mean([p.x for p in survey.points])), float(np.mean([p.y for p in survey.points]))
+    if src.is_projected and metric_true(src, *mean)[0]:
         return src
     from pyproj import CRS
 
     geo = TransformerCache().get(src, CRS.from_epsg(4326))
-    lon, lat = geo.transform(float(np.mean([p.x for p in survey.points])), float(np.mean([p.y for p in survey.points])))
+    lon, lat = geo.transform(*mean)
     return utm_crs_for(lon, lat, src.geodetic_crs)
 
 
@@ -1062,7 +1075,7 @@ def run_frames(
     label)`` after each frame; ``cancelled()`` polled between frames.
     """
     from .executor import task_pool
-    from .georef import TransformerCache, crs_label
+    from .georef import TransformerCache, crs_label, parse_crs
     from .projdata import ensure_proj_data
     from .survey import survey_to_crs
 
@@ -1099,6 +1112,10 @@ def run_frames(
             on_warning(message)
 
     ground_z = float(np.median(heights)) if heights else 0.0
+    surveyed_in = parse_crs(survey.crs)
+    if not params.local_crs and surveyed_in.is_projected and crs_label(local) != crs_label(surveyed_in):
+        warn(f"{survey.path}: the survey's CRS {crs_label(surveyed_in)} does not measure ground metres there; "
+             f"the run works in {crs_label(local)} (ground metres)")
     if not heights:
         warn(f"{survey.path}: no surveyed heights; the GCPs are taken to lie at the take-off height "
              f"(relative altitudes) or at height 0 (absolute altitudes), and exports write no height")
@@ -1139,7 +1156,7 @@ def run_frames(
         orientations[o.path] = (o.pose or {}).get("orientation")
         for n, d in enumerate(o.observations + o.unassigned):
             if n in o.chips:
-                chips[id(d)] = o.chips[n]
+                chips[chip_key(d)] = o.chips[n]
         observations.extend(o.observations)
         unassigned.extend(o.unassigned)
         for p in o.predictions:
@@ -1199,6 +1216,12 @@ def parse_frame_exports(text: Optional[str]) -> Tuple[str, ...]:
     return parse_exports(text, FRAME_EXPORTS, "frame export")
 
 
+def chip_key(d: Detection) -> tuple:
+    """What a chip is filed under: the frame and the detected pixel (one detection per place and
+    frame), so that it follows its detection's data, not one Python object (a copy keeps its chip)."""
+    return (d.file, float(d.pixel[0]), float(d.pixel[1]))
+
+
 def chip_name(d: Detection) -> str:
     """The chip's file name: the frame's file name (extension included, so DJI_0001.JPG and
     DJI_0001.TIF differ), the GCP (or 'unassigned') and the rounded pixel."""
@@ -1210,39 +1233,21 @@ def chip_name(d: Detection) -> str:
 def export_refusal(result: FramesResult, project_id: str, fmt: str) -> Optional[str]:
     """Why the data of ``result`` cannot be written as ``fmt`` (None when it can).
 
-    Found by writing the export once into a temporary folder with the real writers, so the
-    reasons are theirs (nothing validated, Pix4D without surveyed heights, an image name the
-    format refuses...). A failure of the temporary folder itself is no reason of the data: None
-    (the real write then decides)."""
-    import tempfile
-
+    Decided from the data: the real writers check the observations and build the files inside
+    :func:`export.dry_run`, which writes nothing, so the reasons are theirs (nothing validated,
+    Pix4D without surveyed heights, an image name the format refuses...)."""
+    from .export import dry_run
     from .pipeline import export_paths, write_control_exports
 
-    association = result.association()
+    association = result.association
     if not association.exportable:
         return "no observation is validated: nothing to write; review the run, then export the markers"
     try:
-        with tempfile.TemporaryDirectory(prefix="gcp_frames_check_") as tmp:
-            try:
-                write_control_exports(association, fmt, export_paths(tmp, project_id, fmt), result.survey.height_kind)
-            except (InputError, OutputError) as exc:
-                if _from_os(exc):
-                    return None
-                return str(exc).replace(tmp + os.sep, "")
-    except OSError:
-        return None
+        with dry_run():
+            write_control_exports(association, fmt, export_paths("", project_id, fmt), result.survey.height_kind)
+    except (InputError, OutputError) as exc:
+        return str(exc)
     return None
-
-
-def _from_os(exc: BaseException) -> bool:
-    """Whether an engine error was raised for an OSError (the file system, not the data)."""
-    seen = set()
-    while exc is not None and id(exc) not in seen:
-        if isinstance(exc, OSError):
-            return True
-        seen.add(id(exc))
-        exc = exc.__cause__ or exc.__context__
-    return False
 
 
 def write_frame_outputs(result: FramesResult, out_dir: str, project_id: str, formats: Sequence[str] = (),
@@ -1334,20 +1339,20 @@ def _write_frame_outputs(result, out_dir, project_id, formats, refused, staging,
     review = result.review
     chip_paths = {}
     for d in review:
-        png = result.chips.get(id(d))
+        png = result.chip(d)
         if png:
             name = chip_name(d)
             with atomic_open(os.path.join(staging, name), "wb") as fh:
                 fh.write(png)
-            chip_paths[id(d)] = os.path.relpath(os.path.join(paths["chips"], name), out_dir)
+            chip_paths[chip_key(d)] = os.path.relpath(os.path.join(paths["chips"], name), out_dir)
     exports = []
     n = write_frame_csv(result.exported, paths["observations"], result.orientations)
     exports.append(export_entry("frames_observations", paths["observations"], n, paths["audit"]))
-    n = write_frame_csv(review, paths["review"], result.orientations, chip_paths)
+    n = write_frame_csv(review, paths["review"], result.orientations, lambda d: chip_paths.get(chip_key(d)))
     exports.append(export_entry("frames_review", paths["review"], n, paths["audit"]))
     n = write_missing_csv(result.missing, paths["missing"])
     exports.append(export_entry("frames_missing", paths["missing"], n, paths["audit"]))
-    association = result.association()
+    association = result.association
     height_kind = result.survey.height_kind
     skipped = []
     for fmt in formats:
@@ -1371,4 +1376,5 @@ def _write_frame_outputs(result, out_dir, project_id, formats, refused, staging,
 
 
 __all__ = ["FramesParams", "FramesResult", "run_frames", "write_frame_outputs", "frame_output_paths",
-           "parse_frame_exports", "export_refusal", "repeated_names", "frame_job", "associate_frame", "associate_coded"]
+           "parse_frame_exports", "export_refusal", "chip_key", "chip_name", "repeated_names", "frame_job",
+           "associate_frame", "associate_coded"]

@@ -243,7 +243,8 @@ class DetectFramesAlgorithm(GcpAlgorithm):
         )
         self.add(
             QgsProcessingParameterString("SCHEDULER", self.tr("Dask scheduler"), "", optional=True),
-            "Address of a Dask scheduler (tcp://host:8786): the frames run on its workers, which need the engine "
+            "Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or "
+            "tcp://host:8786 on a trusted network only. The frames run on its workers, which need the engine "
             "and the frames under the same paths. Empty: run here.", True,
         )
         self.add(
@@ -437,7 +438,7 @@ class DetectFramesAlgorithm(GcpAlgorithm):
             if sink is None:
                 raise QgsProcessingException(self.invalidSinkError(parameters, key))
             for d in records:
-                chip = os.path.join(paths["chips"], chip_name(d)) if key == "REVIEW" and result.chips.get(id(d)) \
+                chip = os.path.join(paths["chips"], chip_name(d)) if key == "REVIEW" and result.chip(d) \
                     else None
                 feat = frame_feature(d, fields, points.get(d.gcp_name), result.orientations.get(d.file), chip)
                 if not sink.addFeature(feat, FAST_INSERT):
@@ -455,8 +456,10 @@ class DetectFramesAlgorithm(GcpAlgorithm):
                 if m.get("image_path") is not None:
                     predicted[m["gcp_name"]] = predicted.get(m["gcp_name"], 0) + 1
             for m in missing:
-                sink.addFeature(missing_frame_feature(m, points[m["gcp_name"]], predicted.get(m["gcp_name"], 0),
-                                                      fields), FAST_INSERT)
+                feat = missing_frame_feature(m, points[m["gcp_name"]], predicted.get(m["gcp_name"], 0), fields)
+                if not sink.addFeature(feat, FAST_INSERT):  # a layer holds every point or the run fails
+                    raise QgsProcessingException(self.tr("could not write a row to {key}: {error}").format(
+                        key="MISSING", error=sink.lastError()))
             outputs["MISSING"] = dest_id
             StylePostProcessor.attach(context, dest_id, "missing.qml", name(self.tr("Surveyed GCPs not observed")))
         return outputs
