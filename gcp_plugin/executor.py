@@ -28,7 +28,7 @@ from concurrent.futures import Executor, ProcessPoolExecutor, ThreadPoolExecutor
 from contextlib import contextmanager
 from typing import Iterator, Optional
 
-import cv2
+from .opencv import cv2
 
 THREADS_ENV = "GCP_DETECT_THREADS"  # set (to 1) to search tiles in threads, never in forked processes
 _CANCEL = None  # in a worker process: the run's shared cancel flag (a multiprocessing Event)

@@ -6,7 +6,9 @@ from typing import List, Optional, Sequence, Union
 
 import numpy as np
 
+from .decode import damaged, decode, read_bytes
 from .errors import TemplateError
+from .opencv import cv2
 
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tif", ".tiff", ".bmp")
 MIN_TEMPLATE_PX = 8
@@ -29,8 +31,6 @@ class Template:
 
 
 def _to_grey(img: np.ndarray) -> np.ndarray:
-    import cv2
-
     if img.ndim == 2:
         return img.astype(np.float32)
     channels = img.shape[2]
@@ -48,96 +48,16 @@ def _to_grey(img: np.ndarray) -> np.ndarray:
 
 def read_template(path: str) -> Template:
     """Read one template image file; raise :class:`TemplateError` naming it when it is unusable."""
-    import cv2
-
     if not os.path.isfile(path):
         raise TemplateError(f"{path}: template file not found")
-    try:
-        raw = np.fromfile(path, dtype=np.uint8)  # works for non-ASCII paths, unlike cv2.imread
-    except OSError as exc:
-        raise TemplateError(f"{path}: template cannot be read ({exc.strerror})") from None
-    problem = _damaged(raw.tobytes())
+    raw = read_bytes(path, "template", TemplateError)
+    problem = damaged(raw.tobytes())
     if problem:
         raise TemplateError(f"{path}: template is not a readable image ({problem})")
-    # OpenCV logs (and some decoders raise) on malformed input: the engine reports it once, by name.
-    level = _cv_log_level(cv2, 0)
-    try:
-        img = cv2.imdecode(raw, cv2.IMREAD_UNCHANGED) if raw.size else None
-    except cv2.error:
-        img = None
-    finally:
-        _cv_log_level(cv2, level)
+    img = decode(raw, cv2.IMREAD_UNCHANGED)
     if img is None or img.size == 0 or img.ndim not in (2, 3):
         raise TemplateError(f"{path}: template is not a readable image")
     return make_template(os.path.splitext(os.path.basename(path))[0], _to_grey(img), path)
-
-
-def _cv_log_level(cv2, level: int) -> int:
-    """Set OpenCV's log level and return the previous one: ``cv2.utils.logging.setLogLevel`` from
-    OpenCV 4.11 (the top-level ``cv2.setLogLevel`` is gone there), ``cv2.setLogLevel`` before."""
-    logging_mod = getattr(getattr(cv2, "utils", None), "logging", None)
-    setter = getattr(logging_mod, "setLogLevel", None) or getattr(cv2, "setLogLevel", None)
-    return setter(level) if setter is not None else level
-
-
-_PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
-_PNG_CHANNELS = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}  # colour type -> samples per pixel
-
-
-def _damaged(data: bytes) -> Optional[str]:
-    """Why a PNG or JPEG file is truncated or corrupt, or None (other formats: None).
-
-    libpng and libjpeg print their complaints straight to the process's stderr, which would
-    break the one-message rule of the CLI and litter QGIS's console; a truncated JPEG even
-    decodes "successfully" with a grey lower half. So these two formats are checked first:
-    PNG chunk by chunk (lengths, CRCs, the zlib stream and each row's filter byte), JPEG for
-    its end-of-image marker after the last scan.
-    """
-    import zlib
-
-    if data.startswith(_PNG_SIGNATURE):
-        pos, idat, ihdr = len(_PNG_SIGNATURE), [], None
-        while True:
-            if pos + 8 > len(data):
-                return "truncated PNG: no IEND chunk"
-            length = int.from_bytes(data[pos:pos + 4], "big")
-            kind = data[pos + 4:pos + 8]
-            end = pos + 12 + length
-            if length > 0x7FFFFFFF or end > len(data):
-                return f"truncated PNG: chunk {kind.decode('latin-1')!r} runs past the end of the file"
-            body = data[pos + 8:pos + 8 + length]
-            if zlib.crc32(kind + body) != int.from_bytes(data[end - 4:end], "big"):
-                return f"corrupt PNG: CRC error in chunk {kind.decode('latin-1')!r}"
-            if ihdr is None:
-                if kind != b"IHDR" or length != 13:
-                    return "corrupt PNG: no IHDR chunk first"
-                ihdr = body
-            elif kind == b"IDAT":
-                idat.append(body)
-            elif kind == b"IEND":
-                break
-            pos = end
-        width, height = int.from_bytes(ihdr[0:4], "big"), int.from_bytes(ihdr[4:8], "big")
-        depth, colour, interlace = ihdr[8], ihdr[9], ihdr[12]
-        if not (width and height) or colour not in _PNG_CHANNELS or depth not in (1, 2, 4, 8, 16):
-            return "corrupt PNG: invalid image header"
-        row = (width * _PNG_CHANNELS[colour] * depth + 7) // 8 + 1  # one filter byte per row
-        expected = row * height
-        limit = 2 * expected + 64 if interlace else expected  # Adam7 passes add filter bytes
-        inflate = zlib.decompressobj()
-        try:
-            pixels = inflate.decompress(b"".join(idat), limit + 1)
-        except zlib.error as exc:
-            return f"corrupt PNG: {exc}"
-        if not inflate.eof or len(pixels) > limit:
-            return "truncated PNG: image data ends early" if len(pixels) < expected else "corrupt PNG: too much image data"
-        if not interlace and (len(pixels) != expected or max(pixels[::row], default=0) > 4):
-            return "corrupt PNG: image data does not match its header"
-        return None
-    if data.startswith(b"\xff\xd8\xff"):
-        if data.rfind(b"\xff\xd9") < max(0, data.rfind(b"\xff\xda")):
-            return "truncated JPEG: no end-of-image marker after the image data"
-    return None
 
 
 def make_template(name: str, image: np.ndarray, origin: str = "") -> Template:

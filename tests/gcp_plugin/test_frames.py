@@ -308,19 +308,19 @@ def test_cross_frame_consensus_is_a_majority_decided_before_any_mark(angles, bad
 
 
 def test_cross_frame_size_and_doubted_observations():
-    from gcp_detect.gcp_plugin.frames import _set_reasons, cross_frame_check
+    from gcp_detect.gcp_plugin.frames import cross_frame_check, set_reasons
 
     outcomes = _cross_outcomes([10.0, 10.0, 10.0], [1.0, 1.7, 1.05])  # the middle target is 70 % larger
     cross_frame_check(outcomes, {"checkerboard": 2}, yaw_tol_deg=15.0)
     assert _inconsistent(outcomes) == [False, True, False]
     # An observation its frame already doubts is no reference; it is marked when it is off the consensus.
     outcomes = _cross_outcomes([10.0, 50.0, 10.0, 80.0])
-    _set_reasons(outcomes[3].observations[0], ["frame_fit_outlier"])
-    _set_reasons(outcomes[2].observations[0], ["frame_fit_outlier"])
+    set_reasons(outcomes[3].observations[0], ["frame_fit_outlier"])
+    set_reasons(outcomes[2].observations[0], ["frame_fit_outlier"])
     cross_frame_check(outcomes, {"checkerboard": 2}, yaw_tol_deg=15.0)
     assert _inconsistent(outcomes) == [True, True, False, False]  # 10 vs 50 clean: no majority; the doubted unjudged
     outcomes = _cross_outcomes([10.0, 12.0, 50.0, 80.0, 11.0])
-    _set_reasons(outcomes[3].observations[0], ["frame_fit_outlier"])
+    set_reasons(outcomes[3].observations[0], ["frame_fit_outlier"])
     cross_frame_check(outcomes, {"checkerboard": 2}, yaw_tol_deg=15.0)
     assert _inconsistent(outcomes) == [False, False, True, True, False]
 
@@ -342,7 +342,7 @@ def _checker(img, cx, cy, side):
 def test_a_window_inside_a_searched_one_is_searched_at_its_own_sizes():
     """The far GCP's window lies inside the near GCP's, which was searched for larger targets:
     it is searched again at its sizes; a window already searched at its sizes is not."""
-    from gcp_detect.gcp_plugin.frames import FrameContext, _Searcher
+    from gcp_detect.gcp_plugin.frames import FrameContext, Searcher
     from gcp_detect.gcp_plugin.pipeline import DetectParams
 
     rng = np.random.default_rng(1)
@@ -350,7 +350,7 @@ def test_a_window_inside_a_searched_one_is_searched_at_its_own_sizes():
     _checker(img, 100.0, 100.0, 32.0)
     _checker(img, 220.0, 220.0, 13.0)
     ctx = FrameContext("", (), (), 0.0, tuple(resolve_templates([], "checkerboard", "0.6m")), FramesParams())
-    searcher = _Searcher(np.clip(img, 0, 255).astype(np.uint8), ctx, DetectParams(max_workers=1))
+    searcher = Searcher(np.clip(img, 0, 255).astype(np.uint8), ctx, DetectParams(max_workers=1))
     searcher.run((0, 0, 320, 320), 27.0, 38.0)
     assert [round(c.x) for c in searcher.cands if abs(c.x - 220) < 3 and abs(c.y - 220) < 3 and
             abs(c.footprint - 13) < 2] == []  # not found at the near GCP's sizes
@@ -439,8 +439,8 @@ def test_a_repeated_file_name_is_skipped_naming_both_paths(block, tmp_path):
 
 
 def test_chips_replace_the_previous_runs_only_when_the_outputs_are_written(block, tmp_path, monkeypatch):
-    from gcp_detect.gcp_plugin import audit
     from gcp_detect.gcp_plugin.frames import chip_key
+    from gcp_detect.gcp_plugin.frames import outputs as frame_outputs
 
     result = _run(block)
     assert result.review and result.chips
@@ -454,7 +454,7 @@ def test_chips_replace_the_previous_runs_only_when_the_outputs_are_written(block
     def broken(doc, path):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(audit, "write_audit", broken)
+    monkeypatch.setattr(frame_outputs, "write_audit", broken)  # the audit is written last
     with pytest.raises(OSError):
         write_frame_outputs(result, str(tmp_path), "blk", ("odm",))
     assert _written(tmp_path) == before  # nothing changed: the chips, the CSVs, no export, no staging folder
@@ -476,12 +476,12 @@ def test_exports_the_data_cannot_fill_are_skipped_and_the_rest_is_written(block,
     """Nothing validated: no ODM/Metashape/Pix4D file, a warning each, recorded in the audit; the
     CSVs, chips and audit are written. Pix4D without surveyed heights: the same for Pix4D, and
     the formats that can be written are."""
-    from gcp_detect.gcp_plugin.frames import _set_reasons
+    from gcp_detect.gcp_plugin.frames import set_reasons
 
     d, scene, frames = block
     result = _run(block)
     for o in result.observations:
-        _set_reasons(o, list(o.reasons) + ["frame_fit_outlier"])
+        set_reasons(o, list(o.reasons) + ["frame_fit_outlier"])
     warned = []
     doc = write_frame_outputs(result, str(tmp_path), "blk", ("odm", "metashape", "pix4d"), on_warning=warned.append)
     assert [e["format"] for e in doc["exports_skipped"]] == ["odm", "metashape", "pix4d"]

@@ -125,3 +125,35 @@ def test_missing_opencv_is_one_message_with_the_command(gcp_provider, monkeypatc
     message = str(err.value)
     assert "apt install python3-opencv" in message and f'"numpy=={numpy.__version__}"' in message
     assert "opencv-python-headless" in message and "\n" not in message
+
+
+LOAD_WITHOUT_OPENCV = """
+import sys
+sys.path.insert(0, sys.argv[1])
+sys.modules["cv2"] = None  # import cv2 raises ImportError, as in a QGIS without OpenCV
+from qgis.core import QgsApplication
+app = QgsApplication([], False)
+app.initQgis()
+from gcp_detect.processing.provider import GcpProvider
+provider = GcpProvider()
+assert QgsApplication.processingRegistry().addProvider(provider)
+print(len(provider.algorithms()), "cv2" in sys.modules and sys.modules["cv2"] is None)
+"""
+
+
+def test_the_plugin_loads_without_opencv_to_say_how_to_install_it(tmp_path):
+    """QGIS does not bring OpenCV: the provider and every engine module it imports load without it
+    (no module imports cv2 at its top; gcp_plugin.opencv defers it), and running an algorithm then
+    says how to install it (see test_missing_opencv_is_one_message_with_the_command)."""
+    import os
+    import subprocess
+    import sys
+
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    script = tmp_path / "load.py"
+    script.write_text(LOAD_WITHOUT_OPENCV, encoding="utf-8")
+    env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
+    proc = subprocess.run([sys.executable, str(script), os.path.join(root, "build", "pkgroot")],
+                          capture_output=True, text=True, env=env, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert proc.stdout.split()[-2:] == [str(len(FROZEN_IDS | MODEL_IDS)), "True"]
