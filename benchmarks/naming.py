@@ -1,0 +1,181 @@
+"""Naming without poses on real frames: which GCP is each target, from the survey's geometry alone.
+
+Reads the seven frames of the OpenDroneMap sample ``odm_data_copr`` (CC BY-SA 4.0, never copied
+into this repository) from ``$GCP_COPR_DIR``, by default ``../shared/data/copr`` (see its
+README.md). The survey is the labels' own coordinates (``gcp_list.txt``: one point per GCP name);
+the frames carry no GPS, so nothing but the point pattern and the frames' overlap names a target.
+
+Detections (``--detections``):
+
+- ``labels``: the labelled pixel positions themselves (one per distinct target: gcp00 and gcp04
+  label one target in IMG_0031), which tests the naming alone;
+- ``seen``: those plus the targets the labels leave out (seen by eye, data README), as a detector
+  that finds every target would give them;
+- ``engine``: the engine's hits (``run_detection``, built-in ``cross`` target 150 px, SCALES
+  0.6:1.7, as ``real_frames.py`` runs it).
+
+Scoring, per labelled target: *right* when the detection within 5 px of its label is named with
+one of the label's names, *wrong* when it is named otherwise, *review* with the reason when it is
+not named, *missed* when no detection is within 5 px. A named detection farther than 15 px from
+every labelled target is listed too (a named unlabelled target, or a wrong name on a false hit).
+Run:
+
+    .venv/bin/python benchmarks/naming.py [--detections labels|seen|engine] [--gsd M]
+"""
+
+import argparse
+import math
+import os
+import sys
+import time
+from dataclasses import replace
+from typing import Dict, List, Tuple
+
+import cv2
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "build", "pkgroot"))
+if HERE not in sys.path:
+    sys.path.insert(0, HERE)
+
+import real_frames  # noqa: E402  (the copr loaders and the engine run, shared with that benchmark)
+from gcp_detect.gcp_plugin.naming import NamingHints  # noqa: E402
+from gcp_detect.gcp_plugin.naming_block import BlockFrame, BlockParams, name_block  # noqa: E402
+
+FOUND_PX = real_frames.FOUND_PX
+NEAR_PX = real_frames.NEAR_PX
+FEATURE_REDUCTION = 4  # frames decoded at 1/4 (JPEG DCT scaling) for the features
+
+
+def read_survey(folder: str) -> Tuple[List[str], List[Tuple[float, float]]]:
+    pts: Dict[str, Tuple[float, float]] = {}
+    with open(os.path.join(folder, "gcp_list.txt"), encoding="utf-8") as fh:
+        for ln in fh.read().splitlines()[1:]:
+            parts = ln.split()
+            if len(parts) >= 7:
+                pts.setdefault(parts[6], (float(parts[0]), float(parts[1])))
+    names = sorted(pts)
+    return names, [pts[n] for n in names]
+
+
+def grey(path: str) -> np.ndarray:
+    flag = {2: cv2.IMREAD_REDUCED_GRAYSCALE_2, 4: cv2.IMREAD_REDUCED_GRAYSCALE_4, 8: cv2.IMREAD_REDUCED_GRAYSCALE_8}
+    img = cv2.imdecode(np.fromfile(path, dtype=np.uint8), flag[FEATURE_REDUCTION])
+    if img is None:
+        raise OSError(f"{path}: cannot decode")
+    return img
+
+
+def detections(mode: str, folder: str, paths, truth) -> Dict[str, List[Tuple[float, float]]]:
+    out = {}
+    if mode == "engine":
+        source = real_frames.sources(folder, "", (), cross=True)[0]
+        _, records = real_frames.run_engine(source, paths, truth, 2)
+        for path in paths:
+            name = os.path.basename(path)
+            out[name] = sorted((r.pixel for r in records[name]), key=lambda p: (p[1], p[0]))
+        return out
+    for path in paths:
+        name = os.path.basename(path)
+        pts = [(t.x, t.y) for t in truth.labels.get(name, [])]
+        if mode == "seen":
+            pts += truth.extras.get(name, [])
+        out[name] = pts
+    return out
+
+
+def score(result, dets, truth) -> List[dict]:
+    rows = []
+    for name in sorted(dets):
+        fr = result.frames[name]
+        pix = np.array(dets[name], float).reshape(-1, 2)
+        row = {"frame": name, "how": result.how[name], "right": 0, "wrong": 0, "review": [], "missed": 0, "extra": [], "wrong_names": []}
+        claimed = set()
+        for t in truth.labels.get(name, []):
+            d = np.hypot(pix[:, 0] - t.x, pix[:, 1] - t.y) if len(pix) else np.zeros(0)
+            if not len(d) or d.min() > FOUND_PX:
+                row["missed"] += 1
+                continue
+            i = int(d.argmin())
+            claimed.add(i)
+            o = fr.observations[i]
+            label = "/".join(t.names)
+            if o.name is None:
+                cands = f" {'/'.join(o.candidates)}" if o.candidates else ""
+                row["review"].append(f"{label}: {o.reason}{cands}")
+            elif o.name in t.names:
+                row["right"] += 1
+            else:
+                row["wrong"] += 1
+                row["wrong_names"].append(f"{label} named {o.name}")
+        for i, o in enumerate(fr.observations):
+            if i in claimed or o.name is None:
+                continue
+            near = min((math.hypot(t.x - o.pixel[0], t.y - o.pixel[1]) for t in truth.labels.get(name, [])), default=1e9)
+            if near > NEAR_PX:
+                row["extra"].append(f"({o.pixel[0]:.0f}, {o.pixel[1]:.0f}) named {o.name}")
+        rows.append(row)
+    return rows
+
+
+def _px(v) -> str:
+    return "-" if v is None else f"{v:.1f} px"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--detections", choices=("labels", "seen", "engine"), default="labels")
+    ap.add_argument("--gsd", type=float, default=None, help="a rough GSD hint, m/px")
+    ap.add_argument("--ground-tol", type=float, default=None, help="survey error allowed, m (BlockParams default otherwise)")
+    args = ap.parse_args(argv)
+    folder = real_frames.copr_dir()
+    if not real_frames.available(folder):
+        print(f"no copr frames in {folder} (set GCP_COPR_DIR)")
+        return 2
+    truth = real_frames.load_truth(folder)
+    paths = real_frames.frame_paths(folder)
+    names, ground = read_survey(folder)
+    t0 = time.perf_counter()
+    dets = detections(args.detections, folder, paths, truth)
+    t_det = time.perf_counter() - t0
+    frames = []
+    t1 = time.perf_counter()
+    for path in paths:
+        img = grey(path)
+        w, h = img.shape[1] * FEATURE_REDUCTION, img.shape[0] * FEATURE_REDUCTION
+        frames.append(BlockFrame(os.path.basename(path), dets[os.path.basename(path)], (w, h), img))
+    hints = NamingHints(gsd_m=args.gsd) if args.gsd else NamingHints()
+    bp = BlockParams()
+    if args.ground_tol is not None:
+        tol = args.ground_tol
+        bp = replace(bp, naming=replace(bp.naming, ground_tol_m=tol), frame_naming=replace(bp.frame_naming, ground_tol_m=tol))
+    result = name_block(frames, names, ground, hints, bp)
+    t_name = time.perf_counter() - t1
+    rows = score(result, dets, truth)
+    print(f"detections: {args.detections}; survey {len(names)} points; links: "
+          + ", ".join(f"{ln.a[4:8]}-{ln.b[4:8]} ({ln.inliers})" for ln in result.links))
+    for root, b in sorted(result.blocks.items()):
+        print(f"block {root}: fit {b.fit}, explains {b.explained}, rms {_px(b.rms_px)}, similarity rms {_px(b.similarity_rms_px)}, "
+              f"rival {b.rival_explained} (similarity rms {_px(b.rival_rms_px)}), {b.reason or 'named'}")
+    print("| frame | connected | labelled | right | wrong | review (reason) | missed | other named |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    tot = {"labelled": 0, "right": 0, "wrong": 0, "review": 0, "missed": 0}
+    for r in rows:
+        n = len(truth.labels.get(r["frame"], []))
+        tot["labelled"] += n
+        for k in ("right", "wrong", "missed"):
+            tot[k] += r[k]
+        tot["review"] += len(r["review"])
+        wrong = f"{r['wrong']}" + (" (" + "; ".join(r["wrong_names"]) + ")" if r["wrong_names"] else "")
+        review = f"{len(r['review'])}" + (" (" + "; ".join(r["review"]) + ")" if r["review"] else "")
+        print(f"| {r['frame']} | {r['how']} | {n} | {r['right']} | {wrong} | {review} | {r['missed']} | {'; '.join(r['extra'])} |")
+    share = tot["right"] / tot["labelled"] if tot["labelled"] else 0.0
+    print(f"| all | | {tot['labelled']} | {tot['right']} ({100 * share:.0f} %) | {tot['wrong']} | {tot['review']} | {tot['missed']} | |")
+    print(f"detections {t_det:.1f} s, naming (features, links, fits) {t_name:.1f} s for {len(paths)} frames")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

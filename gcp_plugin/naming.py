@@ -1,0 +1,415 @@
+"""Naming by geometry: which surveyed GCP is each detection in a frame, without a camera pose.
+
+:func:`name_points` takes the detections of one frame (pixel centres, optional scores, optional
+coded-target IDs) and the survey (names, ground X, Y in a projected metric CRS) and assigns
+detections to GCP names from the shape of the point pattern alone:
+
+1. **Ground plane.** Ground coordinates are centred and the northing negated, ``g = (E, -N)``:
+   seen from above, (east, north) maps onto (x right, y down) with a reflection, so in ``g`` every
+   real camera is orientation-preserving and mirrored fits are never tried.
+2. **Hypotheses.** Every pair of detections (at most ``max_detections``, the highest scores; pairs
+   closer than ``min_pair_frac`` of the image diagonal are skipped) times every ordered pair of
+   survey points gives one similarity ``z = a * g + b`` (complex numbers). The hints prune pairs
+   before any scoring: a GSD (m/px) bounds ``|a|``, a heading (clockwise from grid north, where
+   the image's top looks) bounds ``arg(a) = -heading``. Detection pairs are taken widest first up
+   to ``max_hypotheses``. No randomness: inputs are sorted, ties broken by index.
+3. **Scoring.** A hypothesis explains a detection when a mapped survey point lies within the
+   coarse tolerance (``tol_frac`` of the image diagonal, plus ``tol_rel`` of the detection's
+   distance from the pair: a similarity drifts away from its pair on an oblique view). The best
+   distinct assignments are refined: one-to-one assignment, least-squares similarity, again; with
+   ``homography_min`` or more matches a homography (orientation-preserving) replaces it. The
+   refined fit names the detections within the final tolerance (``final_tol_frac``).
+4. **Uniqueness.** The best refined fit (most detections, then smallest RMS) names a detection only
+   when it explains at least 3 and every refined fit that conflicts with it (another name for one
+   of its detections, or one of its names on another detection) with 3 or more matches either
+   explains at least ``min_lead`` fewer detections or has an RMS over ``residual_ratio`` times the
+   best's. A detection whose conflicting fits agree with the best stays named; one they disagree
+   on is ``ambiguous_match`` with the candidate names. Two survey points mapped within tolerance of
+   one detection make it ambiguous too.
+
+Reasons: ``not_enough_geometry`` (fewer than 3 usable detections, or collinear ones, or no fit
+explaining 3), ``ambiguous_match``, ``unmatched_detection`` (the unique fit explains it with no
+point: a false detection or a target not surveyed), ``residual_exceeds_budget`` (the fit is unique
+but its RMS is over ``max_rms_frac``). Coded targets whose ID is a survey name keep it and anchor
+the fit (hypotheses then come from them when two or more are seen). ``frame_not_connected`` is
+set by :mod:`naming_block`, which names frames through their neighbours.
+"""
+
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import cv2
+import numpy as np
+
+AMBIGUOUS = "ambiguous_match"
+NOT_ENOUGH = "not_enough_geometry"
+NOT_CONNECTED = "frame_not_connected"
+UNMATCHED = "unmatched_detection"
+OVER_BUDGET = "residual_exceeds_budget"
+
+
+@dataclass(frozen=True)
+class NamingHints:
+    """Optional priors; each shrinks the hypotheses, none is needed."""
+
+    gsd_m: Optional[float] = None  # ground metres per pixel
+    gsd_tolerance: float = 0.5  # GSD accepted within [gsd / (1 + t), gsd * (1 + t)]
+    heading_deg: Optional[float] = None  # where the image's top looks, clockwise from grid north
+    heading_tolerance_deg: float = 30.0
+
+
+def gsd_from_camera(height_m: float, focal_mm: float, pixel_um: float) -> float:
+    """Ground sampling distance (m/px) of a nadir frame from flight height, focal length, pixel pitch."""
+    if not (height_m > 0 and focal_mm > 0 and pixel_um > 0):
+        raise ValueError("height, focal length and pixel pitch must be positive")
+    return height_m * pixel_um * 1e-6 / (focal_mm * 1e-3)
+
+
+@dataclass(frozen=True)
+class NamingParams:
+    tol_frac: float = 0.012  # coarse tolerance, fraction of the image diagonal
+    tol_rel: float = 0.05  # plus this fraction of the distance from the hypothesis pair
+    final_tol_frac: float = 0.008  # a refined fit names a detection this close (fraction of the diagonal)
+    max_rms_frac: float = 0.005  # a unique fit with a larger RMS names nothing
+    ground_tol_m: float = 0.0  # added to every tolerance, in survey metres at the fit's scale (survey error, relief)
+    min_pair_frac: float = 0.02  # detection pairs closer than this (of the diagonal) make no hypothesis
+    max_detections: int = 16
+    max_hypotheses: int = 400_000
+    refine_top: int = 48  # distinct coarse assignments refined
+    homography_min: int = 5  # matches for a homography (one more than it needs: a residual to check)
+    min_named: int = 3
+    min_lead: int = 1  # a conflicting fit must explain this many fewer detections ...
+    residual_ratio: float = 3.0  # ... or have an RMS this many times the best's (floored at 1 px)
+
+
+@dataclass
+class NamedObservation:
+    index: int  # position in the caller's detection list
+    pixel: Tuple[float, float]
+    name: Optional[str] = None
+    reason: Optional[str] = None
+    residual_px: Optional[float] = None  # distance to the fitted position of its name
+    candidates: Tuple[str, ...] = ()  # names a competing fit gives (ambiguous_match)
+    coded: bool = False
+
+
+@dataclass
+class FrameNaming:
+    fit: Optional[str]  # "similarity", "homography" or None
+    matrix: Optional[List[List[float]]]  # 3 x 3, ground g = (E - E0, -(N - N0)) -> pixel
+    origin: Optional[Tuple[float, float]]  # (E0, N0) of that ground frame
+    gsd_m: Optional[float]  # metres per pixel of the fit (at the detections' centre)
+    heading_deg: Optional[float]
+    explained: int
+    rms_px: Optional[float]
+    similarity_rms_px: Optional[float]  # of the best fit's pairs under a similarity (fits compare on it)
+    rival_explained: int  # matches of the best conflicting fit (0 when none)
+    rival_rms_px: Optional[float]  # similarity RMS of the best conflicting fit
+    hypotheses: int
+    observations: List[NamedObservation] = field(default_factory=list)
+    reason: Optional[str] = None  # why the frame named nothing
+
+    def names(self) -> Dict[int, str]:
+        return {o.index: o.name for o in self.observations if o.name is not None}
+
+
+@dataclass
+class _Fit:
+    kind: str
+    h: np.ndarray  # 3 x 3 ground -> pixel
+    pairs: Dict[int, int]  # detection -> survey point
+    res: Dict[int, float]
+    rms: float
+    ambiguous: Dict[int, Tuple[int, ...]]  # detection -> survey points within tolerance
+    scale: float  # px per ground metre of the similarity
+    sim_rms: float = 0.0  # RMS (px) of the least-squares similarity on the same pairs: fits compare on it
+
+
+def _apply_h(h: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    q = pts @ h[:, :2].T + h[:, 2]
+    return q[:, :2] / q[:, 2:3]
+
+
+def _sim_h(a: complex, b: complex) -> np.ndarray:
+    return np.array([[a.real, -a.imag, b.real], [a.imag, a.real, b.imag], [0.0, 0.0, 1.0]])
+
+
+def _lsq_similarity(g: np.ndarray, z: np.ndarray) -> np.ndarray:
+    gc, zc = g - g.mean(), z - z.mean()
+    a = complex(np.vdot(gc, zc) / max(float(np.vdot(gc, gc).real), 1e-12))
+    return _sim_h(a, complex(z.mean() - a * g.mean()))
+
+
+def _orientation_ok(h: np.ndarray, g: np.ndarray) -> bool:
+    """A homography's Jacobian keeps orientation and a sane anisotropy over the matched points."""
+    for p in g:
+        x, y = p.real, p.imag
+        w = h[2, 0] * x + h[2, 1] * y + h[2, 2]
+        if w <= 0:
+            return False
+        u = (h[0, 0] * x + h[0, 1] * y + h[0, 2]) / w
+        v = (h[1, 0] * x + h[1, 1] * y + h[1, 2]) / w
+        j = np.array([[h[0, 0] - u * h[2, 0], h[0, 1] - u * h[2, 1]], [h[1, 0] - v * h[2, 0], h[1, 1] - v * h[2, 1]]]) / w
+        s = np.linalg.svd(j, compute_uv=False)
+        if np.linalg.det(j) <= 0 or s[1] <= 0 or s[0] / s[1] > 4.0:
+            return False
+    return True
+
+
+def _pixels(z: np.ndarray) -> np.ndarray:
+    return np.stack([z.real, z.imag], axis=1)
+
+
+def _assign(h: np.ndarray, g: np.ndarray, z: np.ndarray, tol: float, fixed: Dict[int, int]):
+    """One-to-one assignment of detections to mapped survey points within ``tol`` (nearest pairs
+    first); detections with a second survey point within ``tol`` are reported as ambiguous."""
+    mapped = _apply_h(h, _pixels(g))
+    mz = mapped[:, 0] + 1j * mapped[:, 1]
+    d = np.abs(z[:, None] - mz[None, :])
+    pairs, used = dict(fixed), set(fixed.values())
+    ambiguous: Dict[int, Tuple[int, ...]] = {}
+    order = sorted(((float(d[i, k]), i, k) for i, k in zip(*np.nonzero(d <= tol))), key=lambda t: t)
+    for _dist, i, k in order:
+        if i in pairs or k in used:
+            continue
+        pairs[i] = k
+        used.add(k)
+        close = tuple(int(c) for c in np.nonzero(d[i] <= tol)[0] if c != k)
+        if close:
+            ambiguous[i] = close
+    res = {i: float(d[i, k]) for i, k in pairs.items()}
+    return pairs, res, ambiguous
+
+
+def _scale(h: np.ndarray) -> float:
+    return float(np.hypot(h[0, 0], h[1, 0]))
+
+
+def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fixed: Dict[int, int], p: NamingParams) -> Optional[_Fit]:
+    h = None
+    for _ in range(4):
+        idx = sorted(pairs)
+        if len(idx) < 2:
+            return None
+        h = _lsq_similarity(g[[pairs[i] for i in idx]], z[idx])
+        tol = base + p.ground_tol_m * _scale(h)
+        new, res, amb = _assign(h, g, z, tol, fixed)
+        if new == pairs:
+            break
+        pairs = new
+    new, res, amb = _assign(h, g, z, tol, fixed)
+    kind, sim = "similarity", h
+    if len(new) >= p.homography_min:
+        idx = sorted(new)
+        src = _pixels(g[[new[i] for i in idx]]).astype(np.float64)
+        hh, _ = cv2.findHomography(src, _pixels(z[idx]).astype(np.float64), 0)
+        if hh is not None and _orientation_ok(hh, g[[new[i] for i in idx]]):
+            hpairs, hres, hamb = _assign(hh, g, z, tol, fixed)
+            if len(hpairs) >= len(new) and all(hpairs.get(i) == k for i, k in new.items()):
+                h, new, res, amb, kind = hh, hpairs, hres, hamb, "homography"
+    if not new:
+        return None
+    rms = float(np.sqrt(np.mean([r * r for r in res.values()])))
+    return _Fit(kind, h, new, res, rms, amb, _scale(sim))
+
+
+def _conflicts(a: Dict[int, int], b: Dict[int, int]) -> bool:
+    inv = {k: i for i, k in a.items()}
+    return any((i in a and a[i] != k) or (k in inv and inv[k] != i) for i, k in b.items())
+
+
+def _collinear(z: np.ndarray, tol: float) -> bool:
+    pts = _pixels(z) - _pixels(z).mean(axis=0)
+    s = np.linalg.svd(pts, compute_uv=False)
+    return len(s) < 2 or s[1] / np.sqrt(len(z)) <= tol
+
+
+def _hypotheses(z: np.ndarray, g: np.ndarray, diag: float, hints: NamingHints, p: NamingParams, anchors: Dict[int, int]):
+    """(a, b, i, j) arrays of the similarity hypotheses, widest detection pairs first."""
+    n, m = len(z), len(g)
+    if len(anchors) >= 2:
+        det_pairs = [(i, j) for i in sorted(anchors) for j in sorted(anchors) if i < j]
+    else:
+        det_pairs = [(i, j) for i in range(n) for j in range(i + 1, n) if abs(z[j] - z[i]) >= p.min_pair_frac * diag]
+    det_pairs.sort(key=lambda ij: (-abs(z[ij[1]] - z[ij[0]]), ij))
+    sa, sb = np.nonzero(~np.eye(m, dtype=bool))
+    dg = g[sb] - g[sa]
+    ok = np.abs(dg) > 1e-6
+    sa, sb, dg = sa[ok], sb[ok], dg[ok]
+    out, total = [], 0
+    for i, j in det_pairs:
+        if len(anchors) >= 2:
+            sel = (sa == anchors[i]) & (sb == anchors[j])
+        else:
+            sel = np.ones(len(sa), dtype=bool)
+            for d, s in ((i, sa), (j, sb)):
+                if d in anchors:
+                    sel &= s == anchors[d]
+        a = (z[j] - z[i]) / dg
+        if hints.gsd_m:
+            lo, hi = 1.0 / (hints.gsd_m * (1 + hints.gsd_tolerance)), (1 + hints.gsd_tolerance) / hints.gsd_m
+            sel &= (np.abs(a) >= lo) & (np.abs(a) <= hi)
+        if hints.heading_deg is not None:
+            want = np.exp(-1j * np.radians(hints.heading_deg))
+            sel &= np.abs(np.angle(a / want)) <= np.radians(hints.heading_tolerance_deg)
+        k = np.nonzero(sel)[0]
+        if total + len(k) > p.max_hypotheses:
+            k = k[: max(0, p.max_hypotheses - total)]
+        if len(k):
+            out.append((a[k], z[i] - a[k] * g[sa[k]], np.full(len(k), i), np.full(len(k), j)))
+            total += len(k)
+        if total >= p.max_hypotheses:
+            break
+    if not out:
+        return np.zeros(0, complex), np.zeros(0, complex), np.zeros(0, int), np.zeros(0, int)
+    return tuple(np.concatenate([o[c] for o in out]) for c in range(4))
+
+
+def _coarse(z, g, diag, hints, p, anchors):
+    """Distinct coarse assignments, best first: list of (count, cost, {det: survey})."""
+    a, b, hi, hj = _hypotheses(z, g, diag, hints, p, anchors)
+    tol0 = p.tol_frac * diag
+    found: Dict[Tuple[int, ...], Tuple[int, float]] = {}
+    chunk = max(1, 2_000_000 // max(1, len(z) * len(g)))
+    for s in range(0, len(a), chunk):
+        ca, cb = a[s:s + chunk], b[s:s + chunk]
+        mapped = ca[:, None] * g[None, :] + cb[:, None]  # (h, m)
+        d = np.abs(z[None, :, None] - mapped[:, None, :])  # (h, n, m)
+        near = d.argmin(axis=2)
+        dmin = d.min(axis=2)
+        mid = 0.5 * (z[hi[s:s + chunk]] + z[hj[s:s + chunk]])
+        tol = tol0 + p.tol_rel * np.abs(z[None, :] - mid[:, None]) + p.ground_tol_m * np.abs(ca)[:, None]
+        inl = dmin <= tol
+        cnt = inl.sum(axis=1)
+        cost = np.where(inl, dmin / tol, 0.0).sum(axis=1)
+        keys = np.where(inl, near, -1)
+        for r in np.nonzero(cnt >= 2)[0]:
+            key = tuple(int(v) for v in keys[r])
+            val = (int(cnt[r]), float(cost[r]))
+            old = found.get(key)
+            if old is None or (val[0], -val[1]) > (old[0], -old[1]):
+                found[key] = val
+    ranked = sorted(found.items(), key=lambda kv: (-kv[1][0], kv[1][1], kv[0]))
+    return [(c, cost, {i: k for i, k in enumerate(key) if k >= 0}) for key, (c, cost) in ranked], len(a)
+
+
+def name_points(
+    pixels: Sequence[Tuple[float, float]],
+    names: Sequence[str],
+    ground: Sequence[Tuple[float, float]],
+    image_size: Tuple[int, int],
+    scores: Optional[Sequence[Optional[float]]] = None,
+    ids: Optional[Sequence[Optional[str]]] = None,
+    hints: NamingHints = NamingHints(),
+    params: NamingParams = NamingParams(),
+) -> FrameNaming:
+    """Name the detections ``pixels`` (engine convention, px) of one frame of ``image_size`` (w, h)
+    from the survey ``names`` / ``ground`` (E, N in a projected metric CRS). See the module doc."""
+    p = params
+    n = len(pixels)
+    obs = [NamedObservation(i, (float(x), float(y))) for i, (x, y) in enumerate(pixels)]
+    # survey sorted by name: the result never depends on the survey's order
+    sorder = sorted(range(len(names)), key=lambda k: names[k])
+    snames = [names[k] for k in sorder]
+    gxy = np.array([ground[k] for k in sorder], dtype=float).reshape(-1, 2)
+    origin = (float(gxy[:, 0].mean()), float(gxy[:, 1].mean())) if len(gxy) else (0.0, 0.0)
+    g = (gxy[:, 0] - origin[0]) - 1j * (gxy[:, 1] - origin[1])
+    diag = float(np.hypot(*image_size))
+    by_name = {s: k for k, s in enumerate(snames)}
+    anchors: Dict[int, int] = {}
+    for i in range(n):
+        mid = ids[i] if ids is not None else None
+        if mid is not None:
+            obs[i].coded = True
+            obs[i].name = str(mid)  # a coded target keeps its ID, surveyed or not
+            if str(mid) in by_name:
+                anchors[i] = by_name[str(mid)]
+    plain = [i for i in range(n) if not obs[i].coded]
+    # the max_detections best plain detections (score, then position), the anchors always
+    keep = sorted(plain, key=lambda i: (-(scores[i] if scores is not None and scores[i] is not None else 0.0),
+                                        pixels[i][1], pixels[i][0]))[: p.max_detections]
+    use = sorted(set(keep) | set(anchors), key=lambda i: (pixels[i][1], pixels[i][0], i))
+    z = np.array([complex(pixels[i][0], pixels[i][1]) for i in use])
+    local_anchor = {use.index(i): k for i, k in anchors.items()}
+    result = FrameNaming(None, None, origin, None, None, 0, None, None, 0, None, 0, obs)
+
+    def fail(reason: str, cands: Optional[Dict[int, Tuple[str, ...]]] = None) -> FrameNaming:
+        result.reason = reason
+        for i in plain:
+            obs[i].reason = reason
+            if cands and i in cands:
+                obs[i].candidates = cands[i]
+        return result
+
+    if len(use) < 3 or len(g) < 3 or _collinear(z, p.min_pair_frac * diag * 0.5):
+        return fail(NOT_ENOUGH)
+    coarse, result.hypotheses = _coarse(z, g, diag, hints, p, local_anchor)
+    fits: List[_Fit] = []
+    seen = set()
+    for _, _, pairs in coarse[: p.refine_top]:
+        f = _refine(pairs, g, z, p.tol_frac * diag, local_anchor, p)
+        if f is None:
+            continue
+        pairs2, res2, amb2 = _assign(f.h, g, z, p.final_tol_frac * diag + p.ground_tol_m * f.scale, local_anchor)
+        if len(pairs2) < 2:
+            continue
+        rms = float(np.sqrt(np.mean([r * r for r in res2.values()])))
+        key = tuple(sorted(pairs2.items()))
+        if key in seen:
+            continue
+        seen.add(key)
+        idx = sorted(pairs2)
+        sim = _lsq_similarity(g[[pairs2[i] for i in idx]], z[idx])
+        sim_res = np.abs(_apply_h(sim, _pixels(g[[pairs2[i] for i in idx]])) - _pixels(z[idx]))
+        sim_rms = float(np.sqrt(np.mean((sim_res ** 2).sum(axis=1))))
+        fits.append(_Fit(f.kind, f.h, pairs2, res2, rms, amb2, f.scale, sim_rms))
+    # a homography fits any 4 points: fits are compared on the similarity of their pairs
+    fits.sort(key=lambda f: (-len(f.pairs), f.sim_rms, tuple(sorted(f.pairs.items()))))
+    if not fits or len(fits[0].pairs) < p.min_named:
+        return fail(NOT_ENOUGH)
+    best = fits[0]
+    floor = max(best.sim_rms, 1.0)
+    rivals = [f for f in fits[1:] if len(f.pairs) >= 3 and _conflicts(best.pairs, f.pairs)
+              and len(f.pairs) > len(best.pairs) - p.min_lead and f.sim_rms <= p.residual_ratio * floor]
+    beaten = [f for f in fits[1:] if len(f.pairs) >= 3 and _conflicts(best.pairs, f.pairs)]
+    result.fit, result.matrix = best.kind, best.h.tolist()
+    idx = sorted(best.pairs)
+    sim = _lsq_similarity(g[[best.pairs[i] for i in idx]], z[idx])  # scale and heading, also of a homography
+    a = complex(sim[0, 0], sim[1, 0])
+    result.gsd_m, result.heading_deg = 1.0 / abs(a), float((-np.degrees(np.angle(a))) % 360.0)
+    result.explained, result.rms_px, result.similarity_rms_px = len(best.pairs), best.rms, best.sim_rms
+    if beaten:
+        top = beaten[0]
+        result.rival_explained, result.rival_rms_px = len(top.pairs), top.sim_rms
+    if best.rms > p.max_rms_frac * diag + p.ground_tol_m * best.scale:
+        return fail(OVER_BUDGET)
+    mapped = _apply_h(best.h, _pixels(g))
+    for li, i in enumerate(use):
+        if obs[i].coded:
+            if li in best.pairs:
+                obs[i].residual_px = best.res[li]
+            continue
+        cands = {best.pairs[li]} if li in best.pairs else set()
+        for f in rivals:
+            if li in f.pairs:
+                cands.add(f.pairs[li])
+        if li in best.ambiguous:
+            cands.update(best.ambiguous[li])
+        if li not in best.pairs:
+            obs[i].reason = AMBIGUOUS if len(cands) > 0 else UNMATCHED
+        elif rivals or len(cands) > 1:  # a rival fit anywhere: the best is not unique, it names nothing
+            obs[i].reason = AMBIGUOUS
+        else:
+            obs[i].name = snames[best.pairs[li]]
+            obs[i].residual_px = best.res[li]
+            continue
+        obs[i].candidates = tuple(sorted(snames[k] for k in cands))
+        if best.pairs.get(li) is not None:
+            k = best.pairs[li]
+            obs[i].residual_px = float(np.hypot(*(mapped[k] - pixels[i])))
+    for i in plain:
+        if i not in use:
+            obs[i].reason = UNMATCHED  # beyond max_detections
+    if not any(o.name for o in obs if not o.coded):
+        result.reason = AMBIGUOUS if rivals else result.reason
+    return result

@@ -1,0 +1,324 @@
+"""Naming across frames: frames that see one or two targets are named through overlapping ones.
+
+:func:`name_block` takes the frames of a block (detections per frame and a grey image of each, any
+resolution) and the survey, and names every detection it can:
+
+1. **Links.** SIFT features on each frame (longest side at most ``max_side`` px), matched between
+   every two frames (at most ``max_gap`` apart in the sorted frame order, when set) with the ratio
+   test, and a RANSAC homography. A link is kept when it has ``min_inliers`` inliers whose convex
+   hull covers ``min_hull_frac`` of both frames, and the homography keeps orientation and a sane
+   scale over the frame (a few matches on one bush make a degenerate homography: refused).
+2. **Mosaic.** Linked frames form components. In each, the frame with the most detections is the
+   root; every other frame is mapped into the root's pixels through the strongest links (a maximum
+   spanning tree on inlier counts). Detections of different frames closer than ``merge_frac`` of the
+   root's diagonal there are one target (never two of one frame).
+3. **Naming.** The targets of a component are named together by :func:`naming.name_points` in the
+   root's pixels (looser tolerances: chained homographies drift). A frame with three or more
+   detections is also named alone; an observation gets a name when the block and the frame agree
+   (or one of them has no opinion: too few points), and is ``ambiguous_match`` when either is
+   ambiguous or they disagree. A frame with fewer than three detections and no link is
+   ``frame_not_connected``; a component with fewer than three targets ``not_enough_geometry``.
+
+Residuals are in each frame's own pixels: the block fit's position of the name mapped back into
+the frame. Keypoints are converted once from OpenCV's index convention to the engine's (pixel
+centres at +0.5) by :func:`keypoint_to_engine`. SIFT and OpenCV's RANSAC are deterministic.
+"""
+
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional, Sequence, Tuple
+
+import cv2
+import numpy as np
+
+from .naming import AMBIGUOUS, NOT_CONNECTED, NOT_ENOUGH, FrameNaming, NamedObservation, NamingHints, NamingParams, name_points
+
+BLOCK_NAMING = NamingParams(tol_frac=0.02, tol_rel=0.05, final_tol_frac=0.015, max_rms_frac=0.008)
+
+
+@dataclass(frozen=True)
+class BlockParams:
+    max_side: int = 1100  # features on each frame reduced to this longest side
+    n_features: int = 4000
+    ratio: float = 0.8
+    ransac_px: float = 3.0  # RANSAC threshold at the reduced scale
+    min_inliers: int = 30
+    min_hull_frac: float = 0.03  # the inliers' convex hull, fraction of each frame's area
+    max_scale_ratio: float = 4.0  # a link's local scale and anisotropy stay within this factor
+    max_gap: Optional[int] = None  # only frames at most this far apart in the sorted order are matched
+    merge_frac: float = 0.015  # detections this close in the root's pixels (of its diagonal) are one target
+    naming: NamingParams = BLOCK_NAMING  # for the mosaic of a component
+    frame_naming: NamingParams = NamingParams()  # for a frame alone
+
+
+@dataclass
+class BlockFrame:
+    key: str  # the frame's name; frames are processed in sorted key order
+    pixels: Sequence[Tuple[float, float]]  # detections, engine convention, full-resolution px
+    size: Tuple[int, int]  # full-resolution (width, height)
+    grey: Optional[np.ndarray] = None  # uint8 image of the frame at any resolution (features)
+    scores: Optional[Sequence[Optional[float]]] = None
+    ids: Optional[Sequence[Optional[str]]] = None
+
+
+@dataclass
+class Link:
+    a: str
+    b: str
+    inliers: int
+    homography: List[List[float]]  # a's full-resolution px -> b's
+
+
+@dataclass
+class BlockNaming:
+    frames: Dict[str, FrameNaming]  # per frame: observations with names or reasons
+    links: List[Link]
+    components: List[List[str]]
+    how: Dict[str, str]  # per frame: "alone", "block:<root>" or "not connected"
+    blocks: Dict[str, FrameNaming] = field(default_factory=dict)  # root -> naming of its mosaic
+
+
+def keypoint_to_engine(pt: Tuple[float, float], factor: float) -> Tuple[float, float]:
+    """OpenCV index coordinates (pixel centres at integers) on an image reduced by ``factor`` ->
+    engine coordinates (corner at 0, centres at +0.5) in full-resolution px."""
+    return (pt[0] + 0.5) * factor, (pt[1] + 0.5) * factor
+
+
+@dataclass
+class _Features:
+    pts: np.ndarray  # (k, 2) full-resolution engine px
+    desc: Optional[np.ndarray]
+    factor: float  # full px per px of the image the features were found on
+
+
+def frame_features(frame: BlockFrame, p: BlockParams) -> _Features:
+    if frame.grey is None:
+        return _Features(np.zeros((0, 2)), None, 1.0)
+    grey = frame.grey
+    factor = frame.size[0] / float(grey.shape[1])
+    longest = max(grey.shape[:2])
+    if longest > p.max_side:
+        r = p.max_side / float(longest)
+        grey = cv2.resize(grey, (max(1, round(grey.shape[1] * r)), max(1, round(grey.shape[0] * r))), interpolation=cv2.INTER_AREA)
+        factor = frame.size[0] / float(grey.shape[1])
+    kps, desc = cv2.SIFT_create(nfeatures=p.n_features).detectAndCompute(grey, None)
+    pts = np.array([keypoint_to_engine(k.pt, factor) for k in kps], dtype=np.float64).reshape(-1, 2)
+    return _Features(pts, desc, factor)
+
+
+def _map(h: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    pts = np.asarray(pts, float).reshape(-1, 2)
+    q = pts @ h[:, :2].T + h[:, 2]
+    return q[:, :2] / q[:, 2:3]
+
+
+def _sane(h: np.ndarray, size: Tuple[int, int], p: BlockParams) -> bool:
+    """The homography keeps orientation and a bounded scale over the frame, corners stay convex."""
+    w, hh = size
+    corners = np.array([[0, 0], [w, 0], [w, hh], [0, hh]], float)
+    q = corners @ h[:, :2].T + h[:, 2]
+    if np.any(q[:, 2] <= 0):
+        return False
+    mapped = (q[:, :2] / q[:, 2:3]).astype(np.float32)
+    if not cv2.isContourConvex(mapped.reshape(-1, 1, 2)):
+        return False
+    for x, y in np.vstack([corners, [[w / 2, hh / 2]]]):
+        e = 1.0
+        a = _map(h, [[x, y], [x + e, y], [x, y + e]])
+        j = np.column_stack([a[1] - a[0], a[2] - a[0]])
+        s = np.linalg.svd(j, compute_uv=False)
+        if np.linalg.det(j) <= 0 or s[1] <= 0 or s[0] / s[1] > p.max_scale_ratio:
+            return False
+        if not (1.0 / p.max_scale_ratio <= np.sqrt(s[0] * s[1]) <= p.max_scale_ratio):
+            return False
+    return True
+
+
+def link(fa: _Features, fb: _Features, size_a, size_b, p: BlockParams) -> Optional[Tuple[int, np.ndarray]]:
+    """(inliers, homography a -> b) when the two frames overlap convincingly, else None."""
+    if fa.desc is None or fb.desc is None or len(fa.pts) < p.min_inliers or len(fb.pts) < p.min_inliers:
+        return None
+    pairs = cv2.BFMatcher(cv2.NORM_L2).knnMatch(fa.desc, fb.desc, k=2)
+    good = [m[0] for m in pairs if len(m) == 2 and m[0].distance < p.ratio * m[1].distance]
+    if len(good) < p.min_inliers:
+        return None
+    good.sort(key=lambda m: (m.queryIdx, m.trainIdx))
+    src = fa.pts[[m.queryIdx for m in good]]
+    dst = fb.pts[[m.trainIdx for m in good]]
+    h, mask = cv2.findHomography(src, dst, cv2.RANSAC, p.ransac_px * max(fa.factor, fb.factor), maxIters=4000, confidence=0.999)
+    if h is None or mask is None:
+        return None
+    inl = mask.ravel().astype(bool)
+    n = int(inl.sum())
+    if n < p.min_inliers:
+        return None
+    for pts, (w, hh) in ((src[inl], size_a), (dst[inl], size_b)):
+        if cv2.contourArea(cv2.convexHull(pts.astype(np.float32))) < p.min_hull_frac * w * hh:
+            return None
+    if not _sane(h, size_a, p) or not _sane(np.linalg.inv(h), size_b, p):
+        return None
+    return n, h
+
+
+def _components(keys: List[str], links: List[Link]) -> List[List[str]]:
+    parent = {k: k for k in keys}
+
+    def find(k):
+        while parent[k] != k:
+            parent[k] = parent[parent[k]]
+            k = parent[k]
+        return k
+
+    for ln in links:
+        ra, rb = find(ln.a), find(ln.b)
+        if ra != rb:
+            parent[max(ra, rb)] = min(ra, rb)
+    groups: Dict[str, List[str]] = {}
+    for k in keys:
+        groups.setdefault(find(k), []).append(k)
+    return sorted((sorted(v) for v in groups.values()), key=lambda v: v[0])
+
+
+def _to_root(root: str, members: List[str], links: List[Link]) -> Dict[str, np.ndarray]:
+    """Homography of each member into the root's px along a maximum spanning tree (Prim, by inliers)."""
+    to_root = {root: np.eye(3)}
+    edges = [ln for ln in links if ln.a in members and ln.b in members]
+    while len(to_root) < len(members):
+        best = None
+        for ln in edges:
+            h = np.array(ln.homography)
+            for src, dst, h_src_dst in ((ln.a, ln.b, h), (ln.b, ln.a, None)):
+                if dst in to_root and src not in to_root:
+                    if best is None or (ln.inliers, src) > (best[0], best[1]):
+                        best = (ln.inliers, src, dst, h_src_dst if h_src_dst is not None else np.linalg.inv(h))
+        if best is None:
+            break
+        _, src, dst, h_src_dst = best
+        to_root[src] = to_root[dst] @ h_src_dst
+    return to_root
+
+
+def _merge(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], tol: float):
+    """Targets of a component: lists of (frame key, detection index), and their mean positions."""
+    clusters: List[List[Tuple[str, int]]] = []
+    centres: List[np.ndarray] = []
+    for key in sorted(to_root):
+        f = frames[key]
+        if not len(f.pixels):
+            continue
+        mapped = _map(to_root[key], f.pixels)
+        taken = set()
+        for i, q in enumerate(mapped):
+            best, bd = None, tol
+            for c, ctr in enumerate(centres):
+                d = float(np.hypot(*(ctr - q)))
+                if d <= bd and c not in taken and all(k != key for k, _ in clusters[c]):
+                    best, bd = c, d
+            if best is None:
+                clusters.append([(key, i)])
+                centres.append(q.copy())
+                taken.add(len(clusters) - 1)
+            else:
+                n = len(clusters[best])
+                centres[best] = (centres[best] * n + q) / (n + 1)
+                clusters[best].append((key, i))
+                taken.add(best)
+    return clusters, centres
+
+
+def _empty(frame: BlockFrame, reason: str) -> FrameNaming:
+    obs = [NamedObservation(i, (float(x), float(y)), reason=reason) for i, (x, y) in enumerate(frame.pixels)]
+    for i, o in enumerate(obs):
+        mid = frame.ids[i] if frame.ids is not None else None
+        if mid is not None:
+            o.name, o.reason, o.coded = str(mid), None, True
+    return FrameNaming(None, None, None, None, None, 0, None, None, 0, None, 0, obs, reason)
+
+
+def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Sequence[Tuple[float, float]],
+               hints: NamingHints = NamingHints(), params: BlockParams = BlockParams()) -> BlockNaming:
+    """Name the detections of every frame, alone or through overlapping frames (module doc)."""
+    p = params
+    by_key = {f.key: f for f in frames}
+    if len(by_key) != len(frames):
+        raise ValueError("frame keys must be unique")
+    keys = sorted(by_key)
+    feats = {k: frame_features(by_key[k], p) for k in keys}
+    links: List[Link] = []
+    for ia, a in enumerate(keys):
+        for b in keys[ia + 1:]:
+            if p.max_gap is not None and keys.index(b) - ia > p.max_gap:
+                continue
+            got = link(feats[a], feats[b], by_key[a].size, by_key[b].size, p)
+            if got is not None:
+                links.append(Link(a, b, got[0], got[1].tolist()))
+    comps = _components(keys, links)
+    own = {k: name_points(by_key[k].pixels, names, ground, by_key[k].size, by_key[k].scores, by_key[k].ids, hints, p.frame_naming)
+           for k in keys}
+    out = BlockNaming({}, links, comps, {})
+    for members in comps:
+        if len(members) == 1:
+            k = members[0]
+            if len(by_key[k].pixels) < 3:
+                out.frames[k] = _empty(by_key[k], NOT_CONNECTED)
+            else:
+                out.frames[k] = own[k]
+            out.how[k] = "alone" if len(by_key[k].pixels) >= 3 else "not connected"
+            continue
+        root = sorted(members, key=lambda k: (-len(by_key[k].pixels), -sum(ln.inliers for ln in links if k in (ln.a, ln.b)), k))[0]
+        to_root = _to_root(root, members, links)
+        clusters, centres = _merge(by_key, to_root, p.merge_frac * float(np.hypot(*by_key[root].size)))
+        ids = []
+        for c in clusters:
+            got = sorted({by_key[k].ids[i] for k, i in c if by_key[k].ids is not None and by_key[k].ids[i] is not None})
+            ids.append(got[0] if len(got) == 1 else None)
+        scores = [max((by_key[k].scores[i] or 0.0) if by_key[k].scores is not None else 0.0 for k, i in c) for c in clusters]
+        block = name_points([tuple(c) for c in centres], names, ground, by_key[root].size, scores, ids, hints, p.naming)
+        out.blocks[root] = block
+        where = {m: (ci, ) for ci, c in enumerate(clusters) for m in c}
+        fitted = _fitted(block, names, ground)
+        for k in members:
+            out.how[k] = f"block:{root}" if k in to_root else "not connected"
+            out.frames[k] = _combine(by_key[k], own[k], block, where, k, to_root.get(k), fitted)
+    return out
+
+
+def _fitted(block: FrameNaming, names, ground) -> Dict[str, np.ndarray]:
+    """Root px of every survey point under the block's fit."""
+    if block.matrix is None:
+        return {}
+    h = np.array(block.matrix)
+    e0, n0 = block.origin
+    g = np.array([[x - e0, -(y - n0)] for x, y in ground], float)
+    return {n: q for n, q in zip(names, _map(h, g))}
+
+
+def _combine(frame: BlockFrame, own: FrameNaming, block: FrameNaming, where, key: str, h_root, fitted) -> FrameNaming:
+    """One frame's observations from its own naming and its component's."""
+    res = _empty(frame, None)
+    res.fit, res.matrix, res.origin = block.fit, block.matrix, block.origin
+    res.explained, res.rms_px, res.similarity_rms_px = block.explained, block.rms_px, block.similarity_rms_px
+    res.rival_explained, res.rival_rms_px = block.rival_explained, block.rival_rms_px
+    res.gsd_m, res.heading_deg, res.hypotheses = block.gsd_m, block.heading_deg, block.hypotheses
+    inv = np.linalg.inv(h_root) if h_root is not None else None
+    for i, o in enumerate(res.observations):
+        if o.coded:
+            continue
+        b = block.observations[where[(key, i)][0]] if (key, i) in where else None
+        mine = own.observations[i]
+        opinions = [x for x in (b, mine) if x is not None and x.reason not in (NOT_ENOUGH, NOT_CONNECTED)]
+        named = sorted({x.name for x in opinions if x.name})
+        cands = sorted({c for x in opinions for c in x.candidates} | set(named))
+        if not opinions:
+            o.reason = NOT_ENOUGH if b is not None else NOT_CONNECTED
+        elif len(named) == 1 and all(x.name == named[0] for x in opinions):
+            o.name, o.reason = named[0], None
+            if inv is not None and o.name in fitted:
+                q = _map(inv, [fitted[o.name]])[0]
+                o.residual_px = float(np.hypot(q[0] - o.pixel[0], q[1] - o.pixel[1]))
+        else:
+            reasons = [x.reason for x in opinions if x.reason]
+            o.reason = AMBIGUOUS if (named or AMBIGUOUS in reasons) else reasons[0]
+            o.candidates = tuple(cands)
+    if not any(o.name for o in res.observations if not o.coded):
+        res.reason = block.reason
+    return res
