@@ -35,6 +35,7 @@ the fit (hypotheses then come from them when two or more are seen). ``frame_not_
 set by :mod:`naming_block`, which names frames through their neighbours.
 """
 
+import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence, Tuple
 
@@ -80,6 +81,7 @@ class NamingParams:
     min_named: int = 3
     min_lead: int = 1  # a conflicting fit must explain this many fewer detections ...
     residual_ratio: float = 3.0  # ... or have an RMS this many times the best's (floored at 1 px)
+    max_nfa: float = 0.01  # the best fit's expected number of chance fits as good (a-contrario) must be below
 
 
 @dataclass
@@ -108,6 +110,7 @@ class FrameNaming:
     hypotheses: int
     observations: List[NamedObservation] = field(default_factory=list)
     reason: Optional[str] = None  # why the frame named nothing
+    nfa: Optional[float] = None  # expected number of chance fits explaining as many detections (chance_fits)
 
     def names(self) -> Dict[int, str]:
         return {o.index: o.name for o in self.observations if o.name is not None}
@@ -216,6 +219,23 @@ def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fi
 def _conflicts(a: Dict[int, int], b: Dict[int, int]) -> bool:
     inv = {k: i for i, k in a.items()}
     return any((i in a and a[i] != k) or (k in inv and inv[k] != i) for i, k in b.items())
+
+
+def _area(z: np.ndarray, image_size: Tuple[int, int]) -> float:
+    """Area the detections are spread over: the image, or their bounding box when larger (a mosaic)."""
+    span = (float(z.real.max() - z.real.min()), float(z.imag.max() - z.imag.min()))
+    return max(float(image_size[0]) * image_size[1], span[0] * span[1])
+
+
+def chance_fits(hypotheses: int, n: int, k: int, m: int, tol_px: float, area_px: float) -> float:
+    """A-contrario number of false alarms of a fit explaining ``k`` of ``n`` detections: each of the
+    ``hypotheses`` pair fits puts ``m - 2`` other survey points in the image; a detection falls within
+    ``tol_px`` of one by chance with probability ``p``; ``k - 2`` of the ``n - 2`` others doing so is
+    expected ``hypotheses * C(n - 2, k - 2) * p ** (k - 2)`` times."""
+    if k < 2 or n < k:
+        return float("inf")
+    p = min(1.0, max(0, m - 2) * math.pi * tol_px * tol_px / max(area_px, 1.0))
+    return float(hypotheses) * math.comb(n - 2, k - 2) * p ** (k - 2)
 
 
 def _collinear(z: np.ndarray, tol: float) -> bool:
@@ -383,6 +403,10 @@ def name_points(
         result.rival_explained, result.rival_rms_px = len(top.pairs), top.sim_rms
     if best.rms > p.max_rms_frac * diag + p.ground_tol_m * best.scale:
         return fail(OVER_BUDGET)
+    result.nfa = chance_fits(result.hypotheses, len(use), len(best.pairs), len(g),
+                             p.final_tol_frac * diag + p.ground_tol_m * best.scale, _area(z, image_size))
+    if result.nfa > p.max_nfa:
+        return fail(NOT_ENOUGH, {i: (snames[best.pairs[li]],) for li, i in enumerate(use) if li in best.pairs})
     mapped = _apply_h(best.h, _pixels(g))
     for li, i in enumerate(use):
         if obs[i].coded:

@@ -1,0 +1,327 @@
+"""Naming without poses: detections synthesised from a known ground-to-image mapping (similarity for
+nadir, a tilted pinhole camera for oblique), with noise, missing targets and false detections; every
+name checked against the truth, and the refusals (ambiguous grid, too little geometry) by reason.
+The cross-frame part renders overlapping frames with :mod:`synthetic_frames`."""
+
+import math
+
+import numpy as np
+import pytest
+from gcp_detect.gcp_plugin import synthetic_frames as sf
+from gcp_detect.gcp_plugin.naming import (
+    AMBIGUOUS,
+    NOT_CONNECTED,
+    NOT_ENOUGH,
+    UNMATCHED,
+    NamingHints,
+    NamingParams,
+    gsd_from_camera,
+    name_points,
+)
+from gcp_detect.gcp_plugin.naming_block import BlockFrame, BlockParams, keypoint_to_engine, name_block
+
+SIZE = (4000, 3000)
+E0, N0 = 500000.0, 5000000.0
+
+
+def survey(n=14, seed=0, extent=(70.0, 50.0)):
+    rng = np.random.default_rng(seed)
+    names = [f"P{k:02d}" for k in range(n)]
+    xy = [(E0 + float(rng.uniform(0, extent[0])), N0 + float(rng.uniform(0, extent[1]))) for _ in range(n)]
+    return names, xy
+
+
+def similarity(xy, gsd, heading_deg, centre_en, size=SIZE):
+    """Pixels of ground points for a nadir frame: ``gsd`` m/px, image top looking at ``heading_deg``."""
+    a = np.exp(-1j * math.radians(heading_deg)) / gsd
+    g = np.array([(x - centre_en[0]) - 1j * (y - centre_en[1]) for x, y in xy])
+    z = a * g + complex(size[0] / 2, size[1] / 2)
+    return [(float(v.real), float(v.imag)) for v in z]
+
+
+def camera(xy, height, pitch_deg, yaw_deg, centre_en, focal=3000.0, size=SIZE):
+    """Pixels of ground points (z = 0) for a pinhole camera tilted ``pitch_deg`` from nadir."""
+    pose = sf.TruePose(centre_en[0], centre_en[1], height, yaw_deg, pitch_deg, 0.0, focal, size[0], size[1])
+    uv = sf.project(pose, yaw_deg, np.array([[x, y, 0.0] for x, y in xy]))
+    return [(float(u), float(v)) for u, v in uv]
+
+
+def frame(names, xy, pix, rng, noise=1.5, missing=0, false=0, size=SIZE):
+    """Detections of the points inside the frame (noisy), ``missing`` of them dropped, ``false`` added.
+    Returns (detections, truth name per detection or None)."""
+    inside = [k for k, (u, v) in enumerate(pix) if 40 < u < size[0] - 40 and 40 < v < size[1] - 40]
+    drop = set(rng.choice(inside, size=missing, replace=False).tolist()) if missing else set()
+    dets, truth = [], []
+    for k in inside:
+        if k in drop:
+            continue
+        dets.append((pix[k][0] + rng.normal(0, noise), pix[k][1] + rng.normal(0, noise)))
+        truth.append(names[k])
+    for _ in range(false):
+        dets.append((float(rng.uniform(50, size[0] - 50)), float(rng.uniform(50, size[1] - 50))))
+        truth.append(None)
+    return dets, truth
+
+
+def check(result, truth):
+    """(right, wrong, unnamed) against the truth; a false detection must never get a name."""
+    right = wrong = unnamed = 0
+    for o, t in zip(result.observations, truth):
+        if o.name is None:
+            unnamed += 1
+        elif o.name == t:
+            right += 1
+        else:
+            wrong += 1
+    return right, wrong, unnamed
+
+
+def test_nadir_frame_named_with_noise_missing_and_false_detections():
+    rng = np.random.default_rng(1)
+    names, xy = survey()
+    pix = similarity(xy, 0.012, 35.0, (E0 + 35, N0 + 25))
+    dets, truth = frame(names, xy, pix, rng, missing=2, false=2)
+    assert sum(t is not None for t in truth) >= 5
+    res = name_points(dets, names, xy, SIZE)
+    right, wrong, unnamed = check(res, truth)
+    assert wrong == 0 and right == sum(t is not None for t in truth), [(o.name, o.reason, t) for o, t in zip(res.observations, truth)]
+    for o, t in zip(res.observations, truth):
+        if t is None:
+            assert o.reason == UNMATCHED
+        else:
+            assert o.residual_px is not None and o.residual_px < 10.0
+    assert res.gsd_m == pytest.approx(0.012, rel=0.02)
+    assert (res.heading_deg - 35.0 + 180) % 360 - 180 == pytest.approx(0.0, abs=1.0)
+
+
+def test_three_points_need_hints_to_beat_chance():
+    """Three detections fit some survey triangle by chance without hints (the a-contrario count is
+    high): no name. A GSD and heading hint leave so few hypotheses that the same three are named."""
+    rng = np.random.default_rng(2)
+    names, xy = survey(n=8, seed=5)
+    pix = similarity(xy, 0.02, 200.0, (E0 + 35, N0 + 25))
+    pick = [k for k, (u, v) in enumerate(pix) if 100 < u < SIZE[0] - 100 and 100 < v < SIZE[1] - 100][:3]
+    assert len(pick) == 3
+    dets = [(pix[k][0] + rng.normal(0, 1), pix[k][1] + rng.normal(0, 1)) for k in pick]
+    free = name_points(dets, names, xy, SIZE)
+    assert all(o.name is None and o.reason == NOT_ENOUGH for o in free.observations)
+    assert free.nfa is None or free.nfa > 0.01
+    hint = NamingHints(gsd_m=0.021, gsd_tolerance=0.1, heading_deg=195.0, heading_tolerance_deg=10.0)
+    assert name_points(dets, names, xy, SIZE, hints=hint).reason == NOT_ENOUGH  # 40 px tolerance: still chance
+    hinted = name_points(dets, names, xy, SIZE, hints=hint, params=NamingParams(final_tol_frac=0.004))
+    assert [o.name for o in hinted.observations] == [names[k] for k in pick]
+    assert hinted.nfa < 0.01
+
+
+def test_oblique_frame_named_through_a_homography():
+    rng = np.random.default_rng(3)
+    names, xy = survey(n=16, seed=3)
+    pix = camera(xy, 45.0, -50.0, 20.0, (E0 + 35, N0 - 5))
+    dets, truth = frame(names, xy, pix, rng, missing=1, false=1)
+    assert sum(t is not None for t in truth) >= 6
+    res = name_points(dets, names, xy, SIZE)
+    right, wrong, unnamed = check(res, truth)
+    assert wrong == 0
+    assert right == sum(t is not None for t in truth)
+    assert res.fit == "homography"
+    assert res.rms_px < 5.0
+
+
+def test_regular_grid_is_ambiguous_never_a_shifted_name():
+    names = [f"G{i}{j}" for i in range(6) for j in range(6)]
+    xy = [(E0 + 10.0 * i, N0 + 10.0 * j) for i in range(6) for j in range(6)]
+    rng = np.random.default_rng(4)
+    pix = similarity(xy, 0.01, 0.0, (E0 + 25, N0 + 25))  # 40 x 30 m: an interior 4 x 3 patch of the grid
+    dets, truth = frame(names, xy, pix, rng)
+    assert len(dets) >= 8
+    res = name_points(dets, names, xy, SIZE)
+    assert all(o.name is None for o in res.observations)
+    assert all(o.reason == AMBIGUOUS for o in res.observations)
+    for o, t in zip(res.observations, truth):
+        assert t in o.candidates and len(o.candidates) >= 2
+
+
+def test_grid_with_a_heading_hint_is_still_ambiguous_but_a_coded_anchor_fixes_it():
+    names = [f"G{i}{j}" for i in range(6) for j in range(6)]
+    xy = [(E0 + 10.0 * i, N0 + 10.0 * j) for i in range(6) for j in range(6)]
+    rng = np.random.default_rng(5)
+    pix = similarity(xy, 0.01, 10.0, (E0 + 25, N0 + 25))
+    dets, truth = frame(names, xy, pix, rng)
+    hint = NamingHints(gsd_m=0.01, heading_deg=10.0, heading_tolerance_deg=10.0)
+    res = name_points(dets, names, xy, SIZE, hints=hint)
+    assert all(o.name is None and o.reason == AMBIGUOUS for o in res.observations)
+    ids = [None] * len(dets)
+    ids[0], ids[-1] = truth[0], truth[-1]  # two coded targets read their IDs
+    res = name_points(dets, names, xy, SIZE, ids=ids, hints=hint)
+    right, wrong, unnamed = check(res, truth)
+    assert wrong == 0 and right == len(truth)
+    assert res.observations[0].coded and res.observations[0].name == truth[0]
+
+
+def test_coded_target_keeps_its_id_even_when_not_surveyed():
+    names, xy = survey()
+    rng = np.random.default_rng(6)
+    dets, truth = frame(names, xy, similarity(xy, 0.012, 0.0, (E0 + 35, N0 + 25)), rng)
+    ids = [None] * len(dets)
+    ids[1] = "X99"
+    res = name_points(dets, names, xy, SIZE, ids=ids)
+    assert res.observations[1].name == "X99" and res.observations[1].coded and res.observations[1].reason is None
+    assert all(o.name == t for k, (o, t) in enumerate(zip(res.observations, truth)) if k != 1)
+
+
+def test_too_few_or_collinear_detections_are_not_enough_geometry():
+    names, xy = survey()
+    pix = similarity(xy, 0.012, 0.0, (E0 + 35, N0 + 25))
+    two = pix[:2]
+    res = name_points(two, names, xy, SIZE)
+    assert res.reason == NOT_ENOUGH and all(o.reason == NOT_ENOUGH and o.name is None for o in res.observations)
+    line = [(500.0 + 700 * k, 1000.0 + 300 * k) for k in range(4)]
+    res = name_points(line, names, xy, SIZE)
+    assert all(o.reason == NOT_ENOUGH and o.name is None for o in res.observations)
+
+
+def test_wrong_scale_hint_names_nothing_rather_than_something_wrong():
+    rng = np.random.default_rng(7)
+    names, xy = survey()
+    dets, truth = frame(names, xy, similarity(xy, 0.012, 0.0, (E0 + 35, N0 + 25)), rng)
+    ok = name_points(dets, names, xy, SIZE, hints=NamingHints(gsd_m=0.013, gsd_tolerance=0.15))
+    assert check(ok, truth)[:2] == (len(truth), 0)
+    free = name_points(dets, names, xy, SIZE)
+    assert ok.hypotheses < free.hypotheses / 3
+    bad = name_points(dets, names, xy, SIZE, hints=NamingHints(gsd_m=0.05, gsd_tolerance=0.3))
+    assert check(bad, truth)[1] == 0 and check(bad, truth)[0] == 0
+
+
+def test_input_order_does_not_change_the_names():
+    rng = np.random.default_rng(8)
+    names, xy = survey()
+    dets, truth = frame(names, xy, similarity(xy, 0.012, 120.0, (E0 + 35, N0 + 25)), rng, false=1)
+    res = name_points(dets, names, xy, SIZE)
+    perm = np.random.default_rng(9).permutation(len(dets))
+    sperm = np.random.default_rng(10).permutation(len(names))
+    res2 = name_points([dets[k] for k in perm], [names[k] for k in sperm], [xy[k] for k in sperm], SIZE)
+    for j, k in enumerate(perm):
+        a, b = res.observations[k], res2.observations[j]
+        assert (a.name, a.reason, a.candidates) == (b.name, b.reason, b.candidates)
+        assert a.residual_px == pytest.approx(b.residual_px) if a.residual_px is not None else b.residual_px is None
+    assert res.fit == res2.fit and res.explained == res2.explained
+
+
+def test_no_wrong_name_over_random_scenes():
+    """Random surveys, headings, scales, tilts, noise, missing and false detections: never a wrong name."""
+    right = total = 0
+    for seed in range(24):
+        rng = np.random.default_rng(100 + seed)
+        names, xy = survey(n=int(rng.integers(6, 20)), seed=200 + seed)
+        centre = (E0 + float(rng.uniform(15, 55)), N0 + float(rng.uniform(10, 40)))
+        if seed % 3 == 2:
+            pix = camera(xy, float(rng.uniform(35, 60)), float(rng.uniform(-70, -45)), float(rng.uniform(0, 360)), centre)
+        else:
+            pix = similarity(xy, float(rng.uniform(0.008, 0.02)), float(rng.uniform(0, 360)), centre)
+        dets, truth = frame(names, xy, pix, rng, noise=2.0, false=int(rng.integers(0, 3)))
+        n_true = sum(t is not None for t in truth)
+        res = name_points(dets, names, xy, SIZE)
+        r, w, _ = check(res, truth)
+        assert w == 0, (seed, [(o.name, t) for o, t in zip(res.observations, truth)])
+        if n_true >= 4:
+            right += r
+            total += n_true
+    assert total > 40 and right >= 0.8 * total, (right, total)
+
+
+def test_gsd_from_camera():
+    assert gsd_from_camera(100.0, 8.8, 2.4) == pytest.approx(100.0 * 2.4e-6 / 8.8e-3)
+    with pytest.raises(ValueError):
+        gsd_from_camera(0.0, 8.8, 2.4)
+
+
+def test_keypoint_convention():
+    assert keypoint_to_engine((0.0, 0.0), 1.0) == (0.5, 0.5)
+    assert keypoint_to_engine((9.5, 4.5), 4.0) == (40.0, 20.0)
+
+
+# ------------------------------------------------------------------------------- across frames
+
+CRS = "EPSG:32633"
+CENTRE = (650000.0, 5000000.0)
+W, H = 800, 600
+
+
+@pytest.fixture(scope="module")
+def rendered():
+    """Three nadir frames: A (30 m up) sees five GCPs; B (20 m up, overlapping A) two, one of them not
+    in A; C, 70 m away, no GCP but one unsurveyed target (a detection with nothing to connect to)."""
+    scene = sf.make_scene(CRS, CENTRE, n_gcps=9, spacing_m=9.0, size_m=0.8, n_decoys=0, n_distractors=90,
+                          extent_m=50.0, seed=21)
+    poses = {
+        "A": sf.TruePose(CENTRE[0] - 4.0, CENTRE[1] + 1.0, scene.ground_z + 30.0, 15.0, -90.0, 0.0, 900.0, W, H),
+        "B": sf.TruePose(CENTRE[0] + 2.0, CENTRE[1] + 1.0, scene.ground_z + 20.0, 25.0, -90.0, 0.0, 900.0, W, H),
+        "C": sf.TruePose(CENTRE[0] + 70.0, CENTRE[1] - 10.0, scene.ground_z + 24.0, 190.0, -90.0, 0.0, 900.0, W, H),
+    }
+    out = {}
+    for key, pose in poses.items():
+        grey = np.clip(sf.render(scene, pose, supersample=1, target_supersample=4), 0, 255).astype(np.uint8)
+        out[key] = (pose, grey, sf.truth(scene, pose, margin_m=0.2))
+    return scene, out
+
+
+def _block_frames(rendered, keys, noise=0.7, seed=0):
+    scene, out = rendered
+    rng = np.random.default_rng(seed)
+    frames, truth = [], {}
+    for key in keys:
+        pose, grey, tr = out[key]
+        names = sorted(tr)
+        pix = [(tr[n][0] + rng.normal(0, noise), tr[n][1] + rng.normal(0, noise)) for n in names]
+        if not names:
+            pix, names = [(400.0, 300.0)], [None]
+        frames.append(BlockFrame(key, pix, (W, H), grey))
+        truth[key] = names
+    return frames, truth
+
+
+def _survey(scene):
+    gcps = sorted(scene.gcps, key=lambda s: s.name)
+    return [s.name for s in gcps], [(s.x, s.y) for s in gcps]
+
+
+def test_rendered_block_layout(rendered):
+    _, out = rendered
+    assert len(out["A"][2]) >= 4 and 1 <= len(out["B"][2]) <= 2 and not out["C"][2]
+    assert set(out["B"][2]) - set(out["A"][2]), "B must see a GCP that A does not"
+
+
+def test_frame_with_few_targets_is_named_through_its_neighbour(rendered):
+    scene, _ = rendered
+    frames, truth = _block_frames(rendered, ["A", "B", "C"])
+    names, xy = _survey(scene)
+    res = name_block(frames, names, xy, params=BlockParams(max_side=W))
+    assert [(ln.a, ln.b) for ln in res.links] == [("A", "B")]
+    for key in ("A", "B"):
+        got = [o.name for o in res.frames[key].observations]
+        assert got == truth[key], (key, [(o.name, o.reason, o.candidates) for o in res.frames[key].observations])
+        assert all(o.residual_px is not None and o.residual_px < 8.0 for o in res.frames[key].observations)
+    assert res.how["B"] == res.how["A"] and res.how["C"] == "not connected"
+    assert all(o.name is None and o.reason == NOT_CONNECTED for o in res.frames["C"].observations)
+
+
+def test_block_naming_is_deterministic_and_order_free(rendered):
+    scene, _ = rendered
+    frames, _ = _block_frames(rendered, ["A", "B", "C"])
+    names, xy = _survey(scene)
+    a = name_block(frames, names, xy, params=BlockParams(max_side=W))
+    b = name_block(frames[::-1], names[::-1], xy[::-1], params=BlockParams(max_side=W))
+    for key in ("A", "B", "C"):
+        assert [(o.name, o.reason) for o in a.frames[key].observations] == [(o.name, o.reason) for o in b.frames[key].observations]
+    assert [(ln.a, ln.b, ln.inliers) for ln in a.links] == [(ln.a, ln.b, ln.inliers) for ln in b.links]
+
+
+def test_neighbour_without_enough_targets_names_nothing(rendered):
+    """B alone with C: no link, each too few targets; B with only its own one or two: not connected."""
+    scene, _ = rendered
+    frames, _ = _block_frames(rendered, ["B", "C"])
+    names, xy = _survey(scene)
+    res = name_block(frames, names, xy, params=BlockParams(max_side=W))
+    assert not res.links
+    for key in ("B", "C"):
+        assert all(o.name is None and o.reason == NOT_CONNECTED for o in res.frames[key].observations)
