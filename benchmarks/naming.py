@@ -24,6 +24,7 @@ Run:
 """
 
 import argparse
+import itertools
 import math
 import os
 import sys
@@ -120,6 +121,74 @@ def score(result, dets, truth) -> List[dict]:
     return rows
 
 
+def truth_fit(result, truth, names, ground) -> List[str]:
+    """How well the labels' own names fit each component's mosaic: RMS of the least-squares similarity
+    and homography of the labelled targets (with the survey's coordinates) in the root's px and in m.
+    A target with two names (gcp00/gcp04) takes the name that fits better."""
+    by_name = dict(zip(names, ground))
+    lines = []
+    for comp in result.components:
+        root = next((r for r in result.blocks if r in comp), None)
+        if root is None:
+            continue
+        pts = []
+        for k in comp:
+            h = np.array(result.to_root[k])
+            for t in truth.labels.get(k, []):
+                q = h @ [t.x, t.y, 1.0]
+                pts.append((t.names, q[:2] / q[2]))
+        best = None
+        for pick in itertools.product(*[p[0] for p in pts]):
+            if len(set(pick)) < len(pick):
+                continue
+            g = np.array([[by_name[n][0], -by_name[n][1]] for n in pick])
+            z = np.array([p[1] for p in pts])
+            sim = _similarity_rms(g, z)
+            if best is None or sim[0] < best[1][0]:
+                best = (pick, sim)
+        if best is None:
+            continue
+        pick, (rms, scale) = best
+        g = np.array([[by_name[n][0], -by_name[n][1]] for n in pick])
+        z = np.array([p[1] for p in pts])
+        hom = "-"
+        if len(pick) >= 5:
+            hh, _ = cv2.findHomography(g - g.mean(axis=0), z, 0)
+            q = (g - g.mean(axis=0)) @ hh[:2, :2].T + hh[:2, 2]
+            q = q / ((g - g.mean(axis=0)) @ hh[2, :2] + hh[2, 2])[:, None]
+            r = float(np.sqrt(np.mean(((q - z) ** 2).sum(axis=1))))
+            hom = f"{r:.0f} px ({r / scale:.2f} m)"
+        lines.append(f"labels' names in {', '.join(k[4:8] for k in comp)} ({len(pick)} targets: {', '.join(pick)}): similarity RMS "
+                     f"{rms:.0f} px ({rms / scale:.2f} m at {1000 / scale:.1f} mm/px), homography RMS {hom}")
+    return lines
+
+
+def _similarity_rms(g: np.ndarray, z: np.ndarray) -> Tuple[float, float]:
+    gc = (g[:, 0] - g[:, 0].mean()) + 1j * (g[:, 1] - g[:, 1].mean())
+    zc = (z[:, 0] - z[:, 0].mean()) + 1j * (z[:, 1] - z[:, 1].mean())
+    a = np.vdot(gc, zc) / np.vdot(gc, gc).real
+    return float(np.sqrt(np.mean(np.abs(a * gc - zc) ** 2))), float(abs(a))
+
+
+def mosaic_survey(result, truth) -> Tuple[List[str], List[Tuple[float, float]]]:
+    """A survey that agrees with the imagery: each labelled target's position in its component's mosaic
+    (the links of a first pass), at 4 mm/px, north up, components 1 km apart. Names as labelled (a target
+    with two names takes the first). Checks the links, the merge and the naming on real frames."""
+    pts: Dict[str, List[Tuple[float, float]]] = {}
+    for c, comp in enumerate(result.components):
+        seen = []
+        for k in comp:
+            h = np.array(result.to_root.get(k, np.eye(3).tolist()))
+            for t in truth.labels.get(k, []):
+                q = h @ [t.x, t.y, 1.0]
+                seen.append((t.names, (1000.0 * c + 0.004 * q[0] / q[2], -0.004 * q[1] / q[2])))
+        for names, xy in sorted(seen, key=lambda s: len(s[0])):  # one-name targets first: two names take a free one
+            name = next((n for n in names if n not in pts or np.hypot(*np.subtract(pts[n][0], xy)) < 1.0), names[0])
+            pts.setdefault(name, []).append(xy)
+    names = sorted(pts)
+    return names, [tuple(np.mean(pts[n], axis=0)) for n in names]
+
+
 def _px(v) -> str:
     return "-" if v is None else f"{v:.1f} px"
 
@@ -128,6 +197,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--detections", choices=("labels", "seen", "engine"), default="labels")
     ap.add_argument("--gsd", type=float, default=None, help="a rough GSD hint, m/px")
+    ap.add_argument("--survey", choices=("labels", "mosaic"), default="labels",
+                    help="mosaic: a survey that agrees with the imagery by construction (a check of links and naming)")
     ap.add_argument("--ground-tol", type=float, default=None, help="survey error allowed, m (BlockParams default otherwise)")
     args = ap.parse_args(argv)
     folder = real_frames.copr_dir()
@@ -152,6 +223,9 @@ def main(argv=None) -> int:
         tol = args.ground_tol
         bp = replace(bp, naming=replace(bp.naming, ground_tol_m=tol), frame_naming=replace(bp.frame_naming, ground_tol_m=tol))
     result = name_block(frames, names, ground, hints, bp)
+    if args.survey == "mosaic":
+        names, ground = mosaic_survey(result, truth)
+        result = name_block(frames, names, ground, hints, bp)
     t_name = time.perf_counter() - t1
     rows = score(result, dets, truth)
     print(f"detections: {args.detections}; survey {len(names)} points; links: "
@@ -159,6 +233,9 @@ def main(argv=None) -> int:
     for root, b in sorted(result.blocks.items()):
         print(f"block {root}: fit {b.fit}, explains {b.explained}, rms {_px(b.rms_px)}, similarity rms {_px(b.similarity_rms_px)}, "
               f"rival {b.rival_explained} (similarity rms {_px(b.rival_rms_px)}), {b.reason or 'named'}")
+    if args.survey == "labels":
+        for line in truth_fit(result, truth, names, ground):
+            print(line)
     print("| frame | connected | labelled | right | wrong | review (reason) | missed | other named |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     tot = {"labelled": 0, "right": 0, "wrong": 0, "review": 0, "missed": 0}

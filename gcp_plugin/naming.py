@@ -75,13 +75,16 @@ class NamingParams:
     ground_tol_m: float = 0.0  # added to every tolerance, in survey metres at the fit's scale (survey error, relief)
     min_pair_frac: float = 0.02  # detection pairs closer than this (of the diagonal) make no hypothesis
     max_detections: int = 16
-    max_hypotheses: int = 400_000
+    max_hypotheses: int = 120_000  # widest detection pairs first; give a GSD hint for large surveys
     refine_top: int = 48  # distinct coarse assignments refined
     homography_min: int = 5  # matches for a homography (one more than it needs: a residual to check)
     min_named: int = 3
     min_lead: int = 1  # a conflicting fit must explain this many fewer detections ...
     residual_ratio: float = 3.0  # ... or have an RMS this many times the best's (floored at 1 px)
-    max_nfa: float = 0.01  # the best fit's expected number of chance fits as good (a-contrario) must be below
+    max_nfa: float = 1e-4  # the best fit's expected number of chance fits as good (a-contrario) must be below
+    rival_factor: float = 2.0  # a left-out detection this many final tolerances from a named point contests it
+    nfa_floor_px: float = 3.0  # chance fits counted within the best fit's largest residual, at least this
+    density_frac: float = 0.1  # chance_p looks at the mapped survey within this fraction of the diagonal
 
 
 @dataclass
@@ -221,21 +224,25 @@ def _conflicts(a: Dict[int, int], b: Dict[int, int]) -> bool:
     return any((i in a and a[i] != k) or (k in inv and inv[k] != i) for i, k in b.items())
 
 
-def _area(z: np.ndarray, image_size: Tuple[int, int]) -> float:
-    """Area the detections are spread over: the image, or their bounding box when larger (a mosaic)."""
-    span = (float(z.real.max() - z.real.min()), float(z.imag.max() - z.imag.min()))
-    return max(float(image_size[0]) * image_size[1], span[0] * span[1])
+def chance_p(mapped: np.ndarray, matched: Sequence[int], radius: float, reach: float) -> float:
+    """Probability that a detection falls within ``radius`` of a mapped survey point by chance, from the
+    density of the mapped points where the fit matched: around each matched point ``k``, the other
+    mapped points within ``reach`` (plus one) share a disc of that radius; the densest place counts.
+    A fit that squeezes the survey into a corner of the image is dense there and gets no credit for it."""
+    worst = 0.0
+    for k in matched:
+        near = int((np.hypot(*(mapped - mapped[k]).T) <= reach).sum()) - 1
+        worst = max(worst, (near + 1) * radius * radius / (reach * reach))
+    return min(1.0, worst)
 
 
-def chance_fits(hypotheses: int, n: int, k: int, m: int, tol_px: float, area_px: float) -> float:
-    """A-contrario number of false alarms of a fit explaining ``k`` of ``n`` detections: each of the
-    ``hypotheses`` pair fits puts ``m - 2`` other survey points in the image; a detection falls within
-    ``tol_px`` of one by chance with probability ``p``; ``k - 2`` of the ``n - 2`` others doing so is
-    expected ``hypotheses * C(n - 2, k - 2) * p ** (k - 2)`` times."""
-    if k < 2 or n < k:
+def chance_fits(hypotheses: int, n: int, k: int, p: float, free: int = 2) -> float:
+    """A-contrario number of false alarms of a fit explaining ``k`` of ``n`` detections: among
+    ``hypotheses`` fits, each fixed by ``free`` correspondences, the ``k - free`` other matches each
+    happen by chance with probability ``p``: ``hypotheses * C(n - free, k - free) * p ** (k - free)``."""
+    if k < free or n < k:
         return float("inf")
-    p = min(1.0, max(0, m - 2) * math.pi * tol_px * tol_px / max(area_px, 1.0))
-    return float(hypotheses) * math.comb(n - 2, k - 2) * p ** (k - 2)
+    return float(hypotheses) * math.comb(n - free, k - free) * p ** (k - free)
 
 
 def _collinear(z: np.ndarray, tol: float) -> bool:
@@ -289,28 +296,53 @@ def _coarse(z, g, diag, hints, p, anchors):
     """Distinct coarse assignments, best first: list of (count, cost, {det: survey})."""
     a, b, hi, hj = _hypotheses(z, g, diag, hints, p, anchors)
     tol0 = p.tol_frac * diag
-    found: Dict[Tuple[int, ...], Tuple[int, float]] = {}
-    chunk = max(1, 2_000_000 // max(1, len(z) * len(g)))
+    keys, counts, costs = [], [], []
+    chunk = max(1, 1_000_000 // max(1, len(z) * len(g)))
     for s in range(0, len(a), chunk):
         ca, cb = a[s:s + chunk], b[s:s + chunk]
         mapped = ca[:, None] * g[None, :] + cb[:, None]  # (h, m)
-        d = np.abs(z[None, :, None] - mapped[:, None, :])  # (h, n, m)
-        near = d.argmin(axis=2)
-        dmin = d.min(axis=2)
+        d2 = (z.real[None, :, None] - mapped.real[:, None, :]) ** 2 + (z.imag[None, :, None] - mapped.imag[:, None, :]) ** 2
+        near = d2.argmin(axis=2)  # (h, n)
+        dmin = np.sqrt(np.take_along_axis(d2, near[:, :, None], axis=2)[:, :, 0])
         mid = 0.5 * (z[hi[s:s + chunk]] + z[hj[s:s + chunk]])
         tol = tol0 + p.tol_rel * np.abs(z[None, :] - mid[:, None]) + p.ground_tol_m * np.abs(ca)[:, None]
         inl = dmin <= tol
         cnt = inl.sum(axis=1)
-        cost = np.where(inl, dmin / tol, 0.0).sum(axis=1)
-        keys = np.where(inl, near, -1)
-        for r in np.nonzero(cnt >= 2)[0]:
-            key = tuple(int(v) for v in keys[r])
-            val = (int(cnt[r]), float(cost[r]))
-            old = found.get(key)
-            if old is None or (val[0], -val[1]) > (old[0], -old[1]):
-                found[key] = val
-    ranked = sorted(found.items(), key=lambda kv: (-kv[1][0], kv[1][1], kv[0]))
+        keep = cnt >= 3  # two are explained by construction: only a third point is evidence
+        if keep.any():
+            keys.append(np.where(inl, near, -1)[keep])
+            counts.append(cnt[keep])
+            costs.append(np.where(inl, dmin / tol, 0.0).sum(axis=1)[keep])
+    if not keys:
+        return [], len(a)
+    key_arr, cnt_arr, cost_arr = np.concatenate(keys), np.concatenate(counts), np.concatenate(costs)
+    order = np.lexsort((cost_arr, -cnt_arr))  # best first; a key keeps its best hypothesis
+    _, first = np.unique(key_arr[order], axis=0, return_index=True)
+    rows = order[np.sort(first)][: 4 * p.refine_top]  # distinct assignments, best first
+    ranked = sorted(((tuple(int(v) for v in key_arr[r]), (int(cnt_arr[r]), float(cost_arr[r]))) for r in rows),
+                    key=lambda kv: (-kv[1][0], kv[1][1], kv[0]))
     return [(c, cost, {i: k for i, k in enumerate(key) if k >= 0}) for key, (c, cost) in ranked], len(a)
+
+
+def _nfa(best: _Fit, g: np.ndarray, z: np.ndarray, use: List[int], diag: float, p: NamingParams, hypotheses: int) -> float:
+    """Expected number of chance fits as good as ``best``: as a similarity (two correspondences fix it,
+    the others within the similarity's largest residual) and, for a homography, as one (four fix it,
+    the others within its largest residual, over every ordered choice of four); the smaller of the two
+    tests, doubled for having two. Radii are floored at ``nfa_floor_px``, capped at the tolerance."""
+    cap = p.final_tol_frac * diag + p.ground_tol_m * best.scale
+    reach = p.density_frac * diag
+    idx = sorted(best.pairs)
+    ks = [best.pairs[i] for i in idx]
+    n, k, m = len(use), len(idx), len(g)
+    sim = _lsq_similarity(g[ks], z[idx])
+    sim_res = float(np.abs(_apply_h(sim, _pixels(g[ks])) - _pixels(z[idx])).max()) if idx else 0.0
+    r = min(max(sim_res, p.nfa_floor_px), cap)
+    out = chance_fits(hypotheses, n, k, chance_p(_apply_h(sim, _pixels(g)), ks, r, reach))
+    if best.kind == "homography":
+        r = min(max(max(best.res.values()), p.nfa_floor_px), cap)
+        fours = math.comb(n, 4) * math.perm(m, 4)
+        out = 2.0 * min(out, chance_fits(fours, n, k, chance_p(_apply_h(best.h, _pixels(g)), ks, r, reach), free=4))
+    return out
 
 
 def name_points(
@@ -403,17 +435,25 @@ def name_points(
         result.rival_explained, result.rival_rms_px = len(top.pairs), top.sim_rms
     if best.rms > p.max_rms_frac * diag + p.ground_tol_m * best.scale:
         return fail(OVER_BUDGET)
-    result.nfa = chance_fits(result.hypotheses, len(use), len(best.pairs), len(g),
-                             p.final_tol_frac * diag + p.ground_tol_m * best.scale, _area(z, image_size))
+    result.nfa = _nfa(best, g, z, use, diag, p, result.hypotheses)
     if result.nfa > p.max_nfa:
         return fail(NOT_ENOUGH, {i: (snames[best.pairs[li]],) for li, i in enumerate(use) if li in best.pairs})
     mapped = _apply_h(best.h, _pixels(g))
+    # a detection the fit leaves out, near a point it gave to another detection: which one is it?
+    reach = p.rival_factor * (p.final_tol_frac * diag + p.ground_tol_m * best.scale)
+    contested: Dict[int, set] = {}
+    for li, k in best.pairs.items():
+        for lj in range(len(use)):
+            if lj not in best.pairs and abs(z[lj] - complex(*mapped[k])) <= reach:
+                contested.setdefault(li, set()).add(k)
+                contested.setdefault(lj, set()).add(k)
     for li, i in enumerate(use):
         if obs[i].coded:
             if li in best.pairs:
                 obs[i].residual_px = best.res[li]
             continue
         cands = {best.pairs[li]} if li in best.pairs else set()
+        cands |= contested.get(li, set())
         for f in rivals:
             if li in f.pairs:
                 cands.add(f.pairs[li])
@@ -421,7 +461,7 @@ def name_points(
             cands.update(best.ambiguous[li])
         if li not in best.pairs:
             obs[i].reason = AMBIGUOUS if len(cands) > 0 else UNMATCHED
-        elif rivals or len(cands) > 1:  # a rival fit anywhere: the best is not unique, it names nothing
+        elif rivals or len(cands) > 1 or li in contested:  # a rival fit anywhere: the best is not unique
             obs[i].reason = AMBIGUOUS
         else:
             obs[i].name = snames[best.pairs[li]]

@@ -75,6 +75,7 @@ class BlockNaming:
     components: List[List[str]]
     how: Dict[str, str]  # per frame: "alone", "block:<root>" or "not connected"
     blocks: Dict[str, FrameNaming] = field(default_factory=dict)  # root -> naming of its mosaic
+    to_root: Dict[str, List[List[float]]] = field(default_factory=dict)  # frame -> homography into its root's px
 
 
 def keypoint_to_engine(pt: Tuple[float, float], factor: float) -> Tuple[float, float]:
@@ -266,6 +267,7 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
             continue
         root = sorted(members, key=lambda k: (-len(by_key[k].pixels), -sum(ln.inliers for ln in links if k in (ln.a, ln.b)), k))[0]
         to_root = _to_root(root, members, links)
+        out.to_root.update({k: h.tolist() for k, h in to_root.items()})
         clusters, centres = _merge(by_key, to_root, p.merge_frac * float(np.hypot(*by_key[root].size)))
         ids = []
         for c in clusters:
@@ -274,7 +276,7 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
         scores = [max((by_key[k].scores[i] or 0.0) if by_key[k].scores is not None else 0.0 for k, i in c) for c in clusters]
         block = name_points([tuple(c) for c in centres], names, ground, by_key[root].size, scores, ids, hints, p.naming)
         out.blocks[root] = block
-        where = {m: (ci, ) for ci, c in enumerate(clusters) for m in c}
+        where = {m: ci for ci, c in enumerate(clusters) for m in c}
         fitted = _fitted(block, names, ground)
         for k in members:
             out.how[k] = f"block:{root}" if k in to_root else "not connected"
@@ -303,7 +305,7 @@ def _combine(frame: BlockFrame, own: FrameNaming, block: FrameNaming, where, key
     for i, o in enumerate(res.observations):
         if o.coded:
             continue
-        b = block.observations[where[(key, i)][0]] if (key, i) in where else None
+        b = block.observations[where[(key, i)]] if (key, i) in where else None
         mine = own.observations[i]
         opinions = [x for x in (b, mine) if x is not None and x.reason not in (NOT_ENOUGH, NOT_CONNECTED)]
         named = sorted({x.name for x in opinions if x.name})

@@ -14,7 +14,6 @@ from gcp_detect.gcp_plugin.naming import (
     NOT_ENOUGH,
     UNMATCHED,
     NamingHints,
-    NamingParams,
     gsd_from_camera,
     name_points,
 )
@@ -94,23 +93,33 @@ def test_nadir_frame_named_with_noise_missing_and_false_detections():
     assert (res.heading_deg - 35.0 + 180) % 360 - 180 == pytest.approx(0.0, abs=1.0)
 
 
-def test_three_points_need_hints_to_beat_chance():
-    """Three detections fit some survey triangle by chance without hints (the a-contrario count is
-    high): no name. A GSD and heading hint leave so few hypotheses that the same three are named."""
-    rng = np.random.default_rng(2)
+def test_few_points_named_only_when_chance_cannot_explain_them():
+    """A survey of 8, a frame seeing 7 of them: three detections are never enough (some survey triangle
+    is expected by chance as close, even at 1 px noise and with hints): no name, the best fit's names
+    as candidates. Four are named at 1 px noise; at 8 px only with a GSD and heading hint, which leaves
+    so few hypotheses that chance no longer explains them."""
     names, xy = survey(n=8, seed=5)
     pix = similarity(xy, 0.02, 200.0, (E0 + 35, N0 + 25))
-    pick = [k for k, (u, v) in enumerate(pix) if 100 < u < SIZE[0] - 100 and 100 < v < SIZE[1] - 100][:3]
-    assert len(pick) == 3
-    dets = [(pix[k][0] + rng.normal(0, 1), pix[k][1] + rng.normal(0, 1)) for k in pick]
-    free = name_points(dets, names, xy, SIZE)
-    assert all(o.name is None and o.reason == NOT_ENOUGH for o in free.observations)
-    assert free.nfa is None or free.nfa > 0.01
+    inside = [k for k, (u, v) in enumerate(pix) if 100 < u < SIZE[0] - 100 and 100 < v < SIZE[1] - 100]
+    assert len(inside) >= 4
     hint = NamingHints(gsd_m=0.021, gsd_tolerance=0.1, heading_deg=195.0, heading_tolerance_deg=10.0)
-    assert name_points(dets, names, xy, SIZE, hints=hint).reason == NOT_ENOUGH  # 40 px tolerance: still chance
-    hinted = name_points(dets, names, xy, SIZE, hints=hint, params=NamingParams(final_tol_frac=0.004))
-    assert [o.name for o in hinted.observations] == [names[k] for k in pick]
-    assert hinted.nfa < 0.01
+
+    def run(count, noise, hints=NamingHints()):
+        rng = np.random.default_rng(2)
+        dets = [(pix[k][0] + rng.normal(0, noise), pix[k][1] + rng.normal(0, noise)) for k in inside[:count]]
+        return name_points(dets, names, xy, SIZE, hints=hints), [names[k] for k in inside[:count]]
+
+    for hints in (NamingHints(), hint):
+        res, want = run(3, 1.0, hints)
+        assert all(o.name is None and o.reason == NOT_ENOUGH for o in res.observations)
+        assert res.nfa > 1e-4 and [o.candidates for o in res.observations] == [(n,) for n in want]
+    res, want = run(4, 1.0)
+    assert [o.name for o in res.observations] == want and res.nfa < 1e-4
+    free, want = run(4, 8.0)
+    assert all(o.name is None and o.reason == NOT_ENOUGH for o in free.observations)
+    hinted, _ = run(4, 8.0, hint)
+    assert [o.name for o in hinted.observations] == want
+    assert hinted.hypotheses < free.hypotheses / 10 and hinted.nfa < 1e-4 < free.nfa
 
 
 def test_oblique_frame_named_through_a_homography():
@@ -167,6 +176,22 @@ def test_coded_target_keeps_its_id_even_when_not_surveyed():
     res = name_points(dets, names, xy, SIZE, ids=ids)
     assert res.observations[1].name == "X99" and res.observations[1].coded and res.observations[1].reason is None
     assert all(o.name == t for k, (o, t) in enumerate(zip(res.observations, truth)) if k != 1)
+
+
+def test_a_second_detection_near_a_named_point_contests_it():
+    """A look-alike 60 px from a target (beyond the 40 px tolerance, within twice it): the fit cannot
+    say which of the two is the GCP, so both go to review as ambiguous_match; the others keep names."""
+    rng = np.random.default_rng(11)
+    names, xy = survey()
+    dets, truth = frame(names, xy, similarity(xy, 0.012, 60.0, (E0 + 35, N0 + 25)), rng)
+    assert len(dets) >= 5
+    dets.append((dets[0][0] + 60.0, dets[0][1]))
+    truth.append(None)
+    res = name_points(dets, names, xy, SIZE)
+    first, extra = res.observations[0], res.observations[-1]
+    assert first.name is None and first.reason == AMBIGUOUS and first.candidates == (truth[0],)
+    assert extra.name is None and extra.reason == AMBIGUOUS and extra.candidates == (truth[0],)
+    assert [o.name for o in res.observations[1:-1]] == truth[1:-1]
 
 
 def test_too_few_or_collinear_detections_are_not_enough_geometry():
