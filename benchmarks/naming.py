@@ -18,9 +18,17 @@ Scoring, per labelled target: *right* when the detection within 5 px of its labe
 one of the label's names, *wrong* when it is named otherwise, *review* with the reason when it is
 not named, *missed* when no detection is within 5 px. A named detection farther than 15 px from
 every labelled target is listed too (a named unlabelled target, or a wrong name on a false hit).
-Run:
+``--survey mosaic`` replaces the survey by one that agrees with the imagery by construction (each
+labelled target where the first pass's links put it, 4 mm/px, components 1 km apart): a check of the
+links, the merge and the naming on real frames, apart from the survey's own errors.
 
-    .venv/bin/python benchmarks/naming.py [--detections labels|seen|engine] [--gsd M]
+``--random N`` instead names N random synthetic frames (no images): 5-24 survey points over
+30-150 m, nadir similarities (6-30 mm/px) and, every third, a pinhole camera tilted 15-50 deg from
+nadir, 0.5-6 px noise, 0-3 false detections, half of the frames cut down to 3-6 detections; it counts
+right and wrong names against the truth. Run:
+
+    .venv/bin/python benchmarks/naming.py [--detections labels|seen|engine] [--survey labels|mosaic]
+        [--gsd M] [--ground-tol M] [--random N]
 """
 
 import argparse
@@ -189,6 +197,50 @@ def mosaic_survey(result, truth) -> Tuple[List[str], List[Tuple[float, float]]]:
     return names, [tuple(np.mean(pts[n], axis=0)) for n in names]
 
 
+def random_frames(count: int, seed0: int = 0) -> Tuple[int, int, int, int]:
+    """(frames, true detections, named right, named wrong) over ``count`` random synthetic frames."""
+    from gcp_detect.gcp_plugin import synthetic_frames as sf
+    from gcp_detect.gcp_plugin.naming import name_points
+
+    size, e0, n0 = (4000, 3000), 500000.0, 5000000.0
+    frames = dets_true = right = wrong = 0
+    for seed in range(seed0, seed0 + count):
+        rng = np.random.default_rng(seed)
+        n = int(rng.integers(5, 25))
+        ext = (float(rng.uniform(30, 150)), float(rng.uniform(30, 150)))
+        srng = np.random.default_rng(seed + 10000)
+        names = [f"P{k:02d}" for k in range(n)]
+        xy = [(e0 + float(srng.uniform(0, ext[0])), n0 + float(srng.uniform(0, ext[1]))) for _ in range(n)]
+        ce, cn = e0 + float(rng.uniform(0, ext[0])), n0 + float(rng.uniform(0, ext[1]))
+        if seed % 3 == 2:
+            height, pitch, yaw = float(rng.uniform(35, 80)), float(rng.uniform(-75, -40)), float(rng.uniform(0, 360))
+            pose = sf.TruePose(ce, cn, height, yaw, pitch, 0.0, 3000.0, size[0], size[1])
+            pix = [tuple(map(float, uv)) for uv in sf.project(pose, yaw, np.array([[x, y, 0.0] for x, y in xy]))]
+        else:
+            a = np.exp(-1j * math.radians(float(rng.uniform(0, 360)))) / float(rng.uniform(0.006, 0.03))
+            pix = [((a * ((x - ce) - 1j * (y - cn))).real + size[0] / 2, (a * ((x - ce) - 1j * (y - cn))).imag + size[1] / 2)
+                   for x, y in xy]
+        noise = float(rng.uniform(0.5, 6))
+        inside = [k for k, (u, v) in enumerate(pix) if 40 < u < size[0] - 40 and 40 < v < size[1] - 40]
+        dets = [(pix[k][0] + rng.normal(0, noise), pix[k][1] + rng.normal(0, noise)) for k in inside]
+        truth = [names[k] for k in inside]
+        for _ in range(int(rng.integers(0, 4))):
+            dets.append((float(rng.uniform(50, size[0] - 50)), float(rng.uniform(50, size[1] - 50))))
+            truth.append(None)
+        if len(dets) > 3 and rng.random() < 0.5:
+            keep = sorted(rng.choice(len(dets), size=int(rng.integers(3, min(6, len(dets)) + 1)), replace=False))
+            dets, truth = [dets[k] for k in keep], [truth[k] for k in keep]
+        if len(dets) < 3:
+            continue
+        res = name_points(dets, names, xy, size)
+        frames += 1
+        dets_true += sum(t is not None for t in truth)
+        for o, t in zip(res.observations, truth):
+            if o.name is not None:
+                right, wrong = right + (o.name == t), wrong + (o.name != t)
+    return frames, dets_true, right, wrong
+
+
 def _px(v) -> str:
     return "-" if v is None else f"{v:.1f} px"
 
@@ -200,7 +252,14 @@ def main(argv=None) -> int:
     ap.add_argument("--survey", choices=("labels", "mosaic"), default="labels",
                     help="mosaic: a survey that agrees with the imagery by construction (a check of links and naming)")
     ap.add_argument("--ground-tol", type=float, default=None, help="survey error allowed, m (BlockParams default otherwise)")
+    ap.add_argument("--random", type=int, default=0, help="name this many random synthetic frames instead")
     args = ap.parse_args(argv)
+    if args.random:
+        t = time.perf_counter()
+        frames, n, right, wrong = random_frames(args.random)
+        print(f"{frames} random frames, {n} true detections: {right} named right ({100 * right / max(n, 1):.0f} %), "
+              f"{wrong} wrong; {time.perf_counter() - t:.1f} s")
+        return 0
     folder = real_frames.copr_dir()
     if not real_frames.available(folder):
         print(f"no copr frames in {folder} (set GCP_COPR_DIR)")

@@ -47,6 +47,7 @@ NOT_ENOUGH = "not_enough_geometry"
 NOT_CONNECTED = "frame_not_connected"
 UNMATCHED = "unmatched_detection"
 OVER_BUDGET = "residual_exceeds_budget"
+OUTLIER = "frame_fit_outlier"
 
 
 @dataclass(frozen=True)
@@ -83,6 +84,7 @@ class NamingParams:
     residual_ratio: float = 3.0  # ... or have an RMS this many times the best's (floored at 1 px)
     max_nfa: float = 1e-4  # the best fit's expected number of chance fits as good (a-contrario) must be below
     rival_factor: float = 2.0  # a left-out detection this many final tolerances from a named point contests it
+    loo_factor: float = 4.0  # a name the others' fit misses by this many times their RMS is frame_fit_outlier
     nfa_floor_px: float = 3.0  # chance fits counted within the best fit's largest residual, at least this
     density_frac: float = 0.1  # chance_p looks at the mapped survey within this fraction of the diagonal
 
@@ -324,6 +326,35 @@ def _coarse(z, g, diag, hints, p, anchors):
     return [(c, cost, {i: k for i, k in enumerate(key) if k >= 0}) for key, (c, cost) in ranked], len(a)
 
 
+def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, p: NamingParams) -> set:
+    """Matched detections that the fit of the others misses by more than ``loo_factor`` times the
+    others' RMS (floored at ``nfa_floor_px``): a point that fell near a survey point by chance, or a
+    target moved since the survey. The worst is taken out and the test repeated while 4 remain; the
+    model is a similarity, or an affine map when a similarity leaves more than twice the floor."""
+    out: set = set()
+    similar = best.kind == "similarity" or best.sim_rms <= 2.0 * p.nfa_floor_px
+    while True:
+        idx = [li for li in sorted(best.pairs) if li not in out]
+        if len(idx) < 4:
+            return out
+        worst, worst_ratio = None, p.loo_factor
+        for li in idx:
+            rest = [j for j in idx if j != li]
+            src, dst = _pixels(g[[best.pairs[j] for j in rest]]), _pixels(z[rest])
+            if not similar:  # affine: extrapolates stably where a homography of few points does not
+                sol, *_ = np.linalg.lstsq(np.column_stack([src, np.ones(len(src))]), dst, rcond=None)
+                h = np.vstack([sol.T, [0.0, 0.0, 1.0]])
+            else:
+                h = _lsq_similarity(g[[best.pairs[j] for j in rest]], z[rest])
+            rms = max(float(np.sqrt(np.mean(((_apply_h(h, src) - dst) ** 2).sum(axis=1)))), p.nfa_floor_px)
+            miss = float(np.hypot(*(_apply_h(h, _pixels(g[[best.pairs[li]]]))[0] - _pixels(z[[li]])[0])))
+            if miss / rms > worst_ratio:
+                worst, worst_ratio = li, miss / rms
+        if worst is None:
+            return out
+        out.add(worst)
+
+
 def _nfa(best: _Fit, g: np.ndarray, z: np.ndarray, use: List[int], diag: float, p: NamingParams, hypotheses: int) -> float:
     """Expected number of chance fits as good as ``best``: as a similarity (two correspondences fix it,
     the others within the similarity's largest residual) and, for a homography, as one (four fix it,
@@ -439,6 +470,7 @@ def name_points(
     if result.nfa > p.max_nfa:
         return fail(NOT_ENOUGH, {i: (snames[best.pairs[li]],) for li, i in enumerate(use) if li in best.pairs})
     mapped = _apply_h(best.h, _pixels(g))
+    outliers = _loo_outliers(best, g, z, p)
     # a detection the fit leaves out, near a point it gave to another detection: which one is it?
     reach = p.rival_factor * (p.final_tol_frac * diag + p.ground_tol_m * best.scale)
     contested: Dict[int, set] = {}
@@ -463,6 +495,8 @@ def name_points(
             obs[i].reason = AMBIGUOUS if len(cands) > 0 else UNMATCHED
         elif rivals or len(cands) > 1 or li in contested:  # a rival fit anywhere: the best is not unique
             obs[i].reason = AMBIGUOUS
+        elif li in outliers:
+            obs[i].reason = OUTLIER
         else:
             obs[i].name = snames[best.pairs[li]]
             obs[i].residual_px = best.res[li]
