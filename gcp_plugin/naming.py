@@ -19,20 +19,29 @@ detections to GCP names from the shape of the point pattern alone:
    distinct assignments are refined: one-to-one assignment, least-squares similarity, again; with
    ``homography_min`` or more matches a homography (orientation-preserving) replaces it. The
    refined fit names the detections within the final tolerance (``final_tol_frac``).
-4. **Uniqueness.** The best refined fit (most detections, then smallest RMS) names a detection only
-   when it explains at least 3 and every refined fit that conflicts with it (another name for one
-   of its detections, or one of its names on another detection) with 3 or more matches either
-   explains at least ``min_lead`` fewer detections or has an RMS over ``residual_ratio`` times the
-   best's. A detection whose conflicting fits agree with the best stays named; one they disagree
-   on is ``ambiguous_match`` with the candidate names. Two survey points mapped within tolerance of
-   one detection make it ambiguous too.
+4. **Uniqueness.** The best refined fit (most detections within the final tolerance, then the
+   smallest RMS of a similarity on its pairs: a homography fits any four points, so fits compare as
+   similarities) must explain 3 or more. Any refined fit with 3 or more matches that conflicts with
+   it (another name for one of its detections, or one of its names on another detection) and does
+   not explain ``min_lead`` fewer detections nor have an RMS over ``residual_ratio`` times the
+   best's makes the best not unique: every detection is ``ambiguous_match``, with the names the
+   fits give it. Two survey points within tolerance of one detection, or a left-out detection
+   within ``rival_factor`` tolerances of a named point, make those ``ambiguous_match`` too.
+5. **Chance.** :func:`chance_fits` counts the fits expected by chance as good as the best (a
+   contrario: the hypotheses tried, the matches beyond the 2 (4 for a homography) that fix the fit,
+   each within the fit's largest residual, from the density of the mapped survey there,
+   :func:`chance_p`). Over ``max_nfa`` nothing is named (``not_enough_geometry``, the best fit's
+   names as candidates).
+6. **Each name.** A name that the fit of the others (leave one out) misses by more than
+   ``loo_factor`` times their RMS is ``frame_fit_outlier``.
 
-Reasons: ``not_enough_geometry`` (fewer than 3 usable detections, or collinear ones, or no fit
-explaining 3), ``ambiguous_match``, ``unmatched_detection`` (the unique fit explains it with no
-point: a false detection or a target not surveyed), ``residual_exceeds_budget`` (the fit is unique
-but its RMS is over ``max_rms_frac``). Coded targets whose ID is a survey name keep it and anchor
-the fit (hypotheses then come from them when two or more are seen). ``frame_not_connected`` is
-set by :mod:`naming_block`, which names frames through their neighbours.
+Reasons: ``not_enough_geometry`` (fewer than 3 usable detections, or collinear ones, no fit
+explaining 3, or a fit chance explains), ``ambiguous_match``, ``unmatched_detection`` (the unique fit
+explains it with no point: a false detection or a target not surveyed), ``frame_fit_outlier``,
+``residual_exceeds_budget`` (the fit is unique but its RMS is over ``max_rms_frac``). Coded targets
+keep their ID; those whose ID is a survey name anchor the fit (hypotheses then come from them when
+two or more are seen). ``frame_not_connected`` is set by :mod:`naming_block`, which names frames
+through their neighbours.
 """
 
 import math
