@@ -48,8 +48,9 @@ import math
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence, Tuple
 
-import cv2
 import numpy as np
+
+from .opencv import cv2
 
 AMBIGUOUS = "ambiguous_match"
 NOT_ENOUGH = "not_enough_geometry"

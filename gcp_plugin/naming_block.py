@@ -27,10 +27,10 @@ centres at +0.5) by :func:`keypoint_to_engine`. SIFT and OpenCV's RANSAC are det
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence, Tuple
 
-import cv2
 import numpy as np
 
 from .naming import AMBIGUOUS, NOT_CONNECTED, NOT_ENOUGH, FrameNaming, NamedObservation, NamingHints, NamingParams, name_points
+from .opencv import cv2
 
 BLOCK_NAMING = NamingParams(tol_frac=0.02, tol_rel=0.05, final_tol_frac=0.015, max_rms_frac=0.008)
 
