@@ -91,12 +91,12 @@ def ortho(side_px: float, blur: float = 1.0, noise: float = 2.0, jpeg=None, shad
         shadows.append((x + rng.uniform(-side_px / 3, side_px / 3), y + rng.uniform(-side_px / 3, side_px / 3),
                         rng.uniform(0, 360), k))
     if ground == "plain":
-        block = synthetic._background(np.arange(height), np.arange(width), seed)
+        block = synthetic.plain_ground(np.arange(height), np.arange(width), seed)
     else:
         from gcp_detect.gcp_plugin import synthetic_ground as sg
 
         block = sg.ground_rows(sg.make_ground(ground, width, height, seed), 0, height, width).astype(np.float64)
-    synthetic._draw(block, 0, shapes, ss)
+    synthetic.draw_shapes(block, 0, shapes, ss)
     if pole:
         from gcp_detect.gcp_plugin import synthetic_ground as sg
 

@@ -13,6 +13,7 @@ from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
+from .coded import dictionary, render_marker
 from .targets import BUILTIN_TARGETS, render_target, target_pattern
 from .targets import DARK_LEVEL as DARK
 from .targets import LIGHT_LEVEL as LIGHT
@@ -38,7 +39,7 @@ class Shape:
         return (self.size * extent + self.border) * math.sqrt(2) + 2
 
 
-def _shape_value(s: Shape, u: np.ndarray, v: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+def shape_value(s: Shape, u: np.ndarray, v: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
     """(covered, value) of a shape at local rotated coordinates (u right, v down, origin at centre)."""
     h = s.size / 2.0
     dark, light = s.levels or (DARK, LIGHT)
@@ -95,14 +96,12 @@ _MARKERS: dict = {}
 
 def _marker_image(kind: str, marker_id: int) -> np.ndarray:
     if (kind, marker_id) not in _MARKERS:
-        from .coded import dictionary, render_marker
-
         bits = dictionary(kind).markerSize + 2
         _MARKERS[(kind, marker_id)] = render_marker(kind, marker_id, bits * 10)
     return _MARKERS[(kind, marker_id)]
 
 
-def _background(rows: np.ndarray, cols: np.ndarray, seed: int) -> np.ndarray:
+def plain_ground(rows: np.ndarray, cols: np.ndarray, seed: int) -> np.ndarray:
     """Deterministic ground: slow brightness changes (fields, soil moisture) plus fine grain.
 
     The slow part is a sum of long-period sinusoids and can be evaluated for any rows; the grain
@@ -121,7 +120,7 @@ def _background(rows: np.ndarray, cols: np.ndarray, seed: int) -> np.ndarray:
     return out + cv2.GaussianBlur(grain, (0, 0), 1.5)
 
 
-def _draw(block: np.ndarray, r0: int, shapes: Sequence[Shape], ss: int = 10) -> None:
+def draw_shapes(block: np.ndarray, r0: int, shapes: Sequence[Shape], ss: int = 10) -> None:
     """Composite the shapes over ``block`` (rows r0.. of the raster), supersampled ss x ss per pixel."""
     rows, cols = block.shape
     offs = (np.arange(ss) + 0.5) / ss
@@ -138,7 +137,7 @@ def _draw(block: np.ndarray, r0: int, shapes: Sequence[Shape], ss: int = 10) -> 
         dx, dy = gx - s.x, (gy - s.y) / s.aspect
         u = math.cos(a) * dx + math.sin(a) * dy
         v = -math.sin(a) * dx + math.cos(a) * dy
-        covered, val = _shape_value(s, u, v)
+        covered, val = shape_value(s, u, v)
         ny, nx = y1 - y0, x1 - x0
         cov = covered.reshape(ny, ss, nx, ss).mean(axis=(1, 3))
         acc = np.where(covered, val, 0.0).reshape(ny, ss, nx, ss).mean(axis=(1, 3))
@@ -153,12 +152,10 @@ def _render_rows(lo: int, hi: int, width: int, shapes: Sequence[Shape], seed: in
     import cv2
 
     if ground is None or ground.kind == "plain":
-        block = _background(np.arange(lo, hi), np.arange(width), seed if ground is None else ground.seed)
+        block = plain_ground(np.arange(lo, hi), np.arange(width), seed if ground is None else ground.seed)
     else:
-        from .synthetic_ground import ground_rows
-
-        block = ground_rows(ground, lo, hi, width)
-    _draw(block, lo, [s for s in shapes if s.y + s.radius >= lo and s.y - s.radius <= hi])
+        block = ground.rows(lo, hi, width)
+    draw_shapes(block, lo, [s for s in shapes if s.y + s.radius >= lo and s.y - s.radius <= hi])
     return cv2.GaussianBlur(block, (0, 0), blur_sigma) if blur_sigma > 0 else block
 
 

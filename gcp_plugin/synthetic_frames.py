@@ -19,7 +19,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .synthetic import Shape, _shape_value
+from .synthetic import Shape, shape_value
 
 XMP_HEADER = b"http://ns.adobe.com/xap/1.0/\x00"
 DISTRACTORS = ("white_square", "dark_square", "disc", "l_corner", "stripes", "edge")
@@ -226,7 +226,7 @@ def ground_value(scene: Scene, x: np.ndarray, y: np.ndarray, shapes: bool = True
         dx, dy = x[near] - s.x, -(y[near] - s.y)  # v runs south, as image rows do in a north-up view
         u = math.cos(a) * dx + math.sin(a) * dy
         v = -math.sin(a) * dx + math.cos(a) * dy
-        covered, val = _shape_value(Shape(s.kind, 0.0, 0.0, s.size_m), u, v)
+        covered, val = shape_value(Shape(s.kind, 0.0, 0.0, s.size_m), u, v)
         sub = out[near]
         sub[covered] = val[covered]
         out[near] = sub

@@ -25,7 +25,7 @@ from typing import Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from .synthetic import Shape, _draw
+from .synthetic import Shape, draw_shapes, plain_ground, render_array, render_orthophoto
 
 GROUNDS = ("plain", "grass", "gravel", "sand", "asphalt")
 F32 = np.float32
@@ -247,6 +247,10 @@ class Ground:
         if self.kind not in GROUNDS:
             raise ValueError(f"unknown ground '{self.kind}'; choose one of {', '.join(GROUNDS)}")
 
+    def rows(self, lo: int, hi: int, width: int) -> np.ndarray:
+        """Rows lo..hi of this ground (see :func:`ground_rows`): what :mod:`synthetic` renders on."""
+        return ground_rows(self, lo, hi, width)
+
 
 # ----------------------------------------------------------------------------------- textures
 
@@ -341,9 +345,7 @@ SURFACE_BASE = {"grass": 105.0, "gravel": 135.0, "sand": 160.0, "asphalt": 88.0}
 def ground_rows(g: Ground, lo: int, hi: int, width: int) -> np.ndarray:
     """Rows lo..hi of the ground (no targets, no shadows, no optics), float64 (rows, width)."""
     if g.kind == "plain":
-        from .synthetic import _background
-
-        return _background(np.arange(lo, hi), np.arange(width), g.seed)
+        return plain_ground(np.arange(lo, hi), np.arange(width), g.seed)
     rows, cols = np.arange(lo, hi), np.arange(width)
     out = np.empty((hi - lo, width))
     for c0 in range(0, width, COLUMN_CHUNK):  # bounded temporaries on wide rasters; values do not depend on the chunk
@@ -782,14 +784,10 @@ class GroundScene:
 
     def render(self, path: str, **kw) -> None:
         """Write the scene as a GeoTIFF (keywords as :func:`synthetic.render_orthophoto`)."""
-        from .synthetic import render_orthophoto
-
         kw = {"pixel_size": (self.gsd, self.gsd), "seed": self.seed, **dict(self.render_kw), **kw}
         render_orthophoto(path, self.width, self.height, self.shapes, ground=self.ground, shadows=self.shadows, **kw)
 
     def render_array(self, **kw) -> np.ndarray:
-        from .synthetic import render_array
-
         kw = {"seed": self.seed, **{k: v for k, v in self.render_kw if k != "jpeg_quality"}, **kw}
         return render_array(self.width, self.height, self.shapes, ground=self.ground, shadows=self.shadows, **kw)
 
@@ -1059,7 +1057,7 @@ def clean_template(size: float, border: float = 0.0, kind: str = "checker", marg
     fp = size + 2 * border
     side = int(round(margin * fp))
     block = np.full((side, side), float(margin_level))
-    _draw(block, 0, [Shape(kind, side / 2.0, side / 2.0, float(size), 0.0, float(border), levels=levels)])
+    draw_shapes(block, 0, [Shape(kind, side / 2.0, side / 2.0, float(size), 0.0, float(border), levels=levels)])
     return block.astype(np.float32)
 
 

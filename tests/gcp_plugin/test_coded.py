@@ -87,8 +87,8 @@ def _render(width, height, shapes, blur=1.0, noise=2.0, jpeg=None, shadows=(), s
     import cv2
     from gcp_detect.gcp_plugin import synthetic
 
-    img = synthetic._background(np.arange(height), np.arange(width), seed)
-    synthetic._draw(img, 0, shapes, ss)
+    img = synthetic.plain_ground(np.arange(height), np.arange(width), seed)
+    synthetic.draw_shapes(img, 0, shapes, ss)
     img = cv2.GaussianBlur(img, (0, 0), blur)
     for x, y, angle, reach in shadows:
         x0, y0, x1, y1 = (int(max(0, v)) for v in (x - reach, y - reach, min(width, x + reach), min(height, y + reach)))

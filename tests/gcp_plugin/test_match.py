@@ -184,7 +184,7 @@ def test_texture_of_the_patterns_shape_gives_no_candidates():
     size = 640
     centres = [(160.5, 160.5), (480.2, 170.7), (170.4, 470.1), (470.9, 480.3)]
     img = _grass(size, 3)
-    synthetic._draw(img, 0, [Shape("checker", x, y, 30, 20.0 * k, border=4.0) for k, (x, y) in enumerate(centres)])
+    synthetic.draw_shapes(img, 0, [Shape("checker", x, y, 30, 20.0 * k, border=4.0) for k, (x, y) in enumerate(centres)])
     img = (img + np.random.default_rng(4).normal(0, 2, img.shape)).astype(np.float32)
     template = make_template("checker", render_target("checkerboard", 30))
     plan = build_plan([template], [0.8, 1.0, 1.25])

@@ -24,7 +24,7 @@ def _cut(kind, side, plate, crop, dx, dy, angle=0.0, seed=1):
     whose centre is (dx, dy) off the crop's centre; returns the image and the true centre."""
     img = _grass(crop, seed)
     cx, cy = crop / 2.0 + dx, crop / 2.0 + dy
-    synthetic._draw(img, 0, [Shape(kind, cx, cy, side, angle, border=plate)])
+    synthetic.draw_shapes(img, 0, [Shape(kind, cx, cy, side, angle, border=plate)])
     import cv2
 
     img = cv2.GaussianBlur(img, (0, 0), 0.7) + np.random.default_rng(seed + 1).normal(0, 2, img.shape)
