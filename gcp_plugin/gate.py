@@ -30,8 +30,10 @@ MAX_SIGMA_PX = 0.5
 MIN_SYMMETRY = 0.99
 # A centre fitted with a shadow edge (refine.shadowed_centre) is trusted when the model explains the
 # target almost entirely and its (inflated, see there) sigma is small: measured errors stay under
-# 0.08 px then (on the ordinary-ground benchmark; at a symmetry of 0.995 one was 0.125 px off).
-MIN_SHADOW_SYMMETRY, MAX_SHADOW_SIGMA_PX = 0.996, 0.075
+# 0.08 px then (on the ordinary-ground benchmark; at a symmetry of 0.995 one was 0.125 px off, and
+# on held-out presets, with the residuals weighed in the pattern's units, 5 of 36 fits at 0.996-0.997
+# were 0.10-0.11 px off, 1 of 332 above: a shadow edge along the pattern's, refine.SHADOW_ALONG_PX).
+MIN_SHADOW_SYMMETRY, MAX_SHADOW_SIGMA_PX = 0.997, 0.075
 # The target's own edges must be there: NCC of the band-passed pattern (refine.edge_score). Texture
 # that happens to share the pattern's coarse shape (a saddle of grass clumps looks like a checker)
 # has no sharp edges where the pattern has them.

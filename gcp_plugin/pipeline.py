@@ -35,6 +35,9 @@ from .projdata import ensure_proj_data
 from .records import VALIDATED, Detection
 from .refine import (
     EDGE_REJECT,
+    SHADOW_ALONG_INFLATION,
+    SHADOW_ALONG_PX,
+    SHADOW_RADII,
     Refined,
     continuation_score,
     deshadowed,
@@ -42,6 +45,8 @@ from .refine import (
     edge_score,
     extent_score,
     refine,
+    self_similar,
+    shadow_along_pattern,
     stable_sigma,
     verify,
     verify_reach,
@@ -277,6 +282,10 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
         # a shadow centre that would be validated: does it hold on a smaller and a larger disc?
         fitted = Refined(hit.x, hit.y, hit.sigma_px, True, hit.symmetry, hit.shadow_params)
         hit.sigma_px = stable_sigma(grey, fitted, hit.footprint, hit.plain_symmetry)
+        # a shadow edge that runs on one of the pattern's own edges: the refits cannot show the trade
+        if hit.sigma_px is not None and shadow_along_pattern(template, hit.footprint, hit.angle, hit.shadow_params,
+                                                             SHADOW_RADII[-1] * hit.footprint) >= SHADOW_ALONG_PX:
+            hit.sigma_px *= SHADOW_ALONG_INFLATION
     return hit
 
 
@@ -316,7 +325,14 @@ def _extend(grey, template, hit: Candidate, largest: float) -> bool:
 def _grow(grey, template, mask, hit: Candidate) -> None:
     """A self-similar pattern (a checker, a cross) matches at every size inside itself: when it goes on
     past the matched outline, try larger sizes that match as well, and keep the first whose outline
-    the pattern does not cross (the target's own size). Nothing changes when none does."""
+    the pattern does not cross (the target's own size). Nothing changes when none does.
+
+    Only a self-similar pattern (refine.self_similar): a square with a cross is not (its bars are a
+    fixed share of its side), so it scores best at its own size, and one that goes on past its
+    outline there is a look-alike of other proportions (a thinner cross in a larger square): it
+    stays what it is."""
+    if not self_similar(template):
+        return
     factor = 1.0
     while factor * GROW_STEP <= GROW_MAX:
         factor *= GROW_STEP

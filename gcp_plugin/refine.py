@@ -243,31 +243,40 @@ class _ShadowModel:
             self.cache[c] = (sides[2 * k], sides[2 * k + 1])
 
     def pairs(self, p):
-        """(a, b): each side of every pair times the other side's shadow factor (equal when the model holds)."""
+        """(a, b): each side of every pair times the other side's shadow factor (equal when the model
+        holds), both divided by the pair's rms factor (see jacobian): a pair the model puts in shadow
+        on both sides weighs what it would in the sun."""
         a, b = self.samples(p[0], p[1])
         factor = _shadow_terms(self.du, self.dv, p, derivatives=False)[0]
-        return a * factor[:a.size], b * factor[a.size:]
+        s_minus, s_plus = factor[:a.size], factor[a.size:]
+        rms = np.sqrt(0.5 * (s_minus * s_minus + s_plus * s_plus))
+        return a * s_minus / rms, b * s_plus / rms
 
     def __call__(self, p):
         a, b = self.pairs(p)
-        return (a - b) / self.scale
+        return (a - b) / (self.scale * math.sqrt(2.0))
 
     def jacobian(self, p, h: float = 1e-3):
         """Residuals and their Jacobian: the centre by differences of the image samples, the shadow's
-        parameters analytically."""
+        parameters analytically. Each residual is divided by sqrt(S(c-u)^2 + S(c+u)^2) (its noise, in
+        the pattern's own units): unweighted, a deep shadow over the whole disc or a band along the
+        centre would shrink the residuals it covers and win without explaining anything."""
         self._fill([(p[0], p[1]), (p[0] + h, p[1]), (p[0], p[1] + h)])
         a, b = self.samples(p[0], p[1])
         factor, terms = _shadow_terms(self.du, self.dv, p)
         n = a.size
         s_minus, j_minus, s_plus, j_plus = factor[:n], terms[:, :n], factor[n:], terms[:, n:]
-        res = (a * s_minus - b * s_plus) / self.scale
+        norm = np.sqrt(s_minus * s_minus + s_plus * s_plus)
+        num = a * s_minus - b * s_plus
+        res = num / (self.scale * norm)
         jac = np.empty((res.size, p.size))
         for k in (0, 1):
             q = [p[0], p[1]]
             q[k] += h
             ah, bh = self.samples(q[0], q[1])
-            jac[:, k] = ((ah * s_minus - bh * s_plus) / self.scale - res) / h
-        jac[:, 2:] = ((a * j_minus - b * j_plus) / self.scale).T
+            jac[:, k] = ((ah * s_minus - bh * s_plus) / (self.scale * norm) - res) / h
+        d_norm = (s_minus * j_minus + s_plus * j_plus) / norm
+        jac[:, 2:] = (((a * j_minus - b * j_plus) * norm - num * d_norm) / (self.scale * norm * norm)).T
         return res, jac
 
 
@@ -318,6 +327,10 @@ SHADOW_STARTS = 2  # the best grid starts of distinct angles that are each fitte
 SHADOW_TRY, SHADOW_SHARE = 0.998, 0.5
 # The band model is fitted too when the single edge leaves the symmetry below this.
 BAND_TRY = 0.99
+# A target smaller than this (gate.SMALL_FOOTPRINT_PX) has too few pixel pairs for a shadow model of
+# seven or eight parameters: fitted, it explains the noise's asymmetry (a clear 12.5 px checker at a
+# plain symmetry of 0.995 was "shadowed" 0.13 px off); it keeps its plain centre and symmetry.
+SHADOW_MIN_FOOTPRINT_PX = 16.0
 # The formal standard error of the shadow fit is optimistic (neighbouring residuals are correlated
 # through the blur and the edge model is only approximate): measured errors run at about three times
 # it, so it is reported three times larger.
@@ -325,8 +338,8 @@ SHADOW_SIGMA_INFLATION = 3.0
 
 
 def _starts(model, c0, radius, band: Optional[float]):
-    """The best grid starts (edge or band, every angle and offset; the depth solved in closed form):
-    one per angle, the SHADOW_STARTS best."""
+    """The best grid starts (edge or band, every angle and offset, two depths): one per angle, the
+    SHADOW_STARTS best."""
     a, b = model.samples(c0[0], c0[1])
     u, v = model.u, model.v
     angles = np.radians(SHADOW_ANGLES)
@@ -342,13 +355,15 @@ def _starts(model, c0, radius, band: Optional[float]):
             c = c * _logistic((off + np.array(bands)[None, None, :, None] - t) / SHADOW_WIDTH)
         return c
 
-    r0 = a - b
-    q = a * cover(-t_plus) - b * cover(t_plus)  # residual = r0 - depth * q
-    qq = np.einsum("abcn,abcn->abc", q, q)
-    rq = np.einsum("n,abcn->abc", r0, q)
-    rr = float(r0 @ r0)
-    # two starting depths (a shadow darkens; the angles cover both sides)
-    energies = np.stack([rr - 2 * d * rq + d * d * qq for d in SHADOW_DEPTHS])
+    # two starting depths (a shadow darkens; the angles cover both sides), the residuals weighed as
+    # the fit weighs them (_ShadowModel.jacobian); one angle at a time keeps the arrays small
+    energies = np.empty((len(SHADOW_DEPTHS), len(angles), len(offsets), len(bands)))
+    for ia in range(len(angles)):
+        c_minus, c_plus = cover(-t_plus[ia:ia + 1]), cover(t_plus[ia:ia + 1])
+        for k, d in enumerate(SHADOW_DEPTHS):
+            s_minus, s_plus = 1.0 - d * c_minus, 1.0 - d * c_plus
+            res = (a * s_minus - b * s_plus) / np.sqrt(s_minus * s_minus + s_plus * s_plus)
+            energies[k, ia] = np.einsum("abcn,abcn->abc", res, res)[0]
     pick = energies.argmin(axis=0)
     depth = np.array(SHADOW_DEPTHS)[pick]
     energy = energies.min(axis=0)
@@ -588,8 +603,14 @@ def verify(grey: np.ndarray, plan, cand, search_px: float, min_score: float = -1
     if vals is None or vals.max() < min_score - VERIFY_REJECT_MARGIN:
         return None
     # Self-similar targets (a checkerboard) score alike at every scale inside their own extent:
-    # the largest scale that is as good as the best is the real one.
-    j = int(np.nonzero(vals >= vals.max() - SCALE_TIE)[0].max())
+    # the largest scale that is as good as the best is the real one. Other patterns (a square with a
+    # cross: its bars are a fixed share of its side) score best at their own size, and a larger one
+    # that scores nearly as well is a look-alike of other proportions (a thinner cross in a larger
+    # square): their best scale is the one.
+    if self_similar(template):
+        j = int(np.nonzero(vals >= vals.max() - SCALE_TIE)[0].max())
+    else:
+        j = int(np.argmax(vals))
     f = VERIFY_FACTORS[j]
     off = _parabola(vals, j)  # geometric steps: interpolate the exponent
     if off > 0:
@@ -787,6 +808,8 @@ def _flat_below(template: np.ndarray, n: int) -> float:
 # the template's border carried outwards) is the inner part of a larger look-alike of the same
 # pattern (a large cross for a square with a cross, a large bowtie for a checker).
 CONTINUATION_RING = 0.2  # the ring checked, as a share of the target's side (gate.MAX_CONTINUATION_SCORE)
+# The edges' NCC counts with this added: their bar is 0.3 where the plain NCC's is 0.5.
+EDGE_CONTINUATION_SLACK = 0.2
 
 
 def continuation_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarray], x: float, y: float,
@@ -810,7 +833,58 @@ def continuation_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np
     cheb = np.maximum(np.abs(math.cos(a) * dx + math.sin(a) * dy), np.abs(-math.sin(a) * dx + math.cos(a) * dy))
     region = (cheb > footprint / 2.0 + 1.0) & (cheb < outer / 2.0)
     # None when the template's border is flat (a plate, a ring's surround): nothing carries on
-    return _ncc(patch[region], model[region], _flat_below(template, int(region.sum())))
+    plain = _ncc(patch[region], model[region], _flat_below(template, int(region.sum())))
+    if plain is None:
+        return None
+    # The pattern's edges going on (its dividing lines, a cross's bars), band-passed as in edge_score:
+    # the ground's coarse shading, which beyond a true target can correlate with the carried border
+    # (up to 0.4 in the plain score), falls out, so ground scores 0 or below (0.05 at most measured) and
+    # a bowtie's diagonals running on past a checker matched inside it 0.5-0.85 (plain: 0.47-0.5).
+    sigma = max(EDGE_SIGMA, footprint / 40.0)
+    pad = int(math.ceil(3.0 * EDGE_RATIO * sigma))
+    wide = _square_about(grey, x, y, side + 2 * pad)
+    if wide is None:
+        return plain
+    carried = _posed(template, footprint, angle, side + 2 * pad, cv2.BORDER_REPLICATE)
+    inner = (slice(pad, pad + side), slice(pad, pad + side))
+    edges = _ncc(_band_pass(wide, sigma)[inner][region], _band_pass(carried, sigma)[inner][region])
+    return plain if edges is None else max(plain, edges + EDGE_CONTINUATION_SLACK)
+
+
+# A pattern is self-similar when, drawn SELF_SIMILAR_FACTOR times larger about its centre, it still
+# matches itself over its disc to within SELF_SIMILAR_COST: a checker (what drawing leaves: 0.0003),
+# not a square with a cross or a cross (bars a fixed share of the side: 0.008-0.023) nor a ring.
+SELF_SIMILAR_FACTOR, SELF_SIMILAR_COST = 1.17, 0.003
+GROWTH_PX = 48.0  # the size the template is compared at
+_SELF_SIMILAR: dict = {}
+
+
+def growth_cost(template: np.ndarray, factor: float) -> float:
+    """What a pattern loses against itself grown by ``factor`` about its centre: 1 - the disc score of
+    the template drawn ``factor`` times larger, measured with the template."""
+    import cv2
+
+    from .match import _disc
+
+    side = int(round(GROWTH_PX))
+    image = np.asarray(template, dtype=np.float32)
+    # both drawn the same way and blurred alike, so that only the pattern's change is measured
+    drawn, grown = (cv2.GaussianBlur(_posed(image, GROWTH_PX * f, 0.0, side, cv2.BORDER_REPLICATE), (0, 0), 1.0)
+                    for f in (1.0, factor))
+    disc = _disc(side)
+    score = _ncc(grown[disc], drawn[disc])
+    return 1.0 if score is None else min(1.0, max(0.0, 1.0 - score))
+
+
+def self_similar(template: np.ndarray) -> bool:
+    """Whether ``template`` matches at every size inside itself (see SELF_SIMILAR_COST), so that of
+    near-equal scores the largest size is the target's own (a checker matched inside itself)."""
+    known = _SELF_SIMILAR.get(id(template))
+    if known is None or known[0] is not template:  # kept with its answer: the id stays the template's
+        if len(_SELF_SIMILAR) > 64:
+            _SELF_SIMILAR.clear()
+        known = _SELF_SIMILAR[id(template)] = (template, growth_cost(template, SELF_SIMILAR_FACTOR) < SELF_SIMILAR_COST)
+    return known[1]
 
 
 def _kernel(template: np.ndarray, size: int, angle: float, stretch: float) -> np.ndarray:
@@ -873,6 +947,50 @@ def stable_sigma(grey: np.ndarray, shaded: Refined, footprint: float, plain: flo
     return max(shaded.sigma_px, spread) if shaded.sigma_px is not None else None
 
 
+# A shadow edge that runs on one of the pattern's own edges over a stretch (crossing it at a shallow
+# angle near the centre) cannot be told from it there: the fitted edge's angle, bend and softness
+# trade against the centre, and the refits on other discs keep that stretch, so they do not show it
+# (held-out presets: checkers crossed at 10-11 degrees 1.7-2.9 px from the centre, centres 0.10-0.11
+# px off with a sigma of 0.04-0.07). Such a centre's sigma is counted SHADOW_ALONG_INFLATION times.
+SHADOW_ALONG_DEG = 10.0  # the pattern's edge within this of the shadow edge's direction ...
+SHADOW_ALONG_PX = 8.0  # ... over this much of the shadow edge, within SHADOW_RADII[-1] of the centre
+SHADOW_ALONG_INFLATION = 2.0
+
+
+def shadow_along_pattern(template: np.ndarray, footprint: float, angle: Optional[float], shadow: np.ndarray,
+                         radius: float, step: float = 0.25) -> float:
+    """Length (px) of a fitted shadow edge (``shadow`` from shadowed_centre), within ``radius`` of the
+    centre, that runs on an edge of the pattern: where the template (turned by ``angle``, scaled to
+    ``footprint``, blurred as the extent model is) has at least half its strongest gradient, turned
+    within SHADOW_ALONG_DEG of the shadow edge's normal."""
+    import cv2
+
+    side = int(math.ceil(2.0 * radius)) + 8
+    posed = _posed(np.asarray(template, dtype=np.float32), footprint, angle, side, cv2.BORDER_REPLICATE)
+    gy, gx = np.gradient(cv2.GaussianBlur(posed, (0, 0), EXTENT_BLUR).astype(np.float64))
+    strong = 0.5 * float(np.hypot(gx, gy).max())
+    if strong <= 0:
+        return 0.0
+    a, offset, bend = float(shadow[3]), float(shadow[4]), float(shadow[6])
+    c, s = math.cos(a), math.sin(a)
+    along = np.arange(-radius, radius + step, step)
+    across = offset + bend * along * along  # the edge: t = across - bend * along^2 = offset
+    dx, dy = c * across - s * along, s * across + c * along
+    keep = dx * dx + dy * dy <= radius * radius
+    px = (dx[keep] + side / 2.0 - 0.5).astype(np.float32)[None, :]
+    py = (dy[keep] + side / 2.0 - 0.5).astype(np.float32)[None, :]
+    if px.size == 0:
+        return 0.0
+    gxs = cv2.remap(gx.astype(np.float32), px, py, cv2.INTER_LINEAR)[0].astype(np.float64)
+    gys = cv2.remap(gy.astype(np.float32), px, py, cv2.INTER_LINEAR)[0].astype(np.float64)
+    t = along[keep]
+    nx, ny = c + 2.0 * bend * t * s, s - 2.0 * bend * t * c  # the bent edge's normal
+    norm = np.hypot(nx, ny)
+    g = np.hypot(gxs, gys)
+    on = (g >= strong) & (np.abs(gxs * nx + gys * ny) >= math.cos(math.radians(SHADOW_ALONG_DEG)) * g * norm)
+    return float(on.sum()) * step
+
+
 def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
     """Sub-pixel centre and its uncertainty, in place: symmetric targets by their centre of
     symmetry (with ``shadows``, fitted with a shadow edge when one breaks the symmetry), others by
@@ -883,7 +1001,7 @@ def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
         res = symmetric_centre(grey, cand.x, cand.y, 0.35 * cand.footprint)
         # a plain fit that did not converge (a shadow pulls it away) leaves the shadow fit to start at the match
         plain = res.symmetry if res.converged and res.symmetry is not None else -1.0
-        if shadows and plain < SHADOW_TRY:
+        if shadows and plain < SHADOW_TRY and cand.footprint >= SHADOW_MIN_FOOTPRINT_PX:
             start = (res.x, res.y) if res.converged else (cand.x, cand.y)
             shaded = shadowed_centre(grey, start[0], start[1], 0.35 * cand.footprint, plain=plain)
             if shaded.converged and 1.0 - shaded.symmetry <= (1.0 - SHADOW_SHARE) * (1.0 - max(plain, 0.0)):
