@@ -808,8 +808,8 @@ def _flat_below(template: np.ndarray, n: int) -> float:
 # the template's border carried outwards) is the inner part of a larger look-alike of the same
 # pattern (a large cross for a square with a cross, a large bowtie for a checker).
 CONTINUATION_RING = 0.2  # the ring checked, as a share of the target's side (gate.MAX_CONTINUATION_SCORE)
-# The edges' NCC counts with this added: their bar is 0.3 where the plain NCC's is 0.5.
-EDGE_CONTINUATION_SLACK = 0.2
+# The edges' NCC counts with this added: their bar is 0.35 where the plain NCC's is 0.5.
+EDGE_CONTINUATION_SLACK = 0.15
 
 
 def continuation_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np.ndarray], x: float, y: float,
@@ -838,8 +838,9 @@ def continuation_score(grey: np.ndarray, template: np.ndarray, mask: Optional[np
         return None
     # The pattern's edges going on (its dividing lines, a cross's bars), band-passed as in edge_score:
     # the ground's coarse shading, which beyond a true target can correlate with the carried border
-    # (up to 0.4 in the plain score), falls out, so ground scores 0 or below (0.05 at most measured) and
-    # a bowtie's diagonals running on past a checker matched inside it 0.5-0.85 (plain: 0.47-0.5).
+    # (up to 0.4 in the plain score), falls out: ground beyond the held-out presets' targets scores 0.12
+    # at most (0.28 where a shadow edge goes on past the target), a bowtie's diagonals running on past a
+    # checker matched inside it 0.48-0.85 (plain: 0.47-0.5).
     sigma = max(EDGE_SIGMA, footprint / 40.0)
     pad = int(math.ceil(3.0 * EDGE_RATIO * sigma))
     wide = _square_about(grey, x, y, side + 2 * pad)

@@ -28,6 +28,15 @@ sys.path.insert(0, os.path.dirname(__file__))
 from test_ordinary_ground import _templates  # noqa: E402  (the template sources a user has)
 
 
+@pytest.mark.parametrize("kind, expected", [("checkerboard", True), ("cross_square", False), ("cross", False),
+                                             ("ring", False), ("checkerboard_border", False)])
+def test_only_a_checker_is_self_similar(kind, expected):
+    from gcp_detect.gcp_plugin.refine import self_similar
+    from gcp_detect.gcp_plugin.targets import render_target
+
+    assert all(self_similar(render_target(kind, n)) == expected for n in (12, 16, 31, 64, 150))
+
+
 def test_a_thinner_cross_in_a_larger_square_is_not_validated_as_a_square_with_a_cross(scenes):
     targets = [Shape("cross_square", 150.3, 150.6, 31.0, 2.0, levels=(30.0, 225.0)),
                Shape("cross_square", 600.2, 600.7, 29.0, 88.0, levels=(35.0, 230.0))]
