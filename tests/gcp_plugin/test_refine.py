@@ -111,10 +111,12 @@ def test_a_shadow_the_model_does_not_explain_goes_to_review():
     from gcp_detect.gcp_plugin.gate import weak
     from gcp_detect.gcp_plugin.refine import shadowed_centre
 
-    x, y, size = 64.3, 63.8, 32.0  # the corner of a building's shadow: two edges meeting by the centre
+    # the corner of two shadows: two full edges meeting by the centre (a half-depth corner is a bent
+    # edge the model fits, 0.02 px off)
+    x, y, size = 64.3, 63.8, 32.0
     img = synthetic._render_rows(0, 128, 128, [Shape("checker", x, y, size, 10.0)], seed=5, blur_sigma=0.8)
-    img = (img * synthetic._shade(0, 128, 128, [(x + 2.0, y - 1.0, 35.0)]) ** 0.5
-           * synthetic._shade(0, 128, 128, [(x - 1.0, y + 2.0, 135.0)]) ** 0.5)
+    img = (img * synthetic._shade(0, 128, 128, [(x + 3.0, y - 2.0, 35.0)])
+           * synthetic._shade(0, 128, 128, [(x - 2.0, y + 3.0, 135.0)]))
     img = (img + np.random.default_rng(6).normal(0, 2, img.shape)).astype(np.float32)
     fitted = shadowed_centre(img, x + 0.6, y - 0.5, 0.35 * size)
     err = np.hypot(fitted.x - x, fitted.y - y)
