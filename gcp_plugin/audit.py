@@ -169,7 +169,7 @@ def control_section(survey, association, report: Optional[dict] = None) -> dict:
     ``association`` the :class:`associate.Association`, ``report`` the optional
     :func:`report.build_report` / :func:`report.write_report` dict, whose statistics are kept.
     Unknown values stay None. The callers add it to the audit document as ``doc["control"]``
-    (:func:`pipeline.write_outputs`, :func:`frames.write_frame_outputs`).
+    (:func:`outputs.write_outputs`, :func:`frames.write_frame_outputs`).
     """
     section = {
         "survey": {

@@ -5,7 +5,7 @@
 :class:`concurrent.futures.Executor` that submits to them. The client is closed on exit.
 
 What travels: the job function by reference (its module path, e.g.
-``gcp_detect.gcp_plugin.pipeline.tile_job``) and its arguments (file paths, tile windows, the
+``gcp_detect.gcp_plugin.search.tile_job``) and its arguments (file paths, tile windows, the
 search plan, the parameters), never pixels. So every worker must import the engine under the
 name this process uses, and must read the rasters under the same paths (a shared mount). Both are
 checked when connecting, the first on every worker (with the engine's version, a digest of its

@@ -17,7 +17,7 @@ writes its result. Per frame (one job each, through :func:`executor.task_pool`, 
    (:func:`.run.repeated_names`): the exports name images by file name.
 3. **Windows.** The frame is decoded once (grey, uint8, no EXIF rotation: the stored pixel
    grid; each window is converted to float32 when searched) and only windows are searched, with
-   the orthophoto engine (:func:`pipeline.search_tile`). The GCP with the smallest window goes
+   the orthophoto engine (:func:`search.search_tile`). The GCP with the smallest window goes
    first; when its window holds exactly one strong target that only it can claim, the pose
    errors are fitted to the GCPs found so far (:func:`camera.pose_posterior`: Gauss-Newton on the
    exact projection, the bounds as prior) and the GCP the fit predicts best is searched next, in

@@ -9,7 +9,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 from ..associate import Association, Match
 from ..camera import ALTITUDE_MODES, PoseUncertainty
 from ..errors import InputError
-from ..pipeline import DetectParams
+from ..params import DetectParams
 from ..records import REASONS, REVIEW, VALIDATED, Detection
 
 FRAME_EXPORTS = ("odm", "metashape", "pix4d")
@@ -54,7 +54,7 @@ class FramesParams:
         self.detect_params().check()  # what each window is searched with: k_sigma and the rest, as for orthophotos
 
     def detect_params(self):
-        """The :class:`pipeline.DetectParams` every search window of a frame is searched with."""
+        """The :class:`params.DetectParams` every search window of a frame is searched with."""
         return DetectParams(min_threshold=self.min_threshold, k_sigma=self.k_sigma, rotation=self.rotation,
                             max_candidates_per_tile=self.max_candidates_per_window, coded=self.coded,
                             gcp_pattern=self.gcp_pattern, id_mapping=self.id_mapping, max_workers=1)

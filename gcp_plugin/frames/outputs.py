@@ -12,7 +12,7 @@ from ..atomic import atomic_group, atomic_open
 from ..audit import build_audit, control_section, export_entry, write_audit
 from ..errors import InputError, OutputError
 from ..export import dry_run, write_frame_csv, write_missing_csv
-from ..pipeline import check_project_id, export_paths, parse_exports, write_control_exports
+from ..outputs import check_project_id, export_paths, parse_exports, write_control_exports
 from .model import FRAME_EXPORTS, FramesResult, chip_key, chip_name
 
 

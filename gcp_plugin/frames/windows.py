@@ -10,7 +10,8 @@ import numpy as np
 
 from ..camera import pose_posterior
 from ..match import build_plan
-from ..pipeline import parse_scales, search_tile
+from ..params import parse_scales
+from ..search import search_tile
 from .model import FrameContext
 from .observations import gate_reasons
 

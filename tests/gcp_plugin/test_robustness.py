@@ -389,7 +389,7 @@ def test_interrupted_run_keeps_the_previous_outputs_byte_identical(bad_inputs, t
 def test_a_failing_write_restores_every_previous_output(bad_inputs, tmp_path, monkeypatch):
     """The export CSVs are written before the audit: when the audit cannot be written, the new CSVs
     must not stay next to the old audit (which would then list hashes of files no longer there)."""
-    from gcp_detect.gcp_plugin import audit
+    from gcp_detect.gcp_plugin import outputs
 
     templates = load_templates(bad_inputs.get("template"))
     params = DetectParams(chunk_size=256, overlap=128, scales=(1.0,))
@@ -401,7 +401,7 @@ def test_a_failing_write_restores_every_previous_output(bad_inputs, tmp_path, mo
     def disk_full(doc, path):
         raise OutputError(f"{path}: no space left on device")
 
-    monkeypatch.setattr(audit, "write_audit", disk_full)
+    monkeypatch.setattr(outputs, "write_audit", disk_full)  # the audit, written last
     result = run_detection([bad_inputs.get("rotated")], templates, params)
     with pytest.raises(OutputError, match="no space left"):
         write_outputs(result, "r", paths["audit"], paths["csv"], paths["review"])

@@ -113,7 +113,7 @@ def test_an_unreachable_scheduler_is_one_error_line(scenes, small_layout, templa
 
 
 def test_workers_without_the_engine_are_one_error_line(cluster, scenes, small_layout, template_path, tmp_path):
-    # `python -m gcp_plugin` in the plugin folder names its jobs gcp_plugin.pipeline.tile_job; the
+    # `python -m gcp_plugin` in the plugin folder names its jobs gcp_plugin.search.tile_job; the
     # cluster's workers only know the engine as gcp_detect.gcp_plugin.
     proc = _cli_detect(scenes(1024, 1024, small_layout, seed=1).path, template_path, tmp_path / "out",
                        cluster.scheduler_address)
