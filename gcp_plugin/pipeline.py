@@ -10,7 +10,8 @@ pipeline (:mod:`frames`) is its sibling over the same stages; neither imports th
 
 import logging
 import os
-from concurrent.futures import FIRST_COMPLETED, BrokenExecutor, wait
+import queue
+from concurrent.futures import BrokenExecutor
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence
 
@@ -97,16 +98,29 @@ def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, ca
         # the largest tiles first, the edge tiles' slivers last: the workers then finish together
         # (the results are taken in tile order whatever the order they ran in)
         order = sorted(job.tiles, key=lambda t: -t.width * t.height)
-        futures = {pool.submit(tile_job, job.path, t, plan, params, check, job.factor): t for t in order}
-        pending = set(futures)
+        # Finished jobs queue up as they end; waiting on the queue (with a timeout, to look at the
+        # caller's cancel) never holds the futures' own locks: wait() over thousands of futures
+        # takes each one's lock every poll, and a Ctrl-C landing inside that left one held, so
+        # cancelling the futures then hung (the interrupted-run test, now and then).
+        finished: queue.SimpleQueue = queue.SimpleQueue()
+        futures = {}
+        for t in order:
+            fut = pool.submit(tile_job, job.path, t, plan, params, check, job.factor)
+            futures[fut] = t
+            fut.add_done_callback(finished.put)
         try:
-            while pending:
-                done, pending = wait(pending, timeout=CANCEL_POLL_S, return_when=FIRST_COMPLETED)
+            for _ in range(len(futures)):
+                while True:
+                    try:
+                        fut = finished.get(timeout=CANCEL_POLL_S)
+                        break
+                    except queue.Empty:
+                        if cancelled is not None and cancelled():
+                            raise Cancelled("cancelled") from None
                 if cancelled is not None and cancelled():
                     raise Cancelled("cancelled")
-                for fut in done:
-                    results[futures[fut].index] = fut.result()
-                    tick()
+                results[futures[fut].index] = fut.result()
+                tick()
         except BrokenExecutor as exc:
             raise GcpError(f"{job.path}: a worker process stopped before its tiles were searched "
                            f"(out of memory?): {first_line(exc)}") from None

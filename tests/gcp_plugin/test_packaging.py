@@ -1,6 +1,7 @@
 """The engine as its own package (pyproject.toml): every module in the wheel, every dependency declared."""
 
 import ast
+import importlib.util
 import os
 import shutil
 import subprocess
@@ -42,6 +43,8 @@ def _third_party_imports():
 @pytest.fixture(scope="module")
 def wheel(tmp_path_factory):
     """A wheel built from a copy of the engine's files (the work tree gets no build folders)."""
+    if importlib.util.find_spec("setuptools") is None:
+        pytest.skip("setuptools is not installed here (the QGIS 3.40 chroot): the wheel cannot be built")
     src = tmp_path_factory.mktemp("engine")
     for name in ("pyproject.toml", "README.md"):
         shutil.copy(os.path.join(ROOT, name), src / name)
@@ -49,8 +52,6 @@ def wheel(tmp_path_factory):
     out = tmp_path_factory.mktemp("wheel")
     proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q",
                            "-w", str(out), str(src)], capture_output=True, text=True, timeout=300)
-    if proc.returncode != 0 and "No module named" in proc.stderr and "setuptools" in proc.stderr:
-        pytest.skip("setuptools is not installed here")
     assert proc.returncode == 0, proc.stderr[-2000:]
     (path,) = out.glob("gcp_plugin-*.whl")
     return zipfile.ZipFile(path)
