@@ -52,7 +52,7 @@ from .errors import CrsError, InputError, SurveyError
 
 HEIGHT_KINDS = ("ellipsoidal", "orthometric")
 
-# Column roles and the header names that mean them (after normalisation, see _normalise).
+# Column roles and the header names that mean them (after normalisation, see normalise_header).
 ALIASES: Dict[str, Tuple[str, ...]] = {
     # in order of preference when a file has several (e.g. "ID" and "Name": the name wins)
     "name": ("name", "pointname", "gcpname", "label", "point", "gcp", "station", "pointid", "gcpid", "id", "pt"),
@@ -118,7 +118,7 @@ class Survey:
         return any(p.z is not None for p in self.points)
 
 
-def _normalise(header: str) -> Tuple[str, Optional[str]]:
+def normalise_header(header: str) -> Tuple[str, Optional[str]]:
     """'Easting (m)' -> ('easting', 'metre'); 'height_ft' -> ('height', 'foot'); unit None if none.
 
     A parenthesised or bracketed suffix is dropped ('Easting (UTM 33N)' -> 'easting'); it is
@@ -187,7 +187,7 @@ def _header_roles(cells: List[str]) -> Tuple[Dict[str, int], Dict[str, Optional[
     names: Dict[str, str] = {}
     rank: Dict[str, int] = {}
     for i, cell in enumerate(cells):
-        key, unit = _normalise(cell)
+        key, unit = normalise_header(cell)
         role = _role(key)
         if role is None:
             continue
@@ -328,7 +328,7 @@ def read_survey(path: str, crs: Optional[str] = None, heights: Optional[str] = N
             f"but the declared CRS {crs} is not geographic"
         )
     if pair == ("easting", "northing") and crs_obj.is_geographic:
-        if {_normalise(names[r])[0] for r in pair} & _PROJECTED_NAMES:
+        if {normalise_header(names[r])[0] for r in pair} & _PROJECTED_NAMES:
             raise SurveyError(
                 f"{path}: row {header_row}: columns '{names['easting']}'/'{names['northing']}' are "
                 f"easting/northing but the declared CRS {crs} is geographic"

@@ -10,8 +10,22 @@ attributes are the observation, and the geometry is only where the raw pose puts
 ground (for display); :func:`frame_control_from_layers` reads the operator's edits back.
 """
 
-from qgis.core import Qgis, QgsFeature, QgsField, QgsFields, QgsGeometry, QgsPointXY
+import datetime
+import getpass
+import math
+import os
 
+import numpy as np
+from qgis.core import Qgis, QgsFeature, QgsField, QgsFields, QgsGeometry, QgsPointXY, QgsWkbTypes
+
+from ..gcp_plugin.associate import Association, Match, tie
+from ..gcp_plugin.control import AS_REVIEW, AS_VALIDATED, Row, select_control
+from ..gcp_plugin.errors import InputError, SurveyError
+from ..gcp_plugin.gate import Aoi
+from ..gcp_plugin.georef import TransformerCache, build_georef, parse_crs
+from ..gcp_plugin.io import raster_info
+from ..gcp_plugin.records import VALIDATED, Detection
+from ..gcp_plugin.survey import ALIASES, SurveyPoint, normalise_header, survey_from_points
 from .base import crs_text
 
 if Qgis.QGIS_VERSION_INT >= 33800:
@@ -78,10 +92,6 @@ def to_feature(record, fields: QgsFields, pixel_space: bool) -> QgsFeature:
 
 def aoi_from_source(source, context=None):
     """An engine AOI from a polygon feature source, in the source's CRS."""
-    import numpy as np
-
-    from ..gcp_plugin.gate import Aoi
-
     polygons = []
     for feat in source.getFeatures():
         geom = QgsGeometry(feat.geometry())
@@ -97,8 +107,6 @@ def aoi_from_source(source, context=None):
     if crs.isValid():
         aoi_crs = crs_text(crs)
     if aoi_crs:
-        from ..gcp_plugin.georef import parse_crs
-
         aoi_crs = parse_crs(aoi_crs, "AOI CRS").to_wkt()
     return Aoi(polygons, aoi_crs, "AOI layer")
 
@@ -108,7 +116,7 @@ def _float_or_none(value):
     return None if value is None else float(value)
 
 
-def _attr(feat, name):
+def attribute_value(feat, name):
     """A feature attribute with QGIS's NULL turned into None."""
     idx = feat.fields().indexFromName(name)
     if idx < 0:
@@ -122,10 +130,8 @@ def control_rows(source, label, role):
     validated and not rejected, or review with accept ticked. ``role`` is ``"validated"`` (a review row
     nobody accepted refuses the layer) or ``"review"`` (it is skipped). Raises InputError naming
     ``label`` for a layer without status/accept, a status or accept it cannot read, or the wrong layer."""
-    from ..gcp_plugin.control import Row, select_control
-
-    rows = [Row(feat.id(), _attr(feat, "status"), _attr(feat, "accept"), _attr(feat, "reason"),
-                _attr(feat, "gcp_name"), feat) for feat in source.getFeatures()]
+    rows = [Row(feat.id(), attribute_value(feat, "status"), attribute_value(feat, "accept"), attribute_value(feat, "reason"),
+                attribute_value(feat, "gcp_name"), feat) for feat in source.getFeatures()]
     return select_control(label, source.fields().names(), rows, role)
 
 
@@ -145,17 +151,6 @@ def control_from_layers(validated, review, feedback, labels=("VALIDATED", "REVIE
     matches (for the export writers), the operator decisions (for the audit) and the CRS label.
     ``labels`` name the two layers in messages. One GCP twice in one raster is refused.
     """
-    import datetime
-    import getpass
-
-    from ..gcp_plugin.associate import tie
-    from ..gcp_plugin.control import AS_REVIEW, AS_VALIDATED
-    from ..gcp_plugin.errors import InputError
-    from ..gcp_plugin.georef import TransformerCache, build_georef, parse_crs
-    from ..gcp_plugin.io import raster_info
-    from ..gcp_plugin.records import VALIDATED, Detection
-    from ..gcp_plugin.survey import SurveyPoint
-
     crs = validated.sourceCrs()
     label = crs_text(crs)
     cache = TransformerCache()
@@ -170,9 +165,9 @@ def control_from_layers(validated, review, feedback, labels=("VALIDATED", "REVIE
         _report_left_out(selection, layer_label, feedback)
         for row in selection.taken:
             feat, accepted = row.item, row.accept
-            name, sx, sy = _attr(feat, "gcp_name"), _attr(feat, "survey_x"), _attr(feat, "survey_y")
-            path = _attr(feat, "file")
-            px, py = _attr(feat, "pixel_x"), _attr(feat, "pixel_y")
+            name, sx, sy = attribute_value(feat, "gcp_name"), attribute_value(feat, "survey_x"), attribute_value(feat, "survey_y")
+            path = attribute_value(feat, "file")
+            px, py = attribute_value(feat, "pixel_x"), attribute_value(feat, "pixel_y")
             if px is None or py is None or not path:
                 feedback.reportError(f"{layer_label}: feature {feat.id()}: no file or pixel position; not exported")
                 continue
@@ -188,7 +183,7 @@ def control_from_layers(validated, review, feedback, labels=("VALIDATED", "REVIE
                                  f"one row or give each layer once; nothing was written")
             seen[key] = where
             point = feat.geometry().asPoint()
-            before = (_attr(feat, "projected_x"), _attr(feat, "projected_y"))
+            before = (attribute_value(feat, "projected_x"), attribute_value(feat, "projected_y"))
             moved = 0.0 if None in before else float(((point.x() - before[0]) ** 2 + (point.y() - before[1]) ** 2) ** 0.5)
             if moved > 1e-6:
                 if path not in georefs:
@@ -198,15 +193,15 @@ def control_from_layers(validated, review, feedback, labels=("VALIDATED", "REVIE
                 rx, ry = back.transform(point.x(), point.y())
                 px, py = g.source_to_pixel(rx, ry)
                 pixel = (float(px), float(py))
-            det = Detection(file=path, pixel=pixel, score=_float_or_none(_attr(feat, "score")),
-                            scale=_attr(feat, "scale"), template=_attr(feat, "template") or "",
+            det = Detection(file=path, pixel=pixel, score=_float_or_none(attribute_value(feat, "score")),
+                            scale=attribute_value(feat, "scale"), template=attribute_value(feat, "template") or "",
                             projected=(point.x(), point.y()), target_crs=label, status=VALIDATED)
-            sz = _attr(feat, "survey_z")
+            sz = attribute_value(feat, "survey_z")
             match = tie(SurveyPoint(str(name), float(sx), float(sy), None if sz is None else float(sz), 0), det)
             matches.append(match)
             decisions.append({
-                "file": path, "gcp_name": str(name), "was": row.status, "reason": _attr(feat, "reason"),
-                "accept": accepted, "note": _attr(feat, "note"), "moved_m": moved, "pixel": list(pixel),
+                "file": path, "gcp_name": str(name), "was": row.status, "reason": attribute_value(feat, "reason"),
+                "accept": accepted, "note": attribute_value(feat, "note"), "moved_m": moved, "pixel": list(pixel),
                 "residual_m": match.residual_m, "by": who, "at": when,
             })
     return matches, decisions, label
@@ -215,13 +210,12 @@ def control_from_layers(validated, review, feedback, labels=("VALIDATED", "REVIE
 def guess_name_field(fields, wanted: str = "name"):
     """The field holding the GCP names: ``wanted`` (case-insensitive), else the first field whose
     name is a survey name alias (name, label, point, id, ...); None when there is none."""
-    from ..gcp_plugin.survey import ALIASES, _normalise
-
     names = [fields.at(i).name() for i in range(fields.count())]
     for n in names:
         if n.lower() == (wanted or "").lower():
             return n
-    ranked = [(ALIASES["name"].index(_normalise(n)[0]), n) for n in names if _normalise(n)[0] in ALIASES["name"]]
+    keys = {n: normalise_header(n)[0] for n in names}
+    ranked = [(ALIASES["name"].index(keys[n]), n) for n in names if keys[n] in ALIASES["name"]]
     return min(ranked)[1] if ranked else None
 
 
@@ -233,11 +227,6 @@ def survey_from_source(source, name_field: str, height_field=None, heights=None,
     several points, and the engine's own checks (no name, duplicate name, coordinates that are
     not finite), raise :class:`SurveyError` naming ``label`` and the feature id.
     """
-    from qgis.core import QgsWkbTypes
-
-    from ..gcp_plugin.errors import SurveyError
-    from ..gcp_plugin.survey import survey_from_points
-
     crs = source.sourceCrs()
     if not crs.isValid():
         raise SurveyError(f"{label}: the GCP layer has no CRS")
@@ -286,8 +275,6 @@ def survey_from_source(source, name_field: str, height_field=None, heights=None,
 def operator_control(matches, crs):
     """The operator's control as an engine Association, for the export writers and the report: every
     match is validated (the operator's choice); nothing is missing or unmatched in this view."""
-    from ..gcp_plugin.associate import Association
-
     return Association(matches=matches, missing=[], unmatched=[], crs=crs, height_kind=None)
 
 
@@ -387,17 +374,6 @@ def frame_control_from_layers(observations, review, feedback, labels=("OBSERVATI
     positions, or two GCPs with one position (a row renamed but not re-surveyed). Returns the
     matches, the decisions and the CRS label, as :func:`control_from_layers`.
     """
-    import datetime
-    import getpass
-    import math
-    import os
-
-    from ..gcp_plugin.associate import Match
-    from ..gcp_plugin.control import AS_REVIEW, AS_VALIDATED
-    from ..gcp_plugin.errors import InputError
-    from ..gcp_plugin.records import VALIDATED, Detection
-    from ..gcp_plugin.survey import SurveyPoint
-
     selections = [(control_rows(observations, labels[0], AS_VALIDATED), labels[0])]
     if review is not None:
         selections.append((control_rows(review, labels[1], AS_REVIEW), labels[1]))
@@ -407,25 +383,25 @@ def frame_control_from_layers(observations, review, feedback, labels=("OBSERVATI
              + selection.rejected]
     everywhere = {}  # GCP name -> the surveyed positions its rows carry (all rows: to fill a row without one)
     for feat in every:
-        name, sx, sy = _attr(feat, "gcp_name"), _attr(feat, "survey_x"), _attr(feat, "survey_y")
+        name, sx, sy = attribute_value(feat, "gcp_name"), attribute_value(feat, "survey_x"), attribute_value(feat, "survey_y")
         if name is not None and sx is not None and sy is not None:
-            everywhere.setdefault(str(name), set()).add(_key((sx, sy, _attr(feat, "survey_z"))))
+            everywhere.setdefault(str(name), set()).add(_key((sx, sy, attribute_value(feat, "survey_z"))))
     chosen = []  # (feat, name, position, accept, corrected) of the rows to export
     for row in (row for selection, _ in selections for row in selection.taken):
         feat, accept = row.item, row.accept
-        image = _attr(feat, "image")
-        px, py = _attr(feat, "pixel_x"), _attr(feat, "pixel_y")
-        dx, dy = _attr(feat, "detected_x"), _attr(feat, "detected_y")
+        image = attribute_value(feat, "image")
+        px, py = attribute_value(feat, "pixel_x"), attribute_value(feat, "pixel_y")
+        dx, dy = attribute_value(feat, "detected_x"), attribute_value(feat, "detected_y")
         corrected = None
         if None not in (px, py, dx, dy):
             corrected = math.hypot(float(px) - float(dx), float(py) - float(dy))
         where = f"{image} pixel ({px}, {py})"
-        name = _attr(feat, "gcp_name")
+        name = attribute_value(feat, "gcp_name")
         if px is None or py is None or not image or name is None:
             feedback.reportError(f"{where}: no image, pixel position or GCP name; not exported")
             continue
         name = str(name)
-        own = (_attr(feat, "survey_x"), _attr(feat, "survey_y"), _attr(feat, "survey_z"))
+        own = (attribute_value(feat, "survey_x"), attribute_value(feat, "survey_y"), attribute_value(feat, "survey_z"))
         if own[0] is None or own[1] is None:
             known = everywhere.get(name, set())
             if len(known) != 1:
@@ -449,29 +425,29 @@ def frame_control_from_layers(observations, review, feedback, labels=("OBSERVATI
     when = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
     matches, decisions, crss, seen = [], [], set(), {}
     for feat, name, own, accept, corrected, where in chosen:
-        image = str(_attr(feat, "image"))
-        pixel = (float(_attr(feat, "pixel_x")), float(_attr(feat, "pixel_y")))
+        image = str(attribute_value(feat, "image"))
+        pixel = (float(attribute_value(feat, "pixel_x")), float(attribute_value(feat, "pixel_y")))
         key = (os.path.basename(image), name)
         if key in seen:
             raise InputError(f"GCP {name} is exported twice in {key[0]} (pixels {seen[key]} and {where}); "
                              f"untick accept on one row or delete it")
         seen[key] = where
-        label = _attr(feat, "local_crs")
+        label = attribute_value(feat, "local_crs")
         if label:
             crss.add(str(label))
         moved = corrected is not None and corrected > 1e-6
-        pred = (_attr(feat, "predicted_x"), _attr(feat, "predicted_y"))
-        det = Detection(file=image, pixel=pixel, score=_float_or_none(_attr(feat, "score")),
-                        scale=_attr(feat, "scale"), template=_attr(feat, "template") or "",
-                        angle_deg=_attr(feat, "angle_deg"), sigma_px=None if moved else _attr(feat, "sigma_px"),
-                        marker_id=_attr(feat, "marker_id"), status=VALIDATED, gcp_name=name,
+        pred = (attribute_value(feat, "predicted_x"), attribute_value(feat, "predicted_y"))
+        det = Detection(file=image, pixel=pixel, score=_float_or_none(attribute_value(feat, "score")),
+                        scale=attribute_value(feat, "scale"), template=attribute_value(feat, "template") or "",
+                        angle_deg=attribute_value(feat, "angle_deg"), sigma_px=None if moved else attribute_value(feat, "sigma_px"),
+                        marker_id=attribute_value(feat, "marker_id"), status=VALIDATED, gcp_name=name,
                         predicted=None if None in pred else (float(pred[0]), float(pred[1])), surveyed=own)
         matches.append(Match(SurveyPoint(name, own[0], own[1], own[2], 0), det, None, None, None,
                              det.marker_id is not None))
-        dx, dy = _attr(feat, "detected_x"), _attr(feat, "detected_y")
+        dx, dy = attribute_value(feat, "detected_x"), attribute_value(feat, "detected_y")
         decisions.append({
-            "file": image, "gcp_name": name, "was": _attr(feat, "status"), "reason": _attr(feat, "reason"),
-            "accept": accept, "note": _attr(feat, "note"), "moved_m": None, "pixel": list(pixel),
+            "file": image, "gcp_name": name, "was": attribute_value(feat, "status"), "reason": attribute_value(feat, "reason"),
+            "accept": accept, "note": attribute_value(feat, "note"), "moved_m": None, "pixel": list(pixel),
             "detected_pixel": None if dx is None or dy is None else [float(dx), float(dy)],
             "corrected_px": corrected, "residual_m": None, "by": who, "at": when, "kind": "frame",
         })

@@ -40,9 +40,10 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QObject, pyqtSignal
 
 from ..gcp_plugin.errors import GcpError
+from ..gcp_plugin.georef import TransformerCache, build_georef, parse_crs
+from ..gcp_plugin.io import Tile, raster_info, read_tile
 from ..processing.base import crs_text, tr
-from ..processing.features import _attr as _value  # an attribute with QGIS's NULL (and a missing field) as None
-from ..processing.features import is_frame_layer
+from ..processing.features import attribute_value, is_frame_layer
 from .reasons import reason_help, reason_title
 
 ACCEPTED, REJECTED, UNDECIDED = "accepted", "rejected", "undecided"
@@ -60,7 +61,7 @@ def _float(value) -> Optional[float]:
 
 
 def _pair(feat, x, y) -> Optional[Tuple[float, float]]:
-    a, b = _float(_value(feat, x)), _float(_value(feat, y))
+    a, b = _float(attribute_value(feat, x)), _float(attribute_value(feat, y))
     return None if a is None or b is None else (a, b)
 
 
@@ -159,14 +160,14 @@ class ReviewSession(QObject):
     # ------------------------------------------------------------------ rows and stepping
 
     def _wanted(self, feat) -> bool:
-        status = _value(feat, "status")
+        status = attribute_value(feat, "status")
         if status is None:
             return True  # a layer without a status (an operator's own table): every row
         return status == "review" or (self.include_validated and status == "validated")
 
     def _sort_key(self, feat):
-        path = str(_value(feat, "image" if self.frames else "file") or "")
-        x, y = _float(_value(feat, "pixel_x")), _float(_value(feat, "pixel_y"))
+        path = str(attribute_value(feat, "image" if self.frames else "file") or "")
+        x, y = _float(attribute_value(feat, "pixel_x")), _float(attribute_value(feat, "pixel_y"))
         return (path, math.inf if y is None else y, math.inf if x is None else x, feat.id())
 
     def reload(self) -> None:
@@ -214,7 +215,7 @@ class ReviewSession(QObject):
 
     def is_validated(self, fid=None) -> bool:
         feat = self.feature(fid)
-        return feat is not None and _value(feat, "status") == "validated"
+        return feat is not None and attribute_value(feat, "status") == "validated"
 
     def to_decide(self) -> List[int]:
         """The rows that need the operator's decision: every row but the validated ones."""
@@ -232,7 +233,7 @@ class ReviewSession(QObject):
 
     def decision(self, fid=None) -> str:
         feat = self.feature(fid)
-        accept = None if feat is None else _value(feat, "accept")
+        accept = None if feat is None else attribute_value(feat, "accept")
         return UNDECIDED if accept is None else ACCEPTED if bool(accept) else REJECTED
 
     def counts(self) -> dict:
@@ -256,14 +257,14 @@ class ReviewSession(QObject):
         feat = self.feature()
         if feat is None:
             return None
-        accept = _value(feat, "accept")
-        reason = _value(feat, "reason")
-        note = _value(feat, "note")
+        accept = attribute_value(feat, "accept")
+        reason = attribute_value(feat, "reason")
+        note = attribute_value(feat, "note")
         return Row(
-            fid=feat.id(), position=self.index, file=self._path(feat), gcp_name=_value(feat, "gcp_name"),
-            status=_value(feat, "status"), reason=reason, reason_title=reason_title(reason),
-            reason_help=reason_help(reason), score=_float(_value(feat, "score")),
-            sigma_px=_float(_value(feat, "sigma_px")), residual_m=_float(_value(feat, "residual_m")),
+            fid=feat.id(), position=self.index, file=self._path(feat), gcp_name=attribute_value(feat, "gcp_name"),
+            status=attribute_value(feat, "status"), reason=reason, reason_title=reason_title(reason),
+            reason_help=reason_help(reason), score=_float(attribute_value(feat, "score")),
+            sigma_px=_float(attribute_value(feat, "sigma_px")), residual_m=_float(attribute_value(feat, "residual_m")),
             accept=None if accept is None else bool(accept), note=None if note is None else str(note),
             detected=self._detected(feat), current=self._current(feat), predicted=self._predicted(feat),
             residual_now_m=self._residual_now(feat))
@@ -271,7 +272,7 @@ class ReviewSession(QObject):
     # ------------------------------------------------------------------ pixel <-> map
 
     def _path(self, feat) -> Optional[str]:
-        path = _value(feat, "image" if self.frames else "file")
+        path = attribute_value(feat, "image" if self.frames else "file")
         if not path:
             return None
         path = str(path)
@@ -285,9 +286,6 @@ class ReviewSession(QObject):
 
     def georef(self, path):
         """The engine georeference of an orthophoto in the layer's CRS, or a ReviewError."""
-        from ..gcp_plugin.georef import TransformerCache, build_georef
-        from ..gcp_plugin.io import raster_info
-
         if path not in self._georefs:
             try:
                 info = raster_info(path)
@@ -313,8 +311,6 @@ class ReviewSession(QObject):
         """A position in the layer's CRS as pixel coordinates of the orthophoto ``path``."""
         if self._pixel_space():
             return float(x), -float(y)
-        from ..gcp_plugin.georef import parse_crs
-
         g = self.georef(path)
         back = self._cache.get(parse_crs(crs_text(self.layer.crs())), g.source_crs)
         sx, sy = back.transform(float(x), float(y))
@@ -467,8 +463,6 @@ class ReviewSession(QObject):
 
     def chip(self, half: int = 32) -> Chip:
         """The chip (2 * ``half`` pixels square) around the row's current centre, read from its file."""
-        from ..gcp_plugin.io import Tile, raster_info, read_tile
-
         row = self.row()
         if row is None:
             raise ReviewError(tr("no row to review"))
