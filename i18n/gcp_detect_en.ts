@@ -4,995 +4,1018 @@
     <context>
         <name>AccuracyReportAlgorithm</name>
         <message>
-            <location filename="../processing/accuracy_report.py" line="19" />
+            <location filename="../processing/accuracy_report.py" line="16" />
             <source>Accuracy report</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="20" />
+            <location filename="../processing/accuracy_report.py" line="17" />
             <source>Control</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="22" />
+            <location filename="../processing/accuracy_report.py" line="19" />
             <source>HTML report of the control's accuracy against the survey: RMSE x, y and radial, mean and max error, the NSSDA 95 % horizontal accuracy (1.7308 x RMSE_r), a per-point table, an image chip with a crosshair for every marker and a residual vector plot (PNGs beside the HTML).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="30" />
-            <source>Validated markers</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/accuracy_report.py" line="32" />
-            <source>The VALIDATED layer of Detect GCP targets (run with surveyed GCPs); required. A layer holding review rows nobody accepted (such as REVIEW) is refused.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/accuracy_report.py" line="34" />
-            <source>Reviewed markers</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/accuracy_report.py" line="36" />
-            <source>The edited REVIEW layer: markers ticked 'accept' are included.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/accuracy_report.py" line="37" />
+            <location filename="../processing/accuracy_report.py" line="27" />
             <source>Title</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="38" />
+            <location filename="../processing/accuracy_report.py" line="28" />
             <source>Title of the report page.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="39" />
+            <location filename="../processing/accuracy_report.py" line="29" />
             <source>HTML files (*.html)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="39" />
+            <location filename="../processing/accuracy_report.py" line="29" />
             <source>Report</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="40" />
+            <location filename="../processing/accuracy_report.py" line="30" />
             <source>The HTML file; its PNGs are written beside it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="48" />
-            <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
+            <location filename="../processing/accuracy_report.py" line="40" />
+            <source>{n} points, RMSE radial {r} m, NSSDA 95 % {a} m</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="56" />
-            <source>{n} points, RMSE radial {r} m, NSSDA 95 % {a} m</source>
+            <location filename="../processing/params.py" line="388" />
+            <source>The VALIDATED layer of Detect GCP targets (run with surveyed GCPs); required. A layer holding review rows nobody accepted (such as REVIEW) is refused.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="392" />
+            <source>The edited REVIEW layer: markers ticked 'accept' are included.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="396" />
+            <source>Validated markers</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="398" />
+            <source>Reviewed markers</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="407" />
+            <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>
     </context>
     <context>
         <name>DetectFramesAlgorithm</name>
         <message>
-            <location filename="../processing/base.py" line="208" />
+            <location filename="../processing/base.py" line="202" />
             <source>Detection</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="96" />
+            <location filename="../processing/detect_frames.py" line="70" />
             <source>Detect GCPs in raw frames</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="100" />
+            <location filename="../processing/detect_frames.py" line="96" />
             <source>Finds every surveyed GCP in every raw drone frame (JPEG, TIFF) that sees it, without an orthophoto: each frame's camera pose is read from its EXIF GPS and DJI XMP tags, every GCP is projected into it and searched only in the window the pose uncertainties allow; a robust fit per frame ties detections to GCPs.&lt;br&gt;&lt;br&gt;&lt;b&gt;OBSERVATIONS&lt;/b&gt;: validated observations, one row per GCP per frame. &lt;b&gt;REVIEW&lt;/b&gt;: doubtful ones, with the predicted position, the reason and a chip image. &lt;b&gt;MISSING&lt;/b&gt;: surveyed GCPs with no validated observation in any frame. Pixel positions refer to the stored pixel grid, (0, 0) the top-left corner of the top-left pixel (the EXIF orientation is reported, never applied). The point geometry is where the raw pose puts the observation on the ground: for display only, off by the frame's GNSS error; the pixel attributes are the measurement.&lt;br&gt;&lt;br&gt;The audit JSON, the CSVs, the chips and the exports (OpenDroneMap gcp_list.txt with several observations per GCP, Metashape, Pix4D) are written together into the output folder, named after the project id. A frame that cannot be used (no GPS, no focal length, damaged) is reported and listed in the audit; the other frames go on. In REVIEW, correct pixel_x / pixel_y where needed and tick accept, then run Export markers with OBSERVATIONS and REVIEW.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="120" />
-            <source>Raw frames (JPEG, TIFF)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="122" />
-            <source>The frame files. Give these, a folder below, or both (a frame listed twice is searched once). A frame that cannot be used is reported and the others go on.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="126" />
-            <source>Folder of raw frames</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="128" />
-            <source>A folder whose JPEG and TIFF files (one level, not sub-folders) are all searched, with the files above.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="131" />
-            <source>Surveyed GCPs (CSV)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="132" />
+            <location filename="../processing/detect_frames.py" line="114" />
             <source>CSV of surveyed points: name, easting/northing (or lon/lat), height. Needed (or the point layer below): the GCPs are what is searched for.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="136" />
-            <source>CRS of the surveyed GCPs</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="137" />
-            <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="140" />
-            <source>Survey heights are</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="141" />
-            <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="144" />
-            <source>Surveyed GCPs (point layer)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="146" />
+            <location filename="../processing/detect_frames.py" line="118" />
             <source>Surveyed points as a point layer, instead of the CSV (give one of the two); its own CRS is the survey's.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="149" />
-            <source>GCP name field</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="151" />
+            <location filename="../processing/detect_frames.py" line="121" />
             <source>Field of the GCP layer holding the point names. Default 'name'; else a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="155" />
-            <source>GCP height field</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="157" />
+            <location filename="../processing/detect_frames.py" line="125" />
             <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="160" />
-            <source>Target template (image or folder)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="162" />
+            <location filename="../processing/detect_frames.py" line="126" />
             <source>An image of one target, centred; or a folder of such images. Wins over the built-in target type; the target size below is still needed.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="166" />
-            <source>Built-in target type</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="167" />
+            <location filename="../processing/detect_frames.py" line="130" />
             <source>The built-in target searched when no template is given: checkerboard, checkerboard_border, cross_square, cross, ring; the coded types (aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, aruco_original, apriltag_36h11) read each marker's ID as the GCP name. Give the name (TARGET_TYPE=cross).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="172" />
+            <location filename="../processing/detect_frames.py" line="135" />
             <source>Target size (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="174" />
+            <location filename="../processing/detect_frames.py" line="136" />
             <source>Side of the target on the ground, in metres: the camera height and focal length turn it into pixels per frame. Needed except for coded targets.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="178" />
-            <source>GCP name of a coded marker</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="179" />
-            <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="182" />
-            <source>Coded marker id to GCP name (CSV)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="184" />
-            <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="187" />
-            <source>Search any yaw</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="188" />
+            <location filename="../processing/detect_frames.py" line="140" />
             <source>Find targets at any heading in the image; off searches axis-aligned targets only.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="191" />
-            <source>Camera height from</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="192" />
-            <source>auto prefers DJI's RelativeAltitude plus the take-off height (absolute altitudes are often in another vertical datum than the survey); relative uses XMP RelativeAltitude plus the take-off height; absolute uses XMP AbsoluteAltitude, else EXIF GPSAltitude.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="197" />
-            <source>Take-off height (m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="199" />
-            <source>Ground height of the take-off point, in the survey's heights, for relative altitudes. Empty: the survey's median height.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="203" />
-            <source>Local CRS</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="204" />
-            <source>Projected CRS to work in and of the output layers. Default: the survey's CRS when projected, else its UTM zone.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="208" />
-            <source>GNSS horizontal uncertainty (m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="210" />
-            <source>How far the camera position in the tags may be off horizontally; it widens every search window.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="213" />
-            <source>Altitude uncertainty (m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="215" />
-            <source>How far the camera height may be off; it widens the windows and the range of target sizes.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="218" />
-            <source>Yaw uncertainty (deg)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="220" />
-            <source>How far the heading may be off (gimbal yaw). Frames with a heading only (no gimbal angles) use at least 15 deg.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="224" />
-            <source>Pitch/roll uncertainty (deg)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="226" />
-            <source>How far the gimbal pitch and roll may be off. Frames without gimbal angles use at least 10 deg.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="229" />
-            <source>Minimum correlation</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="231" />
-            <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="234" />
-            <source>Adaptive cut-off k (sigma)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="236" />
-            <source>Cut-off = max(minimum correlation, mean + k x std of the correlation surface) per window.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="239" />
+            <location filename="../processing/detect_frames.py" line="141" />
             <source>Parallel frames</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="241" />
+            <location filename="../processing/detect_frames.py" line="142" />
             <source>Frames processed at once (each is decoded once, in full: memory grows with it). Results do not depend on it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="245" />
-            <source>Dask scheduler</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="246" />
+            <location filename="../processing/detect_frames.py" line="146" />
             <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only. The frames run on its workers, which need the engine and the frames under the same paths. Empty: run here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="251" />
-            <source>Project id</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="252" />
-            <source>Prefix of every file written into the output folder, and written into the audit log.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="255" />
-            <source>Exports</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="256" />
-            <source>Control files written with the run, from the validated observations: odm (OpenDroneMap gcp_list.txt, one line per observation), metashape (reference + marker projections), pix4d (GCPs + image marks); several allowed (EXPORTS=odm,pix4d). Skipped, with a warning, when no observation is validated (review the run and use Export markers).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="262" />
-            <location filename="../processing/detect_frames.py" line="435" />
-            <source>Observations</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="263" />
-            <source>Validated observations, one row per GCP per frame: pixel_x/pixel_y in the frame, the tied GCP, score, sigma_px. The point is the raw pose's ground position: display only.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="267" />
-            <location filename="../processing/detect_frames.py" line="288" />
-            <location filename="../processing/detect_frames.py" line="436" />
+            <location filename="../processing/detect_frames.py" line="151" />
             <source>Observations for review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="268" />
+            <location filename="../processing/detect_frames.py" line="152" />
             <source>Doubtful observations and unassigned detections: predicted_x/predicted_y, reason, chip (a PNG around the detection). Correct pixel_x/pixel_y where needed and tick accept, then run Export markers.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="272" />
-            <location filename="../processing/detect_frames.py" line="289" />
-            <location filename="../processing/detect_frames.py" line="464" />
+            <location filename="../processing/detect_frames.py" line="156" />
             <source>Surveyed GCPs not observed</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="274" />
+            <location filename="../processing/detect_frames.py" line="157" />
             <source>Surveyed GCPs without a validated observation in any frame, at their surveyed position.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="277" />
+            <location filename="../processing/detect_frames.py" line="158" />
+            <source>Prefix of every file written into the output folder, and written into the audit log.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="159" />
+            <source>How far the camera position in the tags may be off horizontally; it widens every search window.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="160" />
+            <source>How far the camera height may be off; it widens the windows and the range of target sizes.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="161" />
+            <source>How far the heading may be off (gimbal yaw). Frames with a heading only (no gimbal angles) use at least 15 deg.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="164" />
+            <source>How far the gimbal pitch and roll may be off. Frames without gimbal angles use at least 10 deg.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="169" />
+            <source>Raw frames (JPEG, TIFF)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="171" />
+            <source>The frame files. Give these, a folder below, or both (a frame listed twice is searched once). A frame that cannot be used is reported and the others go on.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="175" />
+            <source>Folder of raw frames</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="177" />
+            <source>A folder whose JPEG and TIFF files (one level, not sub-folders) are all searched, with the files above.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="182" />
+            <source>Camera height from</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="183" />
+            <source>auto prefers DJI's RelativeAltitude plus the take-off height (absolute altitudes are often in another vertical datum than the survey); relative uses XMP RelativeAltitude plus the take-off height; absolute uses XMP AbsoluteAltitude, else EXIF GPSAltitude.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="188" />
+            <source>Take-off height (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="190" />
+            <source>Ground height of the take-off point, in the survey's heights, for relative altitudes. Empty: the survey's median height.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="194" />
+            <source>Local CRS</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="195" />
+            <source>Projected CRS to work in and of the output layers. Default: the survey's CRS when projected, else its UTM zone.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="199" />
+            <source>GNSS horizontal uncertainty (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="201" />
+            <source>Altitude uncertainty (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="202" />
+            <source>Yaw uncertainty (deg)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="203" />
+            <source>Pitch/roll uncertainty (deg)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="211" />
+            <source>Exports</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="212" />
+            <source>Control files written with the run, from the validated observations: odm (OpenDroneMap gcp_list.txt, one line per observation), metashape (reference + marker projections), pix4d (GCPs + image marks); several allowed (EXPORTS=odm,pix4d). Skipped, with a warning, when no observation is validated (review the run and use Export markers).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="218" />
+            <location filename="../processing/detect_frames.py" line="356" />
+            <source>Observations</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="219" />
+            <source>Validated observations, one row per GCP per frame: pixel_x/pixel_y in the frame, the tied GCP, score, sigma_px. The point is the raw pose's ground position: display only.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="224" />
             <source>Output folder</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="278" />
+            <location filename="../processing/detect_frames.py" line="225" />
             <source>Receives PROJECT_ID_frames_audit.json, the observation, review and missing CSVs, the chips folder and the exports; a failed or cancelled run leaves earlier files as they were.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="281" />
+            <location filename="../processing/detect_frames.py" line="228" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="282" />
+            <location filename="../processing/detect_frames.py" line="229" />
             <source>OpenDroneMap gcp_list.txt</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="283" />
+            <location filename="../processing/detect_frames.py" line="230" />
             <source>Metashape reference</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="284" />
+            <location filename="../processing/detect_frames.py" line="231" />
             <source>Metashape marker projections</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="285" />
+            <location filename="../processing/detect_frames.py" line="232" />
             <source>Pix4D GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="286" />
+            <location filename="../processing/detect_frames.py" line="233" />
             <source>Pix4D image marks</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="287" />
+            <location filename="../processing/detect_frames.py" line="234" />
             <source>Validated observations</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="290" />
+            <location filename="../processing/detect_frames.py" line="237" />
             <source>Frames that could not be used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="291" />
+            <location filename="../processing/detect_frames.py" line="238" />
             <source>Local CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="296" />
-            <location filename="../processing/detect_frames.py" line="317" />
+            <location filename="../processing/detect_frames.py" line="243" />
+            <location filename="../processing/detect_frames.py" line="259" />
             <source>no frame given: give FRAMES (files) or FRAMES_FOLDER</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="314" />
+            <location filename="../processing/detect_frames.py" line="256" />
             <source>{folder}: frames folder not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="358" />
+            <location filename="../processing/detect_frames.py" line="264" />
             <source>raw frames need the target side in metres (TARGET_SIZE): the camera height and focal length turn it into pixels per frame</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="372" />
+            <location filename="../processing/detect_frames.py" line="293" />
             <source>raw frames need the surveyed GCPs: give GCPS (a CSV) or GCPS_LAYER (a point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="394" />
+            <location filename="../processing/detect_frames.py" line="314" />
             <source>none of the {n} frames could be used; first reason: {reason}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="398" />
+            <location filename="../processing/detect_frames.py" line="318" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="400" />
+            <location filename="../processing/detect_frames.py" line="320" />
             <source>no observation is validated: exports not written; review the run, then use Export markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="412" />
+            <location filename="../processing/detect_frames.py" line="332" />
             <source>{folder}: output folder cannot be created ({error})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="420" />
+            <location filename="../processing/detect_frames.py" line="340" />
             <source>{v} observations of {g} GCPs validated, {r} for review, {m} GCPs not observed, in {ok} of {n} frames; local CRS {crs}; audit {audit}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="445" />
-            <location filename="../processing/detect_frames.py" line="461" />
+            <location filename="../processing/detect_frames.py" line="366" />
+            <location filename="../processing/detect_frames.py" line="382" />
             <source>could not write a row to {key}: {error}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="123" />
+            <source>Unit of the built-in target size: px (pixels) or m (metres on the ground).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="124" />
+            <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="125" />
+            <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="129" />
+            <source>Target template (image or folder)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="131" />
+            <source>Built-in target type</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="136" />
+            <source>Target size unit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="138" />
+            <source>GCP name of a coded marker</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="140" />
+            <source>Coded marker id to GCP name (CSV)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="142" />
+            <source>Search any yaw</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="191" />
+            <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="192" />
+            <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="208" />
+            <source>Minimum correlation</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="211" />
+            <source>Adaptive cut-off k (sigma)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="219" />
+            <source>Dask scheduler</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="251" />
+            <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="252" />
+            <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="253" />
+            <source>Largest distance between a marker and the surveyed point it is tied to.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="254" />
+            <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="271" />
+            <source>Surveyed GCPs (CSV)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="273" />
+            <source>CRS of the surveyed GCPs</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="275" />
+            <source>Survey heights are</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="278" />
+            <source>Match radius (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="281" />
+            <source>Residual budget (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="284" />
+            <source>Surveyed GCPs (point layer)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="286" />
+            <source>GCP name field</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="288" />
+            <source>GCP height field</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="349" />
+            <source>Project id</source>
             <translation type="unfinished" />
         </message>
     </context>
     <context>
         <name>DetectTargetsAlgorithm</name>
         <message>
-            <location filename="../processing/base.py" line="208" />
+            <location filename="../processing/base.py" line="202" />
             <source>Detection</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="84" />
+            <location filename="../processing/detect_targets.py" line="51" />
             <source>Detect GCP targets</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="86" />
+            <location filename="../processing/detect_targets.py" line="68" />
             <source>Finds ground control point targets in georeferenced orthophotos by normalised cross-correlation with a template image, tile by tile (memory stays bounded), and ties every hit to map coordinates in one projected target CRS.&lt;br&gt;&lt;br&gt;&lt;b&gt;VALIDATED&lt;/b&gt; holds markers that passed every check; &lt;b&gt;REVIEW&lt;/b&gt; holds every doubtful hit with a reason (all listed below). The loaded layers are named after the project id and the input. A template cut from imagery with ground around the target is reduced to the target itself (and replaced by the built-in model when it shows a built-in kind); the audit says what was used. The audit JSON records parameters, input hashes, library versions and every detection; the CSV lists the validated markers.&lt;br&gt;&lt;br&gt;Pixel coordinates are continuous, (0, 0) at the top-left corner of the top-left pixel.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="101" />
+            <location filename="../processing/detect_targets.py" line="84" />
             <source>Input rasters</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="102" />
+            <location filename="../processing/detect_targets.py" line="85" />
             <source>One or more orthophotos (GeoTIFF or any GDAL raster file). A raster without CRS is still searched; its hits go to REVIEW with reason no_georeference.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="106" />
-            <source>Target template (image or folder)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="108" />
-            <source>An image of one target, cut so that the target centre is the image centre; or a folder of such images (each is matched). When given it wins over the built-in target type.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="112" />
-            <source>Built-in target type</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="113" />
-            <source>A built-in target searched when no template is given (no crop needed): checkerboard (2x2, dark top-left), checkerboard_border (inside a light border), cross_square (black square, white cross), cross (white cross on dark ground), ring (bull's-eye); or a coded type that reads each marker's ID and names the GCP after it: aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, aruco_original, apriltag_36h11. On the command line and in models give the name (TARGET_TYPE=cross).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="120" />
-            <source>Built-in target size</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="122" />
-            <source>Side of the built-in target, in the unit below: metres use each raster's ground sample distance.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="125" />
-            <source>Target size unit</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="126" />
-            <source>Unit of the built-in target size: px (pixels) or m (metres on the ground).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="129" />
-            <source>GCP name of a coded marker</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="130" />
-            <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="133" />
-            <source>Coded marker id to GCP name (CSV)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="135" />
-            <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="138" />
-            <source>Search any yaw</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="139" />
-            <source>Find targets at any heading (the matched angle is reported); off searches axis-aligned targets only.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="142" />
+            <location filename="../processing/detect_targets.py" line="90" />
             <source>Target CRS</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="143" />
+            <location filename="../processing/detect_targets.py" line="91" />
             <source>Projected CRS of the markers. Default: the raster's CRS when it is projected, else the UTM zone at the raster's centre. Geographic CRSs are refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="147" />
+            <location filename="../processing/detect_targets.py" line="95" />
             <source>Area of interest</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="148" />
+            <location filename="../processing/detect_targets.py" line="97" />
             <source>Optional polygons; markers outside them go to REVIEW with reason outside_aoi.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="151" />
+            <location filename="../processing/detect_targets.py" line="100" />
             <source>Tile size (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="153" />
+            <location filename="../processing/detect_targets.py" line="102" />
             <source>Side of the square tiles read at once. Peak memory grows with its square.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="156" />
+            <location filename="../processing/detect_targets.py" line="105" />
             <source>Tile overlap (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="158" />
+            <location filename="../processing/detect_targets.py" line="107" />
             <source>Overlap between neighbouring tiles, so no target is cut at a seam. Empty: what the largest template footprint needs with its verification window (at least 64 px; 256 px for coded targets). A value that is too small is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="163" />
-            <source>Parallel tiles</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="165" />
-            <source>Tiles read and matched at once; each has its own dataset handle. Results do not depend on it.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="169" />
-            <source>Dask scheduler</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="170" />
-            <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only (a plain scheduler runs code from anyone who reaches its port). The tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="177" />
-            <source>Minimum correlation</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="179" />
-            <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="183" />
-            <source>Adaptive cut-off k (sigma)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="185" />
-            <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="190" />
+            <location filename="../processing/detect_targets.py" line="114" />
             <source>Template scales</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="192" />
+            <location filename="../processing/detect_targets.py" line="116" />
             <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 1.3x.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="196" />
-            <source>Project id</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="197" />
-            <source>Project identifier written into the audit log.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="200" />
-            <source>Surveyed GCPs (CSV)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="201" />
-            <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="205" />
-            <source>CRS of the surveyed GCPs</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="206" />
-            <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="209" />
-            <source>Survey heights are</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="210" />
-            <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="213" />
-            <source>Match radius (m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="215" />
-            <source>Largest distance between a marker and the surveyed point it is tied to.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="218" />
-            <source>Residual budget (m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="220" />
-            <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="223" />
-            <source>Surveyed GCPs (point layer)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="225" />
-            <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="229" />
-            <source>GCP name field</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="231" />
-            <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="235" />
-            <source>GCP height field</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="237" />
-            <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="241" />
-            <location filename="../processing/detect_targets.py" line="261" />
-            <location filename="../processing/detect_targets.py" line="391" />
+            <location filename="../processing/detect_targets.py" line="122" />
+            <location filename="../processing/detect_targets.py" line="135" />
+            <location filename="../processing/detect_targets.py" line="230" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="242" />
+            <location filename="../processing/detect_targets.py" line="123" />
             <source>Markers that passed every check, in the target CRS.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="245" />
-            <location filename="../processing/detect_targets.py" line="262" />
-            <location filename="../processing/detect_targets.py" line="391" />
-            <source>Markers for review</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="246" />
-            <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="249" />
-            <location filename="../processing/detect_targets.py" line="399" />
-            <source>Surveyed GCPs not found</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="251" />
-            <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_targets.py" line="254" />
+            <location filename="../processing/detect_targets.py" line="127" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="254" />
+            <location filename="../processing/detect_targets.py" line="128" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="255" />
+            <location filename="../processing/detect_targets.py" line="129" />
             <source>Audit JSON: summary, parameters, inputs with SHA-256, versions, every detection.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="258" />
+            <location filename="../processing/detect_targets.py" line="132" />
             <source>CSV files (*.csv)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="258" />
+            <location filename="../processing/detect_targets.py" line="132" />
             <source>Export CSV</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="259" />
+            <location filename="../processing/detect_targets.py" line="133" />
             <source>Validated markers as CSV (image_path, pixel_x, pixel_y, projected_x, projected_y, confidence, ...).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="263" />
+            <location filename="../processing/detect_targets.py" line="137" />
             <source>Target CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="273" />
-            <location filename="../processing/detect_targets.py" line="301" />
+            <location filename="../processing/detect_targets.py" line="144" />
+            <location filename="../processing/detect_targets.py" line="170" />
             <source>no input raster given</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="294" />
+            <location filename="../processing/detect_targets.py" line="163" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="348" />
+            <location filename="../processing/detect_targets.py" line="192" />
             <source>the AOI layer holds no polygon</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="367" />
+            <location filename="../processing/detect_targets.py" line="206" />
             <source>no input could be processed: </source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="371" />
+            <location filename="../processing/detect_targets.py" line="210" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="388" />
+            <location filename="../processing/detect_targets.py" line="227" />
             <source>could not write a marker to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="407" />
+            <location filename="../processing/detect_targets.py" line="246" />
             <source>{v} validated, {r} for review; target CRS {crs}; audit {audit}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="431" />
+            <location filename="../processing/detect_targets.py" line="270" />
             <source>could not write a point to {key}: {error}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="110" />
+            <source>An image of one target, cut so that the target centre is the image centre; or a folder of such images (each is matched). When given it wins over the built-in target type.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="114" />
+            <source>A built-in target searched when no template is given (no crop needed): checkerboard (2x2, dark top-left), checkerboard_border (inside a light border), cross_square (black square, white cross), cross (white cross on dark ground), ring (bull's-eye); or a coded type that reads each marker's ID and names the GCP after it: aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, aruco_original, apriltag_36h11. On the command line and in models give the name (TARGET_TYPE=cross).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="121" />
+            <source>Built-in target size</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="122" />
+            <source>Side of the built-in target, in the unit below: metres use each raster's ground sample distance.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="123" />
+            <source>Unit of the built-in target size: px (pixels) or m (metres on the ground).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="124" />
+            <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="125" />
+            <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="126" />
+            <source>Find targets at any heading (the matched angle is reported); off searches axis-aligned targets only.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="129" />
+            <source>Target template (image or folder)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="131" />
+            <source>Built-in target type</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="136" />
+            <source>Target size unit</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="138" />
+            <source>GCP name of a coded marker</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="140" />
+            <source>Coded marker id to GCP name (CSV)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="142" />
+            <source>Search any yaw</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="191" />
+            <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="192" />
+            <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="197" />
+            <source>Parallel tiles</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="198" />
+            <source>Tiles read and matched at once; each has its own dataset handle. Results do not depend on it.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="199" />
+            <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only (a plain scheduler runs code from anyone who reaches its port). The tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="208" />
+            <source>Minimum correlation</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="211" />
+            <source>Adaptive cut-off k (sigma)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="219" />
+            <source>Dask scheduler</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="247" />
+            <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="251" />
+            <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="252" />
+            <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="253" />
+            <source>Largest distance between a marker and the surveyed point it is tied to.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="254" />
+            <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="255" />
+            <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="259" />
+            <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="263" />
+            <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="271" />
+            <source>Surveyed GCPs (CSV)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="273" />
+            <source>CRS of the surveyed GCPs</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="275" />
+            <source>Survey heights are</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="278" />
+            <source>Match radius (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="281" />
+            <source>Residual budget (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="284" />
+            <source>Surveyed GCPs (point layer)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="286" />
+            <source>GCP name field</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="288" />
+            <source>GCP height field</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="346" />
+            <source>Project identifier written into the audit log.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="349" />
+            <source>Project id</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="363" />
+            <source>Markers for review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="364" />
+            <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="365" />
+            <source>Surveyed GCPs not found</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="366" />
+            <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
             <translation type="unfinished" />
         </message>
     </context>
     <context>
         <name>ExportMarkersAlgorithm</name>
         <message>
-            <location filename="../processing/export_markers.py" line="31" />
+            <location filename="../processing/export_markers.py" line="28" />
             <source>Export markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="33" />
+            <location filename="../processing/export_markers.py" line="30" />
             <source>Control</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="35" />
+            <location filename="../processing/export_markers.py" line="32" />
             <source>Writes the control for the photogrammetry engine from VALIDATED and the operator's edited REVIEW layer: review markers ticked &lt;b&gt;accept&lt;/b&gt; are included, moved points are turned back into pixel coordinates through the raster's inverse geotransform and their residuals re-measured. Every operator decision (accept, note, move, who, when) goes into the audit log written beside it. For an orthophoto run the image coordinates refer to the orthophoto.&lt;br&gt;&lt;br&gt;&lt;b&gt;Raw frames&lt;/b&gt; (the OBSERVATIONS and REVIEW layers of Detect GCPs in raw frames): the pixel_x / pixel_y attributes are authoritative and the geometry is never read. Every observation is exported; a review row only when accept is ticked (with its pixel_x / pixel_y as the operator left them). One GCP twice in one frame is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="49" />
-            <source>Validated markers</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="51" />
+            <location filename="../processing/export_markers.py" line="44" />
             <source>The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames; required. A layer holding review rows nobody accepted (such as REVIEW) is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="53" />
-            <source>Reviewed markers</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="55" />
+            <location filename="../processing/export_markers.py" line="48" />
             <source>The REVIEW layer after the operator's edits: markers ticked 'accept' are exported (for raw frames with their pixel_x / pixel_y as corrected).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="57" />
+            <location filename="../processing/export_markers.py" line="52" />
+            <source>Prefix of the file names when OUTPUT is a folder.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/export_markers.py" line="56" />
             <source>Format</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="58" />
+            <location filename="../processing/export_markers.py" line="57" />
             <source>The photogrammetry engine to write for: odm (OpenDroneMap gcp_list.txt), metashape (Agisoft Metashape reference + marker projections), pix4d (Pix4D GCPs + image marks) or points (QGIS Georeferencer .points).</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/export_markers.py" line="61" />
-            <source>Project id</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="62" />
-            <source>Prefix of the file names when OUTPUT is a folder.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="63" />
             <source>Output file, or folder for two-file formats</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="64" />
+            <location filename="../processing/export_markers.py" line="62" />
             <source>The file to write (ODM, .points); Metashape and Pix4D write two files into this folder.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="65" />
+            <location filename="../processing/export_markers.py" line="63" />
             <source>Export audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="66" />
+            <location filename="../processing/export_markers.py" line="64" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="67" />
+            <location filename="../processing/export_markers.py" line="65" />
             <source>What was exported, from which decisions, with the files' SHA-256.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="79" />
-            <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/export_markers.py" line="83" />
+            <location filename="../processing/export_markers.py" line="75" />
             <source>VALIDATED and REVIEW come from different runs: one is a raw-frames layer, the other an orthophoto layer; give the two layers of one run</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="91" />
+            <location filename="../processing/export_markers.py" line="83" />
             <source>no marker to export: {label} holds no validated marker and no REVIEW row is accepted</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/export_markers.py" line="116" />
+            <location filename="../processing/export_markers.py" line="108" />
             <source>{n} markers written as {fmt}</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="349" />
+            <source>Project id</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="396" />
+            <source>Validated markers</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="398" />
+            <source>Reviewed markers</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="407" />
+            <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -1015,87 +1038,87 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="92" />
+            <location filename="../processing/base.py" line="90" />
             <source>GCP Detect needs OpenCV in QGIS's Python. Debian/Ubuntu: apt install python3-opencv; Windows (OSGeo4W shell) or macOS: {command} (pinned to keep the numpy QGIS was built with)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="128" />
+            <location filename="../processing/base.py" line="126" />
             <source>{path}: output folder {folder} cannot be created ({error})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="152" />
+            <location filename="../processing/base.py" line="150" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="155" />
+            <location filename="../processing/base.py" line="153" />
             <source>{name}: not a file-based raster (provider {provider}); save it as GeoTIFF first</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="161" />
+            <location filename="../processing/base.py" line="159" />
             <source>{path}: raster file not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="195" />
+            <location filename="../processing/base.py" line="189" />
             <source>(the field reason of a review row)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="195" />
+            <location filename="../processing/base.py" line="189" />
             <source>Review reasons</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="266" />
+            <location filename="../processing/base.py" line="261" />
             <source>{name}: '{value}' is not one of {options}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="269" />
+            <location filename="../processing/base.py" line="264" />
             <source>{name}: one value expected, got {value}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="312" />
+            <location filename="../processing/base.py" line="307" />
             <source>Incorrect parameter value for {name}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="336" />
+            <location filename="../processing/base.py" line="333" />
             <source>{key}: no layer given; choose the VALIDATED (or OBSERVATIONS) layer of a detection run</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="346" />
+            <location filename="../processing/base.py" line="343" />
             <source>layer '{name}' ({key}, {path})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="347" />
+            <location filename="../processing/base.py" line="344" />
             <source>layer '{name}' ({key})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="371" />
+            <location filename="../processing/params.py" line="314" />
             <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="385" />
+            <location filename="../processing/params.py" line="328" />
             <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="389" />
+            <location filename="../processing/params.py" line="333" />
             <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="393" />
+            <location filename="../processing/params.py" line="337" />
             <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>
@@ -1516,98 +1539,98 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="70" />
+            <location filename="../review/session.py" line="71" />
             <source>not a vector layer</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="75" />
+            <location filename="../review/session.py" line="76" />
             <source>{layer}: not a GCP Detect marker layer (no field {fields})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="252" />
+            <location filename="../review/session.py" line="253" />
             <source>{done} of {total} reviewed ({a} accepted, {r} rejected)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="295" />
+            <location filename="../review/session.py" line="293" />
             <source>{path}: the raster has no georeference</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="297" />
+            <location filename="../review/session.py" line="295" />
             <source>{layer}: the layer has no CRS</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="374" />
+            <location filename="../review/session.py" line="370" />
             <source>{layer}: the layer cannot be edited (its format is read-only); save it as a GeoPackage first</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="385" />
+            <location filename="../review/session.py" line="381" />
             <source>{layer}: the change was refused by the layer</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="395" />
+            <location filename="../review/session.py" line="391" />
             <source>row {n}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="400" />
-            <location filename="../review/session.py" line="474" />
+            <location filename="../review/session.py" line="396" />
+            <location filename="../review/session.py" line="468" />
             <source>no row to review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="407" />
+            <location filename="../review/session.py" line="403" />
             <source>{name} is validated: it is control whatever accept says. To leave it out of the export, delete the row from the layer</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="412" />
+            <location filename="../review/session.py" line="408" />
             <source>{name}: accepted (accept = true)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="416" />
+            <location filename="../review/session.py" line="412" />
             <source>{name}: rejected (accept = false)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="420" />
+            <location filename="../review/session.py" line="416" />
             <source>{name}: decision cleared (accept = null)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="429" />
+            <location filename="../review/session.py" line="425" />
             <source>{name}: note written</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="438" />
+            <location filename="../review/session.py" line="434" />
             <source>not a pixel position</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="439" />
+            <location filename="../review/session.py" line="435" />
             <source>{name}: centre moved to pixel ({x:.2f}, {y:.2f})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="450" />
+            <location filename="../review/session.py" line="446" />
             <source>a raw-frames row is moved on its chip: the map shows only where the raw pose puts it</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="463" />
+            <location filename="../review/session.py" line="459" />
             <source>this row has no detected position</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/session.py" line="477" />
+            <location filename="../review/session.py" line="471" />
             <source>this row has no file or pixel position</source>
             <translation type="unfinished" />
         </message>
@@ -1615,107 +1638,107 @@
     <context>
         <name>MakeTargetAlgorithm</name>
         <message>
-            <location filename="../processing/make_target.py" line="54" />
+            <location filename="../processing/make_target.py" line="56" />
             <source>Make target image</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="55" />
+            <location filename="../processing/make_target.py" line="57" />
             <source>Targets</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="60" />
+            <location filename="../processing/make_target.py" line="62" />
             <source>Renders one of the built-in GCP targets as an 8-bit grey image: to print and lay out in the field, or to use as the TEMPLATE of Detect GCP targets. The target centre is the image centre.&lt;br&gt;&lt;br&gt;Size it in pixels (SIZE_PX, MARGIN_PX), or as printed: PRINT_SIZE and PRINT_MARGIN in PRINT_UNIT (mm, cm, in) at DPI dots per inch give the pixels (e.g. 600 mm at 300 DPI: 7087 px). The DPI is written into the PNG (pHYs) or TIFF (resolution tags), so the image prints at its size.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="70" />
+            <location filename="../processing/make_target.py" line="72" />
             <source>Target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="71" />
+            <location filename="../processing/make_target.py" line="73" />
             <source>Which built-in target to draw: checkerboard (2x2, dark top-left), checkerboard_border (inside a light border), cross_square (black square, white cross), cross (white cross on dark ground), ring (bull's-eye).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="75" />
+            <location filename="../processing/make_target.py" line="77" />
             <source>Target side (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="77" />
+            <location filename="../processing/make_target.py" line="79" />
             <source>Side of the target in pixels; a print size below wins over it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="80" />
+            <location filename="../processing/make_target.py" line="82" />
             <source>Light margin (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="82" />
+            <location filename="../processing/make_target.py" line="84" />
             <source>Light margin drawn around the target on every side; a print margin below wins over it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="85" />
+            <location filename="../processing/make_target.py" line="87" />
             <source>Printed target side</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="87" />
+            <location filename="../processing/make_target.py" line="89" />
             <source>Side of the target as printed, in the print unit; with the DPI it gives the side in pixels.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="90" />
+            <location filename="../processing/make_target.py" line="92" />
             <source>Printed light margin</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="92" />
+            <location filename="../processing/make_target.py" line="94" />
             <source>Light margin as printed, in the print unit, on every side.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="94" />
+            <location filename="../processing/make_target.py" line="96" />
             <source>Print unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="95" />
+            <location filename="../processing/make_target.py" line="97" />
             <source>Unit of the print size and margin: mm, cm or in.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="97" />
+            <location filename="../processing/make_target.py" line="99" />
             <source>Print resolution (DPI)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="99" />
+            <location filename="../processing/make_target.py" line="101" />
             <source>Dots per inch of the print: turns the print size into pixels, and is written into the image.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="102" />
+            <location filename="../processing/make_target.py" line="104" />
             <source>Target image</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="103" />
+            <location filename="../processing/make_target.py" line="105" />
             <source>PNG (*.png);;TIFF (*.tif *.tiff)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="104" />
+            <location filename="../processing/make_target.py" line="106" />
             <source>The image file to write (PNG or TIFF); its folder is created when missing.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="106" />
+            <location filename="../processing/make_target.py" line="108" />
             <source>Target side written (px)</source>
             <translation type="unfinished" />
         </message>
@@ -1738,47 +1761,47 @@
     <context>
         <name>VerifyRunAlgorithm</name>
         <message>
-            <location filename="../processing/verify_run.py" line="19" />
+            <location filename="../processing/verify_run.py" line="20" />
             <source>Verify detection run</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="20" />
+            <location filename="../processing/verify_run.py" line="21" />
             <source>Quality control</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="22" />
+            <location filename="../processing/verify_run.py" line="23" />
             <source>Reads the audit JSON of a detection run and fails when the log is missing, holds no detection, exports a marker that is not validated, exports a residual over the budget, mixes target CRSs, or when an export it lists is missing or was changed after the run.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="30" />
+            <location filename="../processing/verify_run.py" line="31" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="31" />
+            <location filename="../processing/verify_run.py" line="32" />
             <source>The audit JSON written by Detect GCP targets.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="34" />
+            <location filename="../processing/verify_run.py" line="35" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="36" />
+            <location filename="../processing/verify_run.py" line="37" />
             <source>Largest residual, in metres, an exported marker may have. Unknown residuals (no survey) pass.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="38" />
+            <location filename="../processing/verify_run.py" line="39" />
             <source>Summary</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="46" />
+            <location filename="../processing/verify_run.py" line="47" />
             <source>Verification failed: {reason}</source>
             <translation type="unfinished" />
         </message>

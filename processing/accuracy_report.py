@@ -1,17 +1,14 @@
 """gcp:accuracyreport — the page an auditor reads: RMSE, NSSDA 95 %, a table, chips and residual vectors."""
 
-from qgis.core import (
-    QgsProcessingException,
-    QgsProcessingParameterFeatureSource,
-    QgsProcessingParameterFileDestination,
-    QgsProcessingParameterString,
-)
+from qgis.core import QgsProcessingParameterFileDestination, QgsProcessingParameterString
 
-from .base import SOURCE_POINT, GcpAlgorithm, engine_errors, make_folders, marker_layer, same_layer
+from ..gcp_plugin.report import write_report
+from .base import GcpAlgorithm, engine_errors, make_folders
 from .features import control_from_layers, operator_control
+from .params import ControlLayers
 
 
-class AccuracyReportAlgorithm(GcpAlgorithm):
+class AccuracyReportAlgorithm(ControlLayers, GcpAlgorithm):
     ALG_ID = "accuracyreport"
     ICON = "accuracyreport.svg"
     LISTS_REASONS = True
@@ -26,27 +23,14 @@ class AccuracyReportAlgorithm(GcpAlgorithm):
     )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS's name)
-        # Optional only so that no layer is pre-selected (the active layer may be REVIEW): it is required.
-        self.add(QgsProcessingParameterFeatureSource("VALIDATED", self.tr("Validated markers"), [SOURCE_POINT],
-                                                     optional=True),
-                 "The VALIDATED layer of Detect GCP targets (run with surveyed GCPs); required. A layer holding "
-                 "review rows nobody accepted (such as REVIEW) is refused.")
-        self.add(QgsProcessingParameterFeatureSource("REVIEW", self.tr("Reviewed markers"), [SOURCE_POINT],
-                                                     optional=True),
-                 "The edited REVIEW layer: markers ticked 'accept' are included.")
+        self.add_control_layers()
         self.add(QgsProcessingParameterString("TITLE", self.tr("Title"), "GCP accuracy report"),
                  "Title of the report page.")
         self.add(QgsProcessingParameterFileDestination("OUTPUT", self.tr("Report"), self.tr("HTML files (*.html)")),
                  "The HTML file; its PNGs are written beside it.")
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS's name)
-        from ..gcp_plugin.report import write_report
-
-        validated, validated_label = marker_layer(self, parameters, "VALIDATED", context)
-        review, review_label = marker_layer(self, parameters, "REVIEW", context, required=False)
-        if review is not None and same_layer(self, parameters, context, "VALIDATED", "REVIEW"):
-            raise QgsProcessingException(self.tr("{label} is given as VALIDATED and as REVIEW; give each layer once")
-                                         .format(label=validated_label))
+        (validated, validated_label), (review, review_label) = self.control_layers(parameters, context)
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
         with engine_errors():
             matches, _, crs = control_from_layers(validated, review, feedback, (validated_label, review_label))

@@ -5,9 +5,11 @@ Enums are always fully scoped (Qt6 / QGIS 4 ready). QGIS 3.36 moved the Processi
 """
 
 import contextlib
+import html
 import os
 import re
 
+import numpy
 from qgis.core import (
     Qgis,
     QgsFeatureSink,
@@ -21,8 +23,10 @@ from qgis.core import (
     QgsWkbTypes,
 )
 from qgis.PyQt.QtCore import QCoreApplication
+from qgis.PyQt.QtGui import QIcon
 
 from ..gcp_plugin.errors import GcpError
+from ..gcp_plugin.records import REASONS
 
 if hasattr(Qgis, "ProcessingSourceType"):  # QGIS >= 3.36
     SOURCE_RASTER = Qgis.ProcessingSourceType.Raster
@@ -80,19 +84,13 @@ def opencv_pip_command(numpy_version=None) -> str:
 def require_opencv() -> None:
     """OpenCV is the one dependency QGIS does not bring; say how to get it instead of a traceback."""
     try:
-        import cv2  # noqa: F401
+        import cv2  # noqa: F401 (the probe itself: OpenCV, the one dependency QGIS lacks, may be missing)
     except ImportError:
-        try:
-            import numpy
-
-            version = numpy.__version__
-        except ImportError:
-            version = None
         raise QgsProcessingException(
             tr(
                 "GCP Detect needs OpenCV in QGIS's Python. Debian/Ubuntu: apt install python3-opencv; "
                 "Windows (OSGeo4W shell) or macOS: {command} (pinned to keep the numpy QGIS was built with)"
-            ).format(command=opencv_pip_command(version))
+            ).format(command=opencv_pip_command(numpy.__version__))
         ) from None
 
 
@@ -186,10 +184,6 @@ def _enum_texts(value):
 
 def reasons_help() -> str:
     """Every review reason code with its meaning, from the engine's one list (records.REASONS), as HTML."""
-    import html
-
-    from ..gcp_plugin.records import REASONS
-
     items = "".join(f"<li><b>{code}</b>: {html.escape(text)}</li>" for code, text in REASONS.items())
     return "<br><br><b>{title}</b> {where}<ul>{items}</ul>".format(
         title=tr("Review reasons"), where=tr("(the field reason of a review row)"), items=items)
@@ -212,6 +206,9 @@ class GcpAlgorithm(QgsProcessingAlgorithm):
     ICON = "gcp_detect.svg"
     LEGACY_ENUMS = {}
     LISTS_REASONS = False  # the help ends with every review reason (the engine's one list)
+    # Input parameters QGIS does not check: their files go to the engine, which names each bad one and goes on
+    # with the others (QGIS would refuse a whole batch for one raster it cannot load).
+    RAW_INPUTS = ()
 
     def tr(self, text):
         return QCoreApplication.translate(type(self).__name__, text)
@@ -244,8 +241,6 @@ class GcpAlgorithm(QgsProcessingAlgorithm):
         return os.path.join(ICONS, self.ICON)
 
     def icon(self):
-        from qgis.PyQt.QtGui import QIcon
-
         return QIcon(self.svgIconPath())
 
     def _enum_options(self, definition, value):
@@ -313,6 +308,8 @@ class GcpAlgorithm(QgsProcessingAlgorithm):
 
     def checkParameterValues(self, parameters, context):  # noqa: N802 (QGIS's name)
         for definition in self.parameterDefinitions():
+            if definition.name() in self.RAW_INPUTS:
+                continue
             problem = self.value_problem(definition, parameters.get(definition.name()), context)
             if problem:
                 return False, problem
@@ -357,39 +354,3 @@ def same_layer(alg, parameters, context, first, second) -> bool:
 def crs_text(crs) -> str:
     """A QgsCoordinateReferenceSystem as the engine takes it: its EPSG code, else its WKT."""
     return crs.authid() if crs.authid().upper().startswith("EPSG:") else crs.toWkt()
-
-
-def survey_layer(alg, parameters, context, feedback, gcps, heights):
-    """The engine survey from the point layer GCPS_LAYER with GCPS_NAME_FIELD and GCPS_HEIGHT_FIELD
-    (None when the layer is not given); the CSV ``gcps`` and the layer exclude each other."""
-    from .features import guess_name_field, survey_from_source
-
-    key = "GCPS_LAYER"
-    if parameters.get(key) in (None, ""):
-        return None
-    if gcps:
-        raise QgsProcessingException(tr(
-            "surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two"))
-    source = alg.parameterAsSource(parameters, key, context)
-    if source is None:
-        raise QgsProcessingException(alg.invalidSourceError(parameters, key))
-    layer = alg.parameterAsVectorLayer(parameters, key, context)
-    if layer is not None and layer.providerType() != "memory":
-        label = layer.source()  # a file layer: the audit hashes the file
-    else:
-        label = (layer.name() if layer is not None else "") or source.sourceName() or "GCP layer"
-    wanted = alg.parameterAsString(parameters, "GCPS_NAME_FIELD", context)
-    name_field = guess_name_field(source.fields(), wanted or "name")
-    if name_field is None or (wanted and wanted != "name" and name_field.lower() != wanted.lower()):
-        listing = ", ".join(source.fields().names()) or "none"
-        raise QgsProcessingException(tr(
-            "{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD").format(
-            label=label, wanted=wanted or "name", listing=listing))
-    if parameters.get("GCPS_CRS") not in (None, "") and alg.parameterAsCrs(parameters, "GCPS_CRS", context).isValid():
-        feedback.pushWarning(tr("GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's"))
-    height_field = alg.parameterAsString(parameters, "GCPS_HEIGHT_FIELD", context) or None
-    with engine_errors():
-        survey = survey_from_source(source, name_field, height_field, heights, label)
-    feedback.pushInfo(tr("{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})").format(
-        n=len(survey.points), label=label, field=name_field, crs=survey.crs))
-    return survey

@@ -5,25 +5,22 @@ import os
 
 from qgis.core import (
     QgsProcessingException,
-    QgsProcessingParameterFeatureSource,
     QgsProcessingParameterFileDestination,
-    QgsProcessingParameterString,
 )
 
+from ..gcp_plugin.audit import export_entry, library_versions, write_audit
 from ..gcp_plugin.pipeline import EXPORT_FORMATS, export_paths, write_control_exports
 from .base import (
-    SOURCE_POINT,
     GcpAlgorithm,
     engine_errors,
     enum_parameter,
     make_folders,
-    marker_layer,
-    same_layer,
 )
 from .features import control_from_layers, frame_control_from_layers, is_frame_layer, operator_control
+from .params import ControlLayers, ProjectParameter
 
 
-class ExportMarkersAlgorithm(GcpAlgorithm):
+class ExportMarkersAlgorithm(ControlLayers, ProjectParameter, GcpAlgorithm):
     ALG_ID = "exportmarkers"
     ICON = "exportmarkers.svg"
     LISTS_REASONS = True
@@ -44,22 +41,23 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
         "twice in one frame is refused."
     )
 
+    VALIDATED_HELP = (
+        "The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames; "
+        "required. A layer holding review rows nobody accepted (such as REVIEW) is refused."
+    )
+    REVIEW_HELP = (
+        "The REVIEW layer after the operator's edits: markers ticked 'accept' are exported (for raw frames "
+        "with their pixel_x / pixel_y as corrected)."
+    )
+    PROJECT_ID_HELP = "Prefix of the file names when OUTPUT is a folder."
+
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS's name)
-        # Optional only so that no layer is pre-selected (the active layer may be REVIEW): it is required.
-        self.add(QgsProcessingParameterFeatureSource("VALIDATED", self.tr("Validated markers"), [SOURCE_POINT],
-                                                     optional=True),
-                 "The VALIDATED layer of Detect GCP targets, or the OBSERVATIONS layer of Detect GCPs in raw frames; "
-                 "required. A layer holding review rows nobody accepted (such as REVIEW) is refused.")
-        self.add(QgsProcessingParameterFeatureSource("REVIEW", self.tr("Reviewed markers"), [SOURCE_POINT],
-                                                     optional=True),
-                 "The REVIEW layer after the operator's edits: markers ticked 'accept' are exported (for raw frames "
-                 "with their pixel_x / pixel_y as corrected).")
+        self.add_control_layers()
         self.add(enum_parameter("FORMAT", self.tr("Format"), EXPORT_FORMATS, "odm"),
                  "The photogrammetry engine to write for: odm (OpenDroneMap gcp_list.txt), metashape (Agisoft "
                  "Metashape reference + marker projections), pix4d (Pix4D GCPs + image marks) or points (QGIS "
                  "Georeferencer .points).")
-        self.add(QgsProcessingParameterString("PROJECT_ID", self.tr("Project id"), "gcp"),
-                 "Prefix of the file names when OUTPUT is a folder.", True)
+        self.add_project_id()
         self.add(QgsProcessingParameterFileDestination("OUTPUT", self.tr("Output file, or folder for two-file formats")),
                  "The file to write (ODM, .points); Metashape and Pix4D write two files into this folder.")
         self.add(QgsProcessingParameterFileDestination("AUDIT_JSON", self.tr("Export audit log"),
@@ -67,17 +65,11 @@ class ExportMarkersAlgorithm(GcpAlgorithm):
                  "What was exported, from which decisions, with the files' SHA-256.")
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS's name)
-        from ..gcp_plugin.audit import export_entry, library_versions, write_audit
-
-        validated, validated_label = marker_layer(self, parameters, "VALIDATED", context)
-        review, review_label = marker_layer(self, parameters, "REVIEW", context, required=False)
+        (validated, validated_label), (review, review_label) = self.control_layers(parameters, context)
         fmt = self.enum_value(parameters, "FORMAT", context)
         out = self.parameterAsFileOutput(parameters, "OUTPUT", context)
         audit_path = self.parameterAsFileOutput(parameters, "AUDIT_JSON", context)
-        project = self.parameterAsString(parameters, "PROJECT_ID", context) or "gcp"
-        if review is not None and same_layer(self, parameters, context, "VALIDATED", "REVIEW"):
-            raise QgsProcessingException(self.tr("{label} is given as VALIDATED and as REVIEW; give each layer once")
-                                         .format(label=validated_label))
+        project = self.project_id(parameters, context)
         frames = is_frame_layer(validated)
         if review is not None and is_frame_layer(review) != frames:
             raise QgsProcessingException(self.tr(

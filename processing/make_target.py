@@ -11,6 +11,7 @@ from qgis.core import (
     QgsProcessingParameterNumber,
 )
 
+from ..gcp_plugin.atomic import atomic_open
 from ..gcp_plugin.targets import BUILTIN_TARGETS, LIGHT_LEVEL, render_target
 from .base import (
     NUMBER_DOUBLE,
@@ -21,6 +22,7 @@ from .base import (
     make_folders,
     require_opencv,
 )
+from .params import DEFAULT_TARGET_TYPE
 
 TARGET_TYPES = list(BUILTIN_TARGETS)  # coded markers are drawn by OpenCV's own tools
 PRINT_UNITS = {"mm": 25.4, "cm": 2.54, "in": 1.0}  # per inch
@@ -67,7 +69,7 @@ class MakeTargetAlgorithm(GcpAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS's name)
         self.add(
-            enum_parameter("TARGET_TYPE", self.tr("Target type"), TARGET_TYPES, "checkerboard"),
+            enum_parameter("TARGET_TYPE", self.tr("Target type"), TARGET_TYPES, DEFAULT_TARGET_TYPE),
             "Which built-in target to draw: checkerboard (2x2, dark top-left), checkerboard_border (inside a light "
             "border), cross_square (black square, white cross), cross (white cross on dark ground), ring (bull's-eye).",
         )
@@ -107,9 +109,7 @@ class MakeTargetAlgorithm(GcpAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS's name)
         require_opencv()
-        import cv2
-
-        from ..gcp_plugin.atomic import atomic_open
+        import cv2  # OpenCV, the one dependency QGIS lacks: after require_opencv(), which says how to add it
 
         kind = self.enum_value(parameters, "TARGET_TYPE", context)
         unit = self.enum_value(parameters, "PRINT_UNIT", context)

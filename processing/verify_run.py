@@ -9,6 +9,7 @@ from qgis.core import (
 
 from ..gcp_plugin.audit import verify_run
 from ..gcp_plugin.errors import VerifyError
+from ..gcp_plugin.pipeline import ControlParams
 from .base import FILE_BEHAVIOR_FILE, NUMBER_DOUBLE, GcpAlgorithm
 
 
@@ -31,8 +32,8 @@ class VerifyRunAlgorithm(GcpAlgorithm):
             "The audit JSON written by Detect GCP targets.",
         )
         self.add(
-            QgsProcessingParameterNumber("MAX_RESIDUAL_M", self.tr("Residual budget (m)"), NUMBER_DOUBLE, 0.05,
-                                         minValue=0.0),
+            QgsProcessingParameterNumber("MAX_RESIDUAL_M", self.tr("Residual budget (m)"), NUMBER_DOUBLE,
+                                         ControlParams().residual_budget_m, minValue=0.0),
             "Largest residual, in metres, an exported marker may have. Unknown residuals (no survey) pass.",
         )
         self.addOutput(QgsProcessingOutputString("SUMMARY", self.tr("Summary")))

@@ -61,6 +61,42 @@ def test_extracted_contexts_are_the_runtime_contexts(gcp_provider):
         assert alg.displayName() in msgs[context]
 
 
+def test_every_parameter_string_is_extracted_in_its_runtime_context(gcp_provider):
+    """Each label and help text an algorithm shows, its outputs' too, is in the .ts under the context it is
+    translated in at run time, also where it comes from a shared parameter group (processing/params.py)."""
+    msgs = {ctx: set(texts) for ctx, texts in _tool("extract_strings").extract().items()}
+    for alg in gcp_provider.algorithms():
+        if alg.groupId() == "models":
+            continue
+        context = type(alg).__name__
+        shown = [p.description() for p in alg.parameterDefinitions()] + [p.help() for p in alg.parameterDefinitions()]
+        shown += [o.description() for o in alg.outputDefinitions()]
+        missing = [text for text in shown if text and text not in msgs[context]]
+        assert not missing, f"{alg.id()}: not extracted: {missing}"
+
+
+def test_extractor_follows_mixins_and_help_attributes(tmp_path):
+    """A string written in a mixin is collected for each algorithm inheriting it, never under the mixin's name;
+    ``*_HELP`` and ``*_LABEL`` attributes are collected, an algorithm's own one instead of the inherited one."""
+    (tmp_path / "base.py").write_text("class GcpAlgorithm(object):\n    GROUP = 'Detection'\n")
+    (tmp_path / "groups.py").write_text(
+        "class Group:\n"
+        "    THING_HELP = 'shared help'\n"
+        "    THING_LABEL = 'Shared label'\n"
+        "    def add_group(self):\n"
+        "        self.add(Param('THING', self.tr('Thing')), self.THING_HELP)\n")
+    (tmp_path / "algs.py").write_text(
+        "class One(Group, GcpAlgorithm):\n"
+        "    NAME = 'One'\n"
+        "class Two(Group, GcpAlgorithm):\n"
+        "    NAME = 'Two'\n"
+        "    THING_HELP = 'own help'\n")
+    msgs = _tool("extract_strings").extract([str(tmp_path)])
+    assert set(msgs) == {"One", "Two"}
+    assert set(msgs["One"]) == {"One", "Detection", "Thing", "shared help", "Shared label"}
+    assert set(msgs["Two"]) == {"Two", "Detection", "Thing", "own help", "Shared label"}
+
+
 def test_repository_ts_is_current(tmp_path):
     """i18n/gcp_detect_en.ts is what `make translations` writes now (rerun it after changing strings)."""
     tool = _tool("extract_strings")

@@ -9,9 +9,16 @@ variable (the NAME/GROUP/HELP class attributes and the help texts of ``GcpAlgori
 - ``tr("...")`` (``processing.base.tr``): its ``context`` argument, default ``GcpDetect``;
 - ``QCoreApplication.translate("ctx", "...")``: ``ctx``;
 - the second argument of ``self.add(param, "...")``: the class name;
-- the ``NAME``, ``GROUP`` and ``HELP`` class attributes of every ``GcpAlgorithm`` subclass;
+- the ``NAME``, ``GROUP`` and ``HELP`` class attributes of every ``GcpAlgorithm`` subclass, and every
+  ``*_HELP`` and ``*_LABEL`` one (the help texts and labels of the shared parameter groups,
+  ``processing/params.py``), its own or inherited, from GcpAlgorithm or from a mixin;
 - the option list of ``QgsProcessingParameterEnum(name, description, options)`` (a list literal,
   a module-level list of literals, or a comprehension over one): the class name.
+
+A string written in a class that algorithms inherit (a parameter-group mixin such as
+``params.TargetParameters``, or a shared base) is translated at run time in the context of the
+algorithm running it (``type(self).__name__``): it is collected for every algorithm below that class,
+never under the mixin's own name.
 
 Usage: python tools/extract_strings.py [-o i18n/gcp_detect_en.ts] [--language en] [PATH ...]
 """
@@ -27,6 +34,11 @@ DEFAULT_PATHS = ["processing", "review", "plugin.py", "__init__.py"]
 DEFAULT_CONTEXT = "GcpDetect"  # processing.base.tr
 BASE_CLASS = "GcpAlgorithm"
 CLASS_ATTRS = ("NAME", "GROUP", "HELP")
+ATTR_SUFFIXES = ("_HELP", "_LABEL")  # the shared parameters' help texts and labels (processing/params.py)
+
+
+def _translated_attr(name: str) -> bool:
+    return name in CLASS_ATTRS or name.endswith(ATTR_SUFFIXES)
 
 
 def _text(node):
@@ -52,8 +64,9 @@ def _files(paths):
 
 
 class _Collector(ast.NodeVisitor):
-    def __init__(self, path, tree, algorithm_classes, out):
-        self.path, self.out, self.algorithm_classes = path, out, algorithm_classes
+    def __init__(self, path, tree, classes, out):
+        self.path, self.out = path, out
+        self.algorithm_classes, self.runtime_contexts = classes
         self.classes = []
         self.module_lists = {}
         for node in tree.body:  # module-level NAME = ["...", ...]
@@ -66,7 +79,8 @@ class _Collector(ast.NodeVisitor):
 
     def add(self, context, text, node):
         if text and text.strip():
-            self.out.setdefault(context, {}).setdefault(text, []).append((self.path, node.lineno))
+            for ctx in self.runtime_contexts.get(context, (context,)):
+                self.out.setdefault(ctx, {}).setdefault(text, []).append((self.path, node.lineno))
 
     @property
     def context(self):
@@ -74,12 +88,10 @@ class _Collector(ast.NodeVisitor):
 
     def visit_ClassDef(self, node):  # noqa: N802 (ast's name)
         self.classes.append(node)
-        if node.name in self.algorithm_classes:  # own or inherited (GcpAlgorithm.GROUP) attributes
-            for attr in CLASS_ATTRS:
-                found = self.algorithm_classes[node.name].get(attr)
-                if found:
-                    text, rel, stmt = found
-                    self.out.setdefault(node.name, {}).setdefault(text, []).append((rel, stmt.lineno))
+        if node.name in self.algorithm_classes:  # own or inherited (GcpAlgorithm.GROUP, a mixin's *_HELP) ones
+            for attr in sorted(self.algorithm_classes[node.name]):
+                text, rel, stmt = self.algorithm_classes[node.name][attr]
+                self.out.setdefault(node.name, {}).setdefault(text, []).append((rel, stmt.lineno))
         self.generic_visit(node)
         self.classes.pop()
 
@@ -124,14 +136,18 @@ def _class_attrs(rel, node):
     for stmt in node.body:
         if isinstance(stmt, ast.Assign) and len(stmt.targets) == 1 and isinstance(stmt.targets[0], ast.Name):
             text = _text(stmt.value)
-            if stmt.targets[0].id in CLASS_ATTRS and text is not None:
+            if _translated_attr(stmt.targets[0].id) and text is not None:
                 attrs[stmt.targets[0].id] = (text, rel, stmt)
     return attrs
 
 
 def _algorithm_classes(parsed):
-    """{class name: {attr: (text, path, node)}} for GcpAlgorithm's subclasses (transitively) across
-    the scanned files; an attribute a class does not set is inherited from its first base that does."""
+    """({class name: {attr: (text, path, node)}} for GcpAlgorithm's subclasses (transitively) across the
+    scanned files that no scanned class derives from (the algorithms), {class name: its runtime contexts}).
+
+    An attribute a class does not set is inherited from its bases in Python's order (the first base
+    that sets it wins), mixins included. The runtime contexts of a class that algorithms inherit (a
+    mixin, a shared base) are those algorithms; of any other class, its own name."""
     classes = {}
     for rel, tree in parsed:
         for node in ast.walk(tree):
@@ -139,26 +155,30 @@ def _algorithm_classes(parsed):
                 parents = [b.id if isinstance(b, ast.Name) else getattr(b, "attr", "") for b in node.bases]
                 classes[node.name] = (parents, _class_attrs(rel, node))
 
-    def resolve(name, seen=()):
+    def ancestors(name, seen=()):
+        """``name`` and every scanned class it derives from, nearest first."""
         if name not in classes or name in seen:
-            return None
-        parents, attrs = classes[name]
-        if name == BASE_CLASS:
-            return dict(attrs)
-        merged = None
-        for parent in reversed(parents):
-            inherited = resolve(parent, (*seen, name))
-            if inherited is not None:
-                merged = {**(merged or {}), **inherited}
-        return None if merged is None else {**merged, **attrs}
+            return []
+        found = [name]
+        for parent in classes[name][0]:
+            found += [a for a in ancestors(parent, (*seen, name)) if a not in found]
+        return found
 
-    out = {}
-    for name in classes:
-        if name != BASE_CLASS:
-            attrs = resolve(name)
-            if attrs is not None:
-                out[name] = {k: v for k, v in attrs.items() if v[0].strip()}
-    return out
+    def resolve(name):
+        merged = {}
+        for ancestor in reversed(ancestors(name)):  # the farthest first: nearer classes override
+            merged.update(classes[ancestor][1])
+        return merged
+
+    derived = {parent for parents, _ in classes.values() for parent in parents}
+    algorithms = [name for name in classes
+                  if name != BASE_CLASS and name not in derived and BASE_CLASS in ancestors(name)]
+    out = {name: {k: v for k, v in resolve(name).items() if v[0].strip()} for name in algorithms}
+    contexts = {}
+    for name in algorithms:
+        for ancestor in ancestors(name):
+            contexts.setdefault(ancestor, []).append(name)
+    return out, {name: sorted(found) for name, found in contexts.items()}
 
 
 def extract(paths=DEFAULT_PATHS):

@@ -15,6 +15,23 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "build", "pkgroot"))
 
+from gcp_detect.gcp_plugin.pipeline import ControlParams  # noqa: E402
+from gcp_detect.processing.base import (  # noqa: E402
+    FILE_BEHAVIOR_FILE,
+    NUMBER_DOUBLE,
+    SOURCE_POINT,
+    SOURCE_RASTER,
+    enum_parameter,
+)
+from gcp_detect.processing.params import (  # noqa: E402
+    DEFAULT_TARGET_TYPE,
+    FIELD_ANY,
+    HEIGHT_OPTIONS,
+    TARGET_TYPES,
+    SurveyParameters,
+    TargetParameters,
+)
+from gcp_detect.processing.provider import GcpProvider  # noqa: E402
 from qgis.core import (  # noqa: E402
     QgsApplication,
     QgsProcessingDestinationParameter,
@@ -47,15 +64,6 @@ def _statics(child, alg_id, sourced):
 
 
 def build():
-    from gcp_detect.processing.base import (
-        FILE_BEHAVIOR_FILE,
-        NUMBER_DOUBLE,
-        SOURCE_POINT,
-        SOURCE_RASTER,
-        enum_parameter,
-    )
-    from gcp_detect.processing.detect_targets import FIELD_ANY, HEIGHT_OPTIONS, SIZE_UNITS, TARGET_TYPES
-
     model = QgsProcessingModelAlgorithm(NAME, "Models", "models")
     model.setHelpContent({
         "ALG_DESC": "Detect GCP targets in orthophotos, tie them to the surveyed GCPs when given, then verify the "
@@ -78,16 +86,18 @@ def build():
     params = [
         QgsProcessingParameterMultipleLayers("INPUT", "Input rasters", SOURCE_RASTER),
         QgsProcessingParameterFile("TEMPLATE", "Target template (image or folder)", FILE_BEHAVIOR_FILE, optional=True),
-        enum_parameter("TARGET_TYPE", "Built-in target type", TARGET_TYPES, "checkerboard"),
+        enum_parameter("TARGET_TYPE", "Built-in target type", TARGET_TYPES, DEFAULT_TARGET_TYPE),
         QgsProcessingParameterNumber("TARGET_SIZE", "Built-in target size", NUMBER_DOUBLE, optional=True, minValue=0.0),
-        enum_parameter("TARGET_SIZE_UNIT", "Target size unit", SIZE_UNITS, "px"),
+        enum_parameter("TARGET_SIZE_UNIT", "Target size unit", TargetParameters.TARGET_SIZE_UNITS,
+                       TargetParameters.TARGET_SIZE_UNITS[0]),
         QgsProcessingParameterFile("GCPS", "Surveyed GCPs (CSV)", FILE_BEHAVIOR_FILE, optional=True),
         QgsProcessingParameterCrs("GCPS_CRS", "CRS of the surveyed GCPs", optional=True),
         QgsProcessingParameterFeatureSource("GCPS_LAYER", "Surveyed GCPs (point layer)", [SOURCE_POINT], optional=True),
-        QgsProcessingParameterField("GCPS_NAME_FIELD", "GCP name field", "name", "GCPS_LAYER", FIELD_ANY,
-                                    optional=True),
-        enum_parameter("HEIGHTS", "Survey heights are", HEIGHT_OPTIONS, "undeclared"),
-        QgsProcessingParameterNumber("MAX_RESIDUAL_M", "Residual budget (m)", NUMBER_DOUBLE, 0.05, minValue=0.0),
+        QgsProcessingParameterField("GCPS_NAME_FIELD", "GCP name field", SurveyParameters.DEFAULT_NAME_FIELD,
+                                    "GCPS_LAYER", FIELD_ANY, optional=True),
+        enum_parameter("HEIGHTS", "Survey heights are", HEIGHT_OPTIONS, HEIGHT_OPTIONS[0]),
+        QgsProcessingParameterNumber("MAX_RESIDUAL_M", "Residual budget (m)", NUMBER_DOUBLE,
+                                     ControlParams().residual_budget_m, minValue=0.0),
     ]
     for i, p in enumerate(params):
         comp = QgsProcessingModelParameter(p.name())
@@ -141,8 +151,6 @@ def build():
 def main() -> None:
     app = QgsApplication([], False)
     app.initQgis()
-    from gcp_detect.processing.provider import GcpProvider
-
     provider = GcpProvider()
     QgsApplication.processingRegistry().addProvider(provider)
     model = build()

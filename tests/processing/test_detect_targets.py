@@ -181,7 +181,7 @@ def test_make_target_writes_a_usable_template(gcp_provider, scenes, tmp_path):
 def test_coded_targets_through_processing(gcp_provider, tmp_path):
     from gcp_detect.gcp_plugin import synthetic
     from gcp_detect.gcp_plugin.synthetic import Shape
-    from gcp_detect.processing.detect_targets import TARGET_TYPES
+    from gcp_detect.processing.params import TARGET_TYPES
 
     markers = [Shape(f"apriltag_36h11:{i}", 150.0 + 300 * i, 200.0, 120, 30.0 * i) for i in range(3)]
     path = str(tmp_path / "coded.tif")
