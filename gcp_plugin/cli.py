@@ -11,9 +11,31 @@ import time
 from typing import List, Optional
 
 from . import __version__
-from .coded import CODED_TYPES
+from .audit import verify_run
+from .camera import ALTITUDE_MODES, PoseUncertainty
+from .coded import CODED_TYPES, read_id_mapping
 from .errors import Cancelled, GcpError, VerifyError
-from .targets import BUILTIN_TARGETS
+from .frames import FramesParams, frame_output_paths, parse_frame_exports, run_frames, write_frame_outputs
+from .gate import read_aoi
+from .match import COARSE_MARGIN
+from .pipeline import (
+    ControlParams,
+    DetectParams,
+    export_paths,
+    output_paths,
+    parse_exports,
+    parse_scales,
+    run_detection,
+    tie_to_survey,
+    write_outputs,
+)
+from .survey import HEIGHT_KINDS, read_survey
+from .targets import BUILTIN_TARGETS, parse_size, resolve_templates
+
+# The defaults of every option are the engine's: its parameter dataclasses, never typed here again.
+DETECT_DEFAULTS = DetectParams()
+FRAMES_DEFAULTS = FramesParams()
+CONTROL_DEFAULTS = ControlParams()
 
 
 class _Bar:
@@ -37,114 +59,130 @@ class _Bar:
         self.stream.flush()
 
 
-def _parser() -> argparse.ArgumentParser:
+def _target_arguments(p, defaults, size_help: str) -> None:
+    """What is searched for: templates or a built-in or coded target, its size, coded names, rotation."""
+    p.add_argument("--template", action="append", default=[], metavar="T",
+                   help="template image, or a folder of them; may be repeated (wins over --target-type)")
+    p.add_argument("--target-type", choices=sorted(BUILTIN_TARGETS) + sorted(CODED_TYPES),
+                   help="a built-in or coded (ArUco/AprilTag) target instead of a template")
+    p.add_argument("--target-size", metavar="SIZE", help=size_help)
+    p.add_argument("--gcp-pattern", default=defaults.gcp_pattern, help="GCP name of a coded marker (default %(default)s)")
+    p.add_argument("--id-mapping", metavar="CSV", help="CSV of coded marker id and GCP name (wins over the pattern)")
+    p.add_argument("--no-rotation", dest="rotation", action="store_false", default=defaults.rotation,
+                   help="search axis-aligned targets only (faster)")
+
+
+def _matching_arguments(p, defaults, unit: str, workers_help: str) -> None:
+    """The correlation cut-off, and where the search runs (``unit``: what a job is, tiles or frames)."""
+    p.add_argument("--min-threshold", type=float, default=defaults.min_threshold,
+                   help="floor of the correlation cut-off (default %(default)s)")
+    p.add_argument("--k-sigma", type=float, default=defaults.k_sigma,
+                   help=f"coarse cut-off = max(min_threshold - {COARSE_MARGIN}, mean + k*std of the response), never "
+                        f"above min_threshold (default %(default)s)")
+    p.add_argument("--max-workers", type=int, default=defaults.max_workers, help=f"{workers_help} (default %(default)s)")
+    p.add_argument("--scheduler", metavar="ADDRESS",
+                   help=f"a Dask scheduler (tls://host:8786 with Dask's TLS configuration, or tcp://host:8786 on a "
+                        f"trusted network): {unit} run on its workers, which need the engine and the files under the "
+                        f"same paths (needs dask[distributed])")
+
+
+def _survey_arguments(p, required: bool) -> None:
+    p.add_argument("--gcps", required=required, metavar="FILE",
+                   help="surveyed GCPs (CSV: name, easting/northing or lon/lat, height)")
+    p.add_argument("--gcps-crs", metavar="EPSG:n", help="CRS of the survey's coordinates (lon/lat columns: EPSG:4326)")
+    p.add_argument("--heights", choices=HEIGHT_KINDS, help="what the survey's heights are")
+
+
+def _output_arguments(p, export_help: str) -> None:
+    p.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
+    p.add_argument("--project-id", required=True, metavar="ID", help="prefix of the output file names")
+    p.add_argument("--export", metavar="FORMATS", default="", help=export_help)
+    p.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+
+
+def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="python -m gcp_plugin", description="Find GCP targets in georeferenced rasters.")
     p.add_argument("--version", action="version", version=f"gcp_plugin {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
     d = sub.add_parser("detect", help="detect targets and write the audit JSON and export CSV")
     d.add_argument("images", nargs="+", metavar="IMAGE", help="raster files (GeoTIFF, or any GDAL raster)")
-    d.add_argument("--template", action="append", default=[], metavar="T",
-                   help="template image, or a folder of them; may be repeated (wins over --target-type)")
-    d.add_argument("--target-type", choices=sorted(BUILTIN_TARGETS) + sorted(CODED_TYPES),
-                   help="a built-in or coded (ArUco/AprilTag) target instead of a template")
-    d.add_argument("--gcp-pattern", default="GCP{id}", help="GCP name of a coded marker (default GCP{id})")
-    d.add_argument("--id-mapping", metavar="CSV", help="CSV of coded marker id and GCP name (wins over the pattern)")
-    d.add_argument("--target-size", metavar="SIZE", help="size of the built-in target: pixels (48px) or metres (0.6m)")
-    d.add_argument("--no-rotation", action="store_true", help="search axis-aligned targets only (faster)")
-    d.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
-    d.add_argument("--project-id", required=True, metavar="ID", help="prefix of the output file names")
+    _target_arguments(d, DETECT_DEFAULTS, "size of the built-in target: pixels (48px) or metres (0.6m)")
+    _output_arguments(d, "with --gcps: any of odm,metashape,pix4d,points (comma separated)")
     d.add_argument("--target-crs", metavar="EPSG:n", help="projected CRS of the markers (default: the raster's, or its UTM zone)")
     d.add_argument("--aoi", metavar="FILE", help="polygon file (GeoJSON, GeoPackage, shapefile): markers outside go to review")
-    d.add_argument("--chunk-size", type=int, default=2048, help="tile size in px (default 2048)")
-    d.add_argument("--overlap", type=int, default=None,
+    d.add_argument("--chunk-size", type=int, default=DETECT_DEFAULTS.chunk_size, help="tile size in px (default %(default)s)")
+    d.add_argument("--overlap", type=int, default=DETECT_DEFAULTS.overlap,
                    help="tile overlap in px; default: what the largest template needs (at least 64; 256 for coded targets)")
-    d.add_argument("--max-workers", type=int, default=4, help="tiles read and matched at once (default 4)")
-    d.add_argument("--scheduler", metavar="ADDRESS",
-                   help="a Dask scheduler (tls://host:8786 with Dask's TLS configuration, or tcp://host:8786 on a trusted "
-                        "network): tiles run on its workers, which need the engine and the rasters under the same "
-                        "paths (needs dask[distributed])")
-    d.add_argument("--min-threshold", type=float, default=0.75, help="floor of the correlation cut-off (default 0.75)")
-    d.add_argument("--k-sigma", type=float, default=1.5, help="cut-off = max(min_threshold, mean + k*std of the response) (default 1.5)")
-    d.add_argument("--scales", default="1.0,0.75,0.5",
-                   help="template scales, comma separated, or a range MIN:MAX such as 0.6:1.6 (default 1.0,0.75,0.5)")
-    d.add_argument("--gcps", metavar="FILE", help="surveyed GCPs (CSV: name, easting/northing or lon/lat, height)")
-    d.add_argument("--gcps-crs", metavar="EPSG:n", help="CRS of the survey's coordinates (lon/lat columns: EPSG:4326)")
-    d.add_argument("--heights", choices=("ellipsoidal", "orthometric"), help="what the survey's heights are")
-    d.add_argument("--match-radius-m", type=float, default=1.0, help="largest detection-survey distance (default 1.0)")
-    d.add_argument("--residual-budget-m", type=float, default=0.05,
-                   help="residual above which a marker goes to review (default 0.05)")
-    d.add_argument("--export", metavar="FORMATS", default="",
-                   help="with --gcps: any of odm,metashape,pix4d,points (comma separated)")
+    _matching_arguments(d, DETECT_DEFAULTS, "tiles", "tiles read and matched at once")
+    d.add_argument("--scales", default=",".join(str(s) for s in DETECT_DEFAULTS.scales),
+                   help="template scales, comma separated, or a range MIN:MAX such as 0.6:1.6 (default %(default)s)")
+    _survey_arguments(d, required=False)
+    d.add_argument("--match-radius-m", type=float, default=CONTROL_DEFAULTS.match_radius_m,
+                   help="largest detection-survey distance (default %(default)s)")
+    d.add_argument("--residual-budget-m", type=float, default=CONTROL_DEFAULTS.residual_budget_m,
+                   help="residual above which a marker goes to review (default %(default)s)")
     d.add_argument("--report", action="store_true", help="with --gcps: write DIR/ID_accuracy_report.html")
-    d.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
 
     f = sub.add_parser("frames", help="find the surveyed GCPs in raw drone frames (pose from EXIF/XMP)")
     f.add_argument("frames", nargs="+", metavar="FRAME", help="JPEG/TIFF frames, or folders of them")
-    f.add_argument("--gcps", required=True, metavar="FILE", help="surveyed GCPs (CSV: name, easting/northing or lon/lat, height)")
-    f.add_argument("--gcps-crs", metavar="EPSG:n", help="CRS of the survey's coordinates (lon/lat columns: EPSG:4326)")
-    f.add_argument("--heights", choices=("ellipsoidal", "orthometric"), help="what the survey's heights are")
-    f.add_argument("--template", action="append", default=[], metavar="T",
-                   help="template image, or a folder of them; may be repeated (wins over --target-type)")
-    f.add_argument("--target-type", choices=sorted(BUILTIN_TARGETS) + sorted(CODED_TYPES),
-                   help="a built-in or coded (ArUco/AprilTag) target instead of a template")
-    f.add_argument("--target-size", metavar="SIZE", help="side of the target in metres, e.g. 0.6m (needed)")
-    f.add_argument("--gcp-pattern", default="GCP{id}", help="GCP name of a coded marker (default GCP{id})")
-    f.add_argument("--id-mapping", metavar="CSV", help="CSV of coded marker id and GCP name (wins over the pattern)")
-    f.add_argument("--out", required=True, metavar="DIR", help="output folder (created if missing)")
-    f.add_argument("--project-id", required=True, metavar="ID", help="prefix of the output file names")
-    f.add_argument("--export", metavar="FORMATS", default="", help="any of odm,metashape,pix4d (comma separated)")
-    f.add_argument("--altitude", choices=("auto", "relative", "absolute"), default="auto",
+    _survey_arguments(f, required=True)
+    _target_arguments(f, FRAMES_DEFAULTS, "side of the target in metres, e.g. 0.6m (needed)")
+    _output_arguments(f, "any of odm,metashape,pix4d (comma separated)")
+    f.add_argument("--altitude", choices=ALTITUDE_MODES, default=FRAMES_DEFAULTS.altitude,
                    help="camera height from DJI RelativeAltitude + take-off height (auto prefers it) or the absolute altitude")
-    f.add_argument("--takeoff-height", type=float, metavar="M",
+    f.add_argument("--takeoff-height", type=float, metavar="M", default=FRAMES_DEFAULTS.takeoff_z,
                    help="take-off ground height in the survey's heights (default: the survey's median height)")
-    f.add_argument("--horizontal-m", type=float, default=5.0, help="GNSS horizontal uncertainty (default 5 m)")
-    f.add_argument("--vertical-m", type=float, default=10.0, help="altitude uncertainty (default 10 m)")
-    f.add_argument("--yaw-deg", type=float, default=5.0, help="yaw uncertainty (default 5 deg)")
-    f.add_argument("--tilt-deg", type=float, default=3.0, help="pitch/roll uncertainty (default 3 deg)")
+    uncertainty = FRAMES_DEFAULTS.uncertainty
+    for option, default, what in (("--horizontal-m", uncertainty.horizontal_m, "GNSS horizontal uncertainty, m"),
+                                  ("--vertical-m", uncertainty.vertical_m, "altitude uncertainty, m"),
+                                  ("--yaw-deg", uncertainty.yaw_deg, "yaw uncertainty, deg"),
+                                  ("--tilt-deg", uncertainty.tilt_deg, "pitch/roll uncertainty, deg")):
+        f.add_argument(option, type=float, default=default, help=f"{what} (default %(default)s)")
     f.add_argument("--local-crs", metavar="EPSG:n", help="projected CRS to work in (default: the survey's, or its UTM zone)")
-    f.add_argument("--min-threshold", type=float, default=0.75, help="floor of the correlation cut-off (default 0.75)")
-    f.add_argument("--k-sigma", type=float, default=1.5,
-                   help="coarse cut-off = max(min_threshold - 0.05, mean + k*std of the response), never above "
-                        "min_threshold (default 1.5)")
-    f.add_argument("--no-rotation", action="store_true", help="search axis-aligned targets only (faster)")
-    f.add_argument("--max-workers", type=int, default=2, help="frames processed at once (default 2)")
-    f.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler address (tls://host:8786, or tcp:// on a trusted network): "
-                                                          "frames run on its workers")
-    f.add_argument("--quiet", action="store_true", help="no progress bar and no summary")
+    _matching_arguments(f, FRAMES_DEFAULTS, "frames", "frames processed at once")
 
     v = sub.add_parser("verify", help="check an audit log; exit 1 when the run must not be trusted")
     v.add_argument("audit", metavar="JSON")
-    v.add_argument("--max-residual-m", type=float, default=0.05, help="residual budget in metres (default 0.05)")
+    v.add_argument("--max-residual-m", type=float, default=CONTROL_DEFAULTS.residual_budget_m,
+                   help="residual budget in metres (default %(default)s)")
     return p
 
 
+def _search_values(args) -> dict:
+    """The engine parameters every search takes (DetectParams and FramesParams alike), from the options."""
+    return {"min_threshold": args.min_threshold, "k_sigma": args.k_sigma, "rotation": args.rotation,
+            "max_workers": args.max_workers, "scheduler": (args.scheduler or "").strip() or None}
+
+
+def _coded(args, params) -> bool:
+    """Whether a coded target is searched (a coded --target-type, no template); sets it on ``params`` then."""
+    if args.target_type not in CODED_TYPES or args.template:
+        return False
+    params.coded, params.gcp_pattern = args.target_type, args.gcp_pattern
+    params.id_mapping = read_id_mapping(args.id_mapping) if args.id_mapping else None
+    return True
+
+
+def _output_folder(path: str) -> None:
+    try:
+        os.makedirs(path, exist_ok=True)
+    except OSError as exc:
+        raise GcpError(f"{path}: output folder cannot be created ({exc.strerror})") from None
+
+
+def _warn(args):
+    return None if args.quiet else (lambda m: print(f"warning: {m}", file=sys.stderr))
+
+
+def _progress(args, unit: str):
+    return _Bar(sys.stderr, unit) if not args.quiet and sys.stderr.isatty() else None
+
+
 def _detect(args) -> int:
-    from .gate import read_aoi
-    from .pipeline import (
-        ControlParams,
-        DetectParams,
-        export_paths,
-        output_paths,
-        parse_exports,
-        parse_scales,
-        run_detection,
-        tie_to_survey,
-        write_outputs,
-    )
-    from .targets import resolve_templates
-
-    params = DetectParams(
-        chunk_size=args.chunk_size, overlap=args.overlap, max_workers=args.max_workers,
-        min_threshold=args.min_threshold, k_sigma=args.k_sigma, scales=parse_scales(args.scales),
-        target_crs=args.target_crs, rotation=not args.no_rotation, scheduler=(args.scheduler or "").strip() or None,
-    )
-    coded = args.target_type in CODED_TYPES and not args.template
-    if coded:
-        from .coded import read_id_mapping
-
-        params.coded, params.gcp_pattern = args.target_type, args.gcp_pattern
-        params.id_mapping = read_id_mapping(args.id_mapping) if args.id_mapping else None
+    params = DetectParams(chunk_size=args.chunk_size, overlap=args.overlap, scales=parse_scales(args.scales),
+                          target_crs=args.target_crs, **_search_values(args))
+    coded = _coded(args, params)
     params.check()
     paths = output_paths(args.out, args.project_id)
     formats = parse_exports(args.export)
@@ -152,20 +190,13 @@ def _detect(args) -> int:
         raise GcpError("--export and --report need the surveyed GCPs (--gcps FILE)")
     templates = [] if coded else resolve_templates(args.template, args.target_type, args.target_size)
     aoi = read_aoi(args.aoi) if args.aoi else None
-    try:
-        os.makedirs(args.out, exist_ok=True)
-    except OSError as exc:
-        raise GcpError(f"{args.out}: output folder cannot be created ({exc.strerror})") from None
-    show = not args.quiet and sys.stderr.isatty()
-    result = run_detection(
-        args.images, templates, params, aoi=aoi, progress=_Bar(sys.stderr) if show else None,
-        on_warning=None if args.quiet else (lambda m: print(f"warning: {m}", file=sys.stderr)),
-    )
+    _output_folder(args.out)
+    result = run_detection(args.images, templates, params, aoi=aoi, progress=_progress(args, "tiles"),
+                           on_warning=_warn(args))
     exports = {fmt: export_paths(args.out, args.project_id, fmt) for fmt in formats}
     if args.gcps:
         tie_to_survey(result, ControlParams(args.gcps, args.gcps_crs, args.heights, args.match_radius_m,
                                             args.residual_budget_m))
-    warn = None if args.quiet else (lambda m: print(f"warning: {m}", file=sys.stderr))
     failed = [i for i in result.inputs if i["status"] != "ok"]
     if len(failed) == len(result.inputs):  # nothing could be processed: a failed run keeps the previous outputs
         for item in failed:
@@ -173,7 +204,7 @@ def _detect(args) -> int:
         return 2
     write_outputs(result, args.project_id, paths["audit"], paths["csv"], paths["review"], control_exports=exports,
                   report_path=os.path.join(args.out, f"{args.project_id}_accuracy_report.html") if args.report else None,
-                  on_warning=warn)
+                  on_warning=_warn(args))
     for item in failed:
         print(f"error: {item['error']}", file=sys.stderr)
     if not args.quiet:
@@ -190,16 +221,8 @@ def _detect(args) -> int:
 
 
 def _frames(args) -> int:
-    from .camera import PoseUncertainty
-    from .frames import FramesParams, frame_output_paths, parse_frame_exports, run_frames, write_frame_outputs
-    from .survey import read_survey
-    from .targets import resolve_templates
-
-    coded = args.target_type in CODED_TYPES and not args.template
     size_m = None
     if args.target_size:
-        from .targets import parse_size
-
         value, unit = parse_size(args.target_size)
         if unit != "m":
             raise GcpError(f"--target-size '{args.target_size}': raw frames need the target side in metres (e.g. 0.6m)")
@@ -207,34 +230,24 @@ def _frames(args) -> int:
     params = FramesParams(
         uncertainty=PoseUncertainty(horizontal_m=args.horizontal_m, vertical_m=args.vertical_m, yaw_deg=args.yaw_deg,
                                     tilt_deg=args.tilt_deg),
-        altitude=args.altitude, takeoff_z=args.takeoff_height, target_size_m=size_m, min_threshold=args.min_threshold,
-        k_sigma=args.k_sigma, rotation=not args.no_rotation, max_workers=args.max_workers,
-        scheduler=(args.scheduler or "").strip() or None, local_crs=args.local_crs,
+        altitude=args.altitude, takeoff_z=args.takeoff_height, target_size_m=size_m, local_crs=args.local_crs,
+        **_search_values(args),
     )
-    if coded:
-        from .coded import read_id_mapping
-
-        params.coded, params.gcp_pattern = args.target_type, args.gcp_pattern
-        params.id_mapping = read_id_mapping(args.id_mapping) if args.id_mapping else None
+    coded = _coded(args, params)
     params.check()
     paths = frame_output_paths(args.out, args.project_id)
     formats = parse_frame_exports(args.export)
     templates = [] if coded else resolve_templates(args.template, args.target_type, args.target_size)
     survey = read_survey(args.gcps, args.gcps_crs, args.heights)
-    try:
-        os.makedirs(args.out, exist_ok=True)
-    except OSError as exc:
-        raise GcpError(f"{args.out}: output folder cannot be created ({exc.strerror})") from None
-    show = not args.quiet and sys.stderr.isatty()
-    warn = None if args.quiet else (lambda m: print(f"warning: {m}", file=sys.stderr))
-    result = run_frames(args.frames, templates, survey, params, progress=_Bar(sys.stderr, "frames") if show else None,
-                        on_warning=warn)
+    _output_folder(args.out)
+    result = run_frames(args.frames, templates, survey, params, progress=_progress(args, "frames"),
+                        on_warning=_warn(args))
     skipped = [fr for fr in result.frames if fr["status"] != "ok"]
     if len(skipped) == len(result.frames):
         for fr in skipped:
             print(f"error: {fr['reason']}", file=sys.stderr)
         return 2
-    write_frame_outputs(result, args.out, args.project_id, formats, on_warning=warn)
+    write_frame_outputs(result, args.out, args.project_id, formats, on_warning=_warn(args))
     for fr in skipped:
         print(f"error: {fr['reason']}", file=sys.stderr)
     if not args.quiet:
@@ -247,15 +260,13 @@ def _frames(args) -> int:
 
 
 def main(argv: Optional[List[str]] = None) -> int:
-    args = _parser().parse_args(argv)
+    args = build_parser().parse_args(argv)
     logging.basicConfig(level=logging.ERROR, format="%(message)s")
     try:
         if args.command == "detect":
             return _detect(args)
         if args.command == "frames":
             return _frames(args)
-        from .audit import verify_run
-
         print(verify_run(args.audit, args.max_residual_m))
         return 0
     except VerifyError as exc:

@@ -4,7 +4,7 @@ run itself is replaced by a stand-in that records what it was given)."""
 import io
 
 import pytest
-from gcp_detect.gcp_plugin import cli, frames
+from gcp_detect.gcp_plugin import cli
 
 
 class _Stop(Exception):
@@ -25,7 +25,7 @@ def test_frames_cli_k_sigma_scheduler_and_progress_unit(tmp_path, monkeypatch):
         seen["params"], seen["progress"] = params, progress
         raise _Stop
 
-    monkeypatch.setattr(frames, "run_frames", fake_run)
+    monkeypatch.setattr(cli, "run_frames", fake_run)  # the name cli.py imported
     terminal = _Terminal()
     monkeypatch.setattr(cli.sys, "stderr", terminal)
     with pytest.raises(_Stop):
@@ -48,7 +48,7 @@ def test_frames_cli_blank_scheduler_runs_here(tmp_path, monkeypatch):
         seen["params"] = params
         raise _Stop
 
-    monkeypatch.setattr(frames, "run_frames", fake_run)
+    monkeypatch.setattr(cli, "run_frames", fake_run)  # the name cli.py imported
     with pytest.raises(_Stop):
         cli.main(["frames", str(tmp_path), "--gcps", str(survey), "--gcps-crs", "EPSG:32633", "--quiet",
                   "--target-type", "checkerboard", "--target-size", "0.6m", "--out", str(tmp_path / "out"),
