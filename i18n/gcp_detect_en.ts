@@ -4,47 +4,47 @@
     <context>
         <name>AccuracyReportAlgorithm</name>
         <message>
-            <location filename="../processing/accuracy_report.py" line="16" />
+            <location filename="../processing/accuracy_report.py" line="21" />
             <source>Accuracy report</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="17" />
+            <location filename="../processing/accuracy_report.py" line="22" />
             <source>Control</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="19" />
+            <location filename="../processing/accuracy_report.py" line="24" />
             <source>HTML report of the control's accuracy against the survey: RMSE x, y and radial, mean and max error, the NSSDA 95 % horizontal accuracy (1.7308 x RMSE_r), a per-point table, an image chip with a crosshair for every marker and a residual vector plot (PNGs beside the HTML).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="27" />
+            <location filename="../processing/accuracy_report.py" line="32" />
             <source>Title</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="28" />
+            <location filename="../processing/accuracy_report.py" line="33" />
             <source>Title of the report page.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="29" />
+            <location filename="../processing/accuracy_report.py" line="34" />
             <source>HTML files (*.html)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="29" />
+            <location filename="../processing/accuracy_report.py" line="34" />
             <source>Report</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="30" />
+            <location filename="../processing/accuracy_report.py" line="35" />
             <source>The HTML file; its PNGs are written beside it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/accuracy_report.py" line="40" />
+            <location filename="../processing/accuracy_report.py" line="45" />
             <source>{n} points, RMSE radial {r} m, NSSDA 95 % {a} m</source>
             <translation type="unfinished" />
         </message>

@@ -1,11 +1,16 @@
 """gcp:accuracyreport — the page an auditor reads: RMSE, NSSDA 95 %, a table, chips and residual vectors."""
 
+import inspect
+
 from qgis.core import QgsProcessingParameterFileDestination, QgsProcessingParameterString
 
 from ..gcp_plugin.report import write_report
 from .base import GcpAlgorithm, engine_errors, make_folders
 from .features import control_from_layers, operator_control
 from .params import ControlLayers
+
+# The report's default title is the engine's (write_report's own default): one source.
+DEFAULT_TITLE = inspect.signature(write_report).parameters["title"].default
 
 
 class AccuracyReportAlgorithm(ControlLayers, GcpAlgorithm):
@@ -24,7 +29,7 @@ class AccuracyReportAlgorithm(ControlLayers, GcpAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS's name)
         self.add_control_layers()
-        self.add(QgsProcessingParameterString("TITLE", self.tr("Title"), "GCP accuracy report"),
+        self.add(QgsProcessingParameterString("TITLE", self.tr("Title"), DEFAULT_TITLE),
                  "Title of the report page.")
         self.add(QgsProcessingParameterFileDestination("OUTPUT", self.tr("Report"), self.tr("HTML files (*.html)")),
                  "The HTML file; its PNGs are written beside it.")

@@ -75,7 +75,8 @@ def test_help_shows_the_engines_default(capsys, command, option, value):
 
 def test_no_option_types_a_numeric_default():
     """``default=2048`` in cli.py is a default typed again: it drifts from the engine's the day one changes."""
-    tree = ast.parse(open(CLI, encoding="utf-8").read())
+    with open(CLI, encoding="utf-8") as fh:
+        tree = ast.parse(fh.read(), CLI)
     typed = [node.lineno for node in ast.walk(tree) if isinstance(node, ast.Call)
              and getattr(node.func, "attr", "") == "add_argument"
              for k in node.keywords if k.arg == "default" and isinstance(k.value, ast.Constant)

@@ -65,6 +65,7 @@ def _engine_defaults():
     from gcp_detect.gcp_plugin.audit import verify_run
     from gcp_detect.gcp_plugin.frames import FramesParams
     from gcp_detect.gcp_plugin.pipeline import ControlParams, DetectParams
+    from gcp_detect.gcp_plugin.report import write_report
 
     detect, frames, control = _defaults(DetectParams), _defaults(FramesParams), _defaults(ControlParams)
     uncertainty = dataclasses.asdict(frames["uncertainty"])
@@ -86,6 +87,7 @@ def _engine_defaults():
         "gcp:verifyrun": {
             "MAX_RESIDUAL_M": inspect.signature(verify_run).parameters["max_residual_m"].default,
         },
+        "gcp:accuracyreport": {"TITLE": inspect.signature(write_report).parameters["title"].default},
     }
 
 
@@ -183,7 +185,9 @@ def _number(node) -> bool:
 @pytest.mark.parametrize("module", ["detect_targets", "detect_frames", "params", "verify_run"])
 def test_no_number_parameter_types_its_default(module):
     """The engine-backed algorithms read their numeric defaults from the engine (ENGINE_DEFAULTS, ControlParams)."""
-    tree = ast.parse(open(os.path.join(PROCESSING, f"{module}.py"), encoding="utf-8").read())
+    path = os.path.join(PROCESSING, f"{module}.py")
+    with open(path, encoding="utf-8") as fh:
+        tree = ast.parse(fh.read(), path)
     typed = []
     for node in ast.walk(tree):
         if isinstance(node, ast.Call) and getattr(node.func, "id", "") == "QgsProcessingParameterNumber":
