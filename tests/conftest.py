@@ -8,6 +8,7 @@ test-qgis340`` bind-mounts it at another path inside a chroot); a link that poin
 as an absolute one made in another location, is replaced.
 """
 
+import dataclasses
 import os
 import sys
 
@@ -32,6 +33,24 @@ def _prepare_path() -> None:
 
 
 _prepare_path()
+
+
+def _dataclass_defaults(cls) -> dict:
+    """A dataclass's field defaults as the class declares them (``default`` or ``default_factory``)."""
+    out = {}
+    for f in dataclasses.fields(cls):
+        if f.default is not dataclasses.MISSING:
+            out[f.name] = f.default
+        elif f.default_factory is not dataclasses.MISSING:
+            out[f.name] = f.default_factory()
+    return out
+
+
+@pytest.fixture
+def dataclass_defaults():
+    """``dataclass_defaults(DetectParams)``: the engine's defaults, read from the dataclass itself, to hold the CLI's
+    and Processing's defaults against (issue 15: one source for every default)."""
+    return _dataclass_defaults
 
 
 _providers = []  # the registry deletes a provider it removes; Python must keep the others alive

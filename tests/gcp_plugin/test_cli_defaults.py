@@ -14,16 +14,6 @@ from gcp_detect.gcp_plugin.pipeline import ControlParams, DetectParams
 CLI = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "gcp_plugin", "cli.py")
 
 
-def _defaults(cls) -> dict:
-    out = {}
-    for f in dataclasses.fields(cls):
-        if f.default is not dataclasses.MISSING:
-            out[f.name] = f.default
-        elif f.default_factory is not dataclasses.MISSING:
-            out[f.name] = f.default_factory()
-    return out
-
-
 def _args(*argv):
     return vars(cli.build_parser().parse_args(list(argv)))
 
@@ -31,9 +21,9 @@ def _args(*argv):
 SEARCH = ("min_threshold", "k_sigma", "max_workers", "rotation", "gcp_pattern")
 
 
-def test_detect_defaults_are_detect_and_control_params():
+def test_detect_defaults_are_detect_and_control_params(dataclass_defaults):
     args = _args("detect", "a.tif", "--out", "o", "--project-id", "p")
-    detect, control = _defaults(DetectParams), _defaults(ControlParams)
+    detect, control = dataclass_defaults(DetectParams), dataclass_defaults(ControlParams)
     for name in SEARCH + ("chunk_size", "overlap"):
         assert args[name] == detect[name], name
     assert args["scales"] == ",".join(str(s) for s in detect["scales"])
@@ -42,9 +32,9 @@ def test_detect_defaults_are_detect_and_control_params():
                                                                   control["residual_budget_m"])
 
 
-def test_frames_defaults_are_frames_params():
+def test_frames_defaults_are_frames_params(dataclass_defaults):
     args = _args("frames", "f.jpg", "--gcps", "g.csv", "--out", "o", "--project-id", "p")
-    frames = _defaults(FramesParams)
+    frames = dataclass_defaults(FramesParams)
     for name in SEARCH + ("altitude",):
         assert args[name] == frames[name], name
     assert args["takeoff_height"] == frames["takeoff_z"]
@@ -53,9 +43,9 @@ def test_frames_defaults_are_frames_params():
         assert args[name] == uncertainty[name], name
 
 
-def test_verify_default_is_the_residual_budget():
+def test_verify_default_is_the_residual_budget(dataclass_defaults):
     args = _args("verify", "audit.json")
-    assert args["max_residual_m"] == _defaults(ControlParams)["residual_budget_m"]
+    assert args["max_residual_m"] == dataclass_defaults(ControlParams)["residual_budget_m"]
     assert args["max_residual_m"] == inspect.signature(verify_run).parameters["max_residual_m"].default
 
 

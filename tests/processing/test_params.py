@@ -41,17 +41,6 @@ FROZEN_OUTPUTS = {
 }
 
 
-def _defaults(cls) -> dict:
-    """A dataclass's field defaults, read from the class itself (default or default_factory)."""
-    out = {}
-    for f in dataclasses.fields(cls):
-        if f.default is not dataclasses.MISSING:
-            out[f.name] = f.default
-        elif f.default_factory is not dataclasses.MISSING:
-            out[f.name] = f.default_factory()
-    return out
-
-
 def _alg(alg_id):
     from qgis.core import QgsApplication
 
@@ -60,14 +49,14 @@ def _alg(alg_id):
     return alg
 
 
-def _engine_defaults():
+def _engine_defaults(defaults):
     """{algorithm id: {parameter name: the engine's default}} for every parameter the engine has a default for."""
     from gcp_detect.gcp_plugin.audit import verify_run
     from gcp_detect.gcp_plugin.frames import FramesParams
     from gcp_detect.gcp_plugin.pipeline import ControlParams, DetectParams
     from gcp_detect.gcp_plugin.report import write_report
 
-    detect, frames, control = _defaults(DetectParams), _defaults(FramesParams), _defaults(ControlParams)
+    detect, frames, control = defaults(DetectParams), defaults(FramesParams), defaults(ControlParams)
     uncertainty = dataclasses.asdict(frames["uncertainty"])
     search = {"MIN_THRESHOLD": "min_threshold", "K_SIGMA": "k_sigma", "MAX_WORKERS": "max_workers",
               "ROTATION": "rotation", "GCP_PATTERN": "gcp_pattern"}
@@ -101,12 +90,11 @@ def test_output_names_are_frozen(gcp_provider, alg_id):
     assert {o.name() for o in _alg(alg_id).outputDefinitions()} == FROZEN_OUTPUTS[alg_id]
 
 
-@pytest.mark.parametrize("alg_id", sorted(_engine_defaults()))
-def test_every_default_is_the_engines(gcp_provider, alg_id):
+@pytest.mark.parametrize("alg_id", ["gcp:accuracyreport", "gcp:detectframes", "gcp:detecttargets", "gcp:verifyrun"])
+def test_every_default_is_the_engines(gcp_provider, dataclass_defaults, alg_id):
     """A default typed again in Processing drifts from the engine's the day one of them changes."""
-    alg = _alg(alg_id)
-    found = {name: alg.parameterDefinition(name).defaultValue() for name in _engine_defaults()[alg_id]}
-    assert found == _engine_defaults()[alg_id]
+    alg, expected = _alg(alg_id), _engine_defaults(dataclass_defaults)[alg_id]
+    assert {name: alg.parameterDefinition(name).defaultValue() for name in expected} == expected
 
 
 def test_the_verify_budget_is_the_runs_budget():
