@@ -18,17 +18,9 @@ from .errors import Cancelled, GcpError, VerifyError
 from .frames import FramesParams, frame_output_paths, parse_frame_exports, run_frames, write_frame_outputs
 from .gate import read_aoi
 from .match import COARSE_MARGIN
-from .pipeline import (
-    ControlParams,
-    DetectParams,
-    export_paths,
-    output_paths,
-    parse_exports,
-    parse_scales,
-    run_detection,
-    tie_to_survey,
-    write_outputs,
-)
+from .outputs import export_paths, output_paths, parse_exports, write_outputs
+from .params import ControlParams, DetectParams, parse_scales
+from .pipeline import run_detection, tie_to_survey
 from .survey import HEIGHT_KINDS, read_survey
 from .targets import BUILTIN_TARGETS, parse_size, resolve_templates
 

@@ -49,27 +49,27 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="388" />
+            <location filename="../processing/params.py" line="389" />
             <source>The VALIDATED layer of Detect GCP targets (run with surveyed GCPs); required. A layer holding review rows nobody accepted (such as REVIEW) is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="392" />
+            <location filename="../processing/params.py" line="393" />
             <source>The edited REVIEW layer: markers ticked 'accept' are included.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="396" />
+            <location filename="../processing/params.py" line="397" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="398" />
+            <location filename="../processing/params.py" line="399" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="407" />
+            <location filename="../processing/params.py" line="408" />
             <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>
@@ -395,137 +395,137 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="123" />
+            <location filename="../processing/params.py" line="124" />
             <source>Unit of the built-in target size: px (pixels) or m (metres on the ground).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="124" />
+            <location filename="../processing/params.py" line="125" />
             <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="125" />
+            <location filename="../processing/params.py" line="126" />
             <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="129" />
+            <location filename="../processing/params.py" line="130" />
             <source>Target template (image or folder)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="131" />
+            <location filename="../processing/params.py" line="132" />
             <source>Built-in target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="136" />
+            <location filename="../processing/params.py" line="137" />
             <source>Target size unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="138" />
+            <location filename="../processing/params.py" line="139" />
             <source>GCP name of a coded marker</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="140" />
+            <location filename="../processing/params.py" line="141" />
             <source>Coded marker id to GCP name (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="142" />
+            <location filename="../processing/params.py" line="143" />
             <source>Search any yaw</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="191" />
+            <location filename="../processing/params.py" line="192" />
             <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="192" />
+            <location filename="../processing/params.py" line="193" />
             <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="208" />
+            <location filename="../processing/params.py" line="209" />
             <source>Minimum correlation</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="211" />
+            <location filename="../processing/params.py" line="212" />
             <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="219" />
+            <location filename="../processing/params.py" line="220" />
             <source>Dask scheduler</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="251" />
+            <location filename="../processing/params.py" line="252" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="252" />
+            <location filename="../processing/params.py" line="253" />
             <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="253" />
+            <location filename="../processing/params.py" line="254" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="254" />
+            <location filename="../processing/params.py" line="255" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="271" />
+            <location filename="../processing/params.py" line="272" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="273" />
+            <location filename="../processing/params.py" line="274" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="275" />
+            <location filename="../processing/params.py" line="276" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="278" />
+            <location filename="../processing/params.py" line="279" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="281" />
+            <location filename="../processing/params.py" line="282" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="284" />
+            <location filename="../processing/params.py" line="285" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="286" />
+            <location filename="../processing/params.py" line="287" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="288" />
+            <location filename="../processing/params.py" line="289" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="349" />
+            <location filename="../processing/params.py" line="350" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
@@ -538,380 +538,380 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="51" />
+            <location filename="../processing/detect_targets.py" line="53" />
             <source>Detect GCP targets</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="68" />
+            <location filename="../processing/detect_targets.py" line="70" />
             <source>Finds ground control point targets in georeferenced orthophotos by normalised cross-correlation with a template image, tile by tile (memory stays bounded), and ties every hit to map coordinates in one projected target CRS.&lt;br&gt;&lt;br&gt;&lt;b&gt;VALIDATED&lt;/b&gt; holds markers that passed every check; &lt;b&gt;REVIEW&lt;/b&gt; holds every doubtful hit with a reason (all listed below). The loaded layers are named after the project id and the input. A template cut from imagery with ground around the target is reduced to the target itself (and replaced by the built-in model when it shows a built-in kind); the audit says what was used. The audit JSON records parameters, input hashes, library versions and every detection; the CSV lists the validated markers.&lt;br&gt;&lt;br&gt;Pixel coordinates are continuous, (0, 0) at the top-left corner of the top-left pixel.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="84" />
+            <location filename="../processing/detect_targets.py" line="86" />
             <source>Input rasters</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="85" />
+            <location filename="../processing/detect_targets.py" line="87" />
             <source>One or more orthophotos (GeoTIFF or any GDAL raster file). A raster without CRS is still searched; its hits go to REVIEW with reason no_georeference.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="90" />
+            <location filename="../processing/detect_targets.py" line="92" />
             <source>Target CRS</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="91" />
+            <location filename="../processing/detect_targets.py" line="93" />
             <source>Projected CRS of the markers. Default: the raster's CRS when it is projected, else the UTM zone at the raster's centre. Geographic CRSs are refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="95" />
+            <location filename="../processing/detect_targets.py" line="97" />
             <source>Area of interest</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="97" />
+            <location filename="../processing/detect_targets.py" line="99" />
             <source>Optional polygons; markers outside them go to REVIEW with reason outside_aoi.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="100" />
+            <location filename="../processing/detect_targets.py" line="102" />
             <source>Tile size (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="102" />
+            <location filename="../processing/detect_targets.py" line="104" />
             <source>Side of the square tiles read at once. Peak memory grows with its square.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="105" />
+            <location filename="../processing/detect_targets.py" line="107" />
             <source>Tile overlap (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="107" />
+            <location filename="../processing/detect_targets.py" line="109" />
             <source>Overlap between neighbouring tiles, so no target is cut at a seam. Empty: what the largest template footprint needs with its verification window (at least 64 px; 256 px for coded targets). A value that is too small is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="114" />
+            <location filename="../processing/detect_targets.py" line="116" />
             <source>Template scales</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="116" />
+            <location filename="../processing/detect_targets.py" line="118" />
             <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 1.3x.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="122" />
-            <location filename="../processing/detect_targets.py" line="135" />
-            <location filename="../processing/detect_targets.py" line="230" />
+            <location filename="../processing/detect_targets.py" line="124" />
+            <location filename="../processing/detect_targets.py" line="137" />
+            <location filename="../processing/detect_targets.py" line="232" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="123" />
+            <location filename="../processing/detect_targets.py" line="125" />
             <source>Markers that passed every check, in the target CRS.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="127" />
+            <location filename="../processing/detect_targets.py" line="129" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="128" />
+            <location filename="../processing/detect_targets.py" line="130" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="129" />
+            <location filename="../processing/detect_targets.py" line="131" />
             <source>Audit JSON: summary, parameters, inputs with SHA-256, versions, every detection.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="132" />
+            <location filename="../processing/detect_targets.py" line="134" />
             <source>CSV files (*.csv)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="132" />
+            <location filename="../processing/detect_targets.py" line="134" />
             <source>Export CSV</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="133" />
+            <location filename="../processing/detect_targets.py" line="135" />
             <source>Validated markers as CSV (image_path, pixel_x, pixel_y, projected_x, projected_y, confidence, ...).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="137" />
+            <location filename="../processing/detect_targets.py" line="139" />
             <source>Target CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="144" />
-            <location filename="../processing/detect_targets.py" line="170" />
+            <location filename="../processing/detect_targets.py" line="146" />
+            <location filename="../processing/detect_targets.py" line="172" />
             <source>no input raster given</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="163" />
+            <location filename="../processing/detect_targets.py" line="165" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="192" />
+            <location filename="../processing/detect_targets.py" line="194" />
             <source>the AOI layer holds no polygon</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="206" />
+            <location filename="../processing/detect_targets.py" line="208" />
             <source>no input could be processed: </source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="210" />
+            <location filename="../processing/detect_targets.py" line="212" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="227" />
+            <location filename="../processing/detect_targets.py" line="229" />
             <source>could not write a marker to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="246" />
+            <location filename="../processing/detect_targets.py" line="248" />
             <source>{v} validated, {r} for review; target CRS {crs}; audit {audit}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="270" />
+            <location filename="../processing/detect_targets.py" line="272" />
             <source>could not write a point to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="110" />
+            <location filename="../processing/params.py" line="111" />
             <source>An image of one target, cut so that the target centre is the image centre; or a folder of such images (each is matched). When given it wins over the built-in target type.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="114" />
+            <location filename="../processing/params.py" line="115" />
             <source>A built-in target searched when no template is given (no crop needed): checkerboard (2x2, dark top-left), checkerboard_border (inside a light border), cross_square (black square, white cross), cross (white cross on dark ground), ring (bull's-eye); or a coded type that reads each marker's ID and names the GCP after it: aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, aruco_original, apriltag_36h11. On the command line and in models give the name (TARGET_TYPE=cross).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="121" />
+            <location filename="../processing/params.py" line="122" />
             <source>Built-in target size</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="122" />
+            <location filename="../processing/params.py" line="123" />
             <source>Side of the built-in target, in the unit below: metres use each raster's ground sample distance.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="123" />
+            <location filename="../processing/params.py" line="124" />
             <source>Unit of the built-in target size: px (pixels) or m (metres on the ground).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="124" />
+            <location filename="../processing/params.py" line="125" />
             <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="125" />
+            <location filename="../processing/params.py" line="126" />
             <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="126" />
+            <location filename="../processing/params.py" line="127" />
             <source>Find targets at any heading (the matched angle is reported); off searches axis-aligned targets only.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="129" />
+            <location filename="../processing/params.py" line="130" />
             <source>Target template (image or folder)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="131" />
+            <location filename="../processing/params.py" line="132" />
             <source>Built-in target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="136" />
+            <location filename="../processing/params.py" line="137" />
             <source>Target size unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="138" />
+            <location filename="../processing/params.py" line="139" />
             <source>GCP name of a coded marker</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="140" />
+            <location filename="../processing/params.py" line="141" />
             <source>Coded marker id to GCP name (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="142" />
+            <location filename="../processing/params.py" line="143" />
             <source>Search any yaw</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="191" />
+            <location filename="../processing/params.py" line="192" />
             <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="192" />
+            <location filename="../processing/params.py" line="193" />
             <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="197" />
+            <location filename="../processing/params.py" line="198" />
             <source>Parallel tiles</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="198" />
+            <location filename="../processing/params.py" line="199" />
             <source>Tiles read and matched at once; each has its own dataset handle. Results do not depend on it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="199" />
+            <location filename="../processing/params.py" line="200" />
             <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only (a plain scheduler runs code from anyone who reaches its port). The tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="208" />
+            <location filename="../processing/params.py" line="209" />
             <source>Minimum correlation</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="211" />
+            <location filename="../processing/params.py" line="212" />
             <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="219" />
+            <location filename="../processing/params.py" line="220" />
             <source>Dask scheduler</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="247" />
+            <location filename="../processing/params.py" line="248" />
             <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="251" />
+            <location filename="../processing/params.py" line="252" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="252" />
+            <location filename="../processing/params.py" line="253" />
             <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="253" />
+            <location filename="../processing/params.py" line="254" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="254" />
+            <location filename="../processing/params.py" line="255" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="255" />
+            <location filename="../processing/params.py" line="256" />
             <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="259" />
+            <location filename="../processing/params.py" line="260" />
             <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="263" />
+            <location filename="../processing/params.py" line="264" />
             <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="271" />
+            <location filename="../processing/params.py" line="272" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="273" />
+            <location filename="../processing/params.py" line="274" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="275" />
+            <location filename="../processing/params.py" line="276" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="278" />
+            <location filename="../processing/params.py" line="279" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="281" />
+            <location filename="../processing/params.py" line="282" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="284" />
+            <location filename="../processing/params.py" line="285" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="286" />
+            <location filename="../processing/params.py" line="287" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="288" />
+            <location filename="../processing/params.py" line="289" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="346" />
+            <location filename="../processing/params.py" line="347" />
             <source>Project identifier written into the audit log.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="349" />
+            <location filename="../processing/params.py" line="350" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="363" />
+            <location filename="../processing/params.py" line="364" />
             <source>Markers for review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="364" />
+            <location filename="../processing/params.py" line="365" />
             <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="365" />
+            <location filename="../processing/params.py" line="366" />
             <source>Surveyed GCPs not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="366" />
+            <location filename="../processing/params.py" line="367" />
             <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
             <translation type="unfinished" />
         </message>
@@ -999,22 +999,22 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="349" />
+            <location filename="../processing/params.py" line="350" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="396" />
+            <location filename="../processing/params.py" line="397" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="398" />
+            <location filename="../processing/params.py" line="399" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="407" />
+            <location filename="../processing/params.py" line="408" />
             <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>
@@ -1103,22 +1103,22 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="314" />
+            <location filename="../processing/params.py" line="315" />
             <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="328" />
+            <location filename="../processing/params.py" line="329" />
             <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="333" />
+            <location filename="../processing/params.py" line="334" />
             <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="337" />
+            <location filename="../processing/params.py" line="338" />
             <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>
@@ -1638,107 +1638,107 @@
     <context>
         <name>MakeTargetAlgorithm</name>
         <message>
-            <location filename="../processing/make_target.py" line="56" />
+            <location filename="../processing/make_target.py" line="57" />
             <source>Make target image</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="57" />
+            <location filename="../processing/make_target.py" line="58" />
             <source>Targets</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="62" />
+            <location filename="../processing/make_target.py" line="63" />
             <source>Renders one of the built-in GCP targets as an 8-bit grey image: to print and lay out in the field, or to use as the TEMPLATE of Detect GCP targets. The target centre is the image centre.&lt;br&gt;&lt;br&gt;Size it in pixels (SIZE_PX, MARGIN_PX), or as printed: PRINT_SIZE and PRINT_MARGIN in PRINT_UNIT (mm, cm, in) at DPI dots per inch give the pixels (e.g. 600 mm at 300 DPI: 7087 px). The DPI is written into the PNG (pHYs) or TIFF (resolution tags), so the image prints at its size.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="72" />
+            <location filename="../processing/make_target.py" line="73" />
             <source>Target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="73" />
+            <location filename="../processing/make_target.py" line="74" />
             <source>Which built-in target to draw: checkerboard (2x2, dark top-left), checkerboard_border (inside a light border), cross_square (black square, white cross), cross (white cross on dark ground), ring (bull's-eye).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="77" />
+            <location filename="../processing/make_target.py" line="78" />
             <source>Target side (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="79" />
+            <location filename="../processing/make_target.py" line="80" />
             <source>Side of the target in pixels; a print size below wins over it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="82" />
+            <location filename="../processing/make_target.py" line="83" />
             <source>Light margin (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="84" />
+            <location filename="../processing/make_target.py" line="85" />
             <source>Light margin drawn around the target on every side; a print margin below wins over it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="87" />
+            <location filename="../processing/make_target.py" line="88" />
             <source>Printed target side</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="89" />
+            <location filename="../processing/make_target.py" line="90" />
             <source>Side of the target as printed, in the print unit; with the DPI it gives the side in pixels.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="92" />
+            <location filename="../processing/make_target.py" line="93" />
             <source>Printed light margin</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="94" />
+            <location filename="../processing/make_target.py" line="95" />
             <source>Light margin as printed, in the print unit, on every side.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="96" />
+            <location filename="../processing/make_target.py" line="97" />
             <source>Print unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="97" />
+            <location filename="../processing/make_target.py" line="98" />
             <source>Unit of the print size and margin: mm, cm or in.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="99" />
+            <location filename="../processing/make_target.py" line="100" />
             <source>Print resolution (DPI)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="101" />
+            <location filename="../processing/make_target.py" line="102" />
             <source>Dots per inch of the print: turns the print size into pixels, and is written into the image.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="104" />
+            <location filename="../processing/make_target.py" line="105" />
             <source>Target image</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="105" />
+            <location filename="../processing/make_target.py" line="106" />
             <source>PNG (*.png);;TIFF (*.tif *.tiff)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="106" />
+            <location filename="../processing/make_target.py" line="107" />
             <source>The image file to write (PNG or TIFF); its folder is created when missing.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/make_target.py" line="108" />
+            <location filename="../processing/make_target.py" line="109" />
             <source>Target side written (px)</source>
             <translation type="unfinished" />
         </message>

@@ -32,7 +32,7 @@ from ..gcp_plugin.frames import (
     run_frames,
     write_frame_outputs,
 )
-from ..gcp_plugin.pipeline import export_paths
+from ..gcp_plugin.outputs import export_paths
 from ..gcp_plugin.survey import read_survey
 from .base import (
     FAST_INSERT,

@@ -22,7 +22,9 @@ from qgis.core import (
     QgsProcessingUtils,
 )
 
-from ..gcp_plugin.pipeline import DetectParams, parse_scales, run_detection, tie_to_survey, write_outputs
+from ..gcp_plugin.outputs import write_outputs
+from ..gcp_plugin.params import DetectParams, parse_scales
+from ..gcp_plugin.pipeline import run_detection, tie_to_survey
 from .base import (
     FAST_INSERT,
     NUMBER_INTEGER,

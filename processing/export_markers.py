@@ -9,7 +9,7 @@ from qgis.core import (
 )
 
 from ..gcp_plugin.audit import export_entry, library_versions, write_audit
-from ..gcp_plugin.pipeline import EXPORT_FORMATS, export_paths, write_control_exports
+from ..gcp_plugin.outputs import EXPORT_FORMATS, export_paths, write_control_exports
 from .base import (
     GcpAlgorithm,
     engine_errors,

@@ -12,6 +12,7 @@ from qgis.core import (
 )
 
 from ..gcp_plugin.atomic import atomic_open
+from ..gcp_plugin.opencv import cv2
 from ..gcp_plugin.targets import BUILTIN_TARGETS, LIGHT_LEVEL, render_target
 from .base import (
     NUMBER_DOUBLE,
@@ -109,7 +110,6 @@ class MakeTargetAlgorithm(GcpAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802 (QGIS's name)
         require_opencv()
-        import cv2  # OpenCV, the one dependency QGIS lacks: after require_opencv(), which says how to add it
 
         kind = self.enum_value(parameters, "TARGET_TYPE", context)
         unit = self.enum_value(parameters, "PRINT_UNIT", context)

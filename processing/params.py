@@ -11,8 +11,9 @@ it adds its parameters (``add_*``) and reads them back, into the engine's parame
 
 Parameter names are class constants, as in QGIS's own algorithms. Their values are frozen: users'
 models and scripts name them. Defaults come from the engine's dataclasses, never typed here: an
-algorithm names its own in ``ENGINE_DEFAULTS`` (:class:`pipeline.DetectParams` or
-:class:`frames.FramesParams`); the survey gates come from :class:`pipeline.ControlParams`.
+algorithm names its own in ``ENGINE_DEFAULTS`` (:class:`params.DetectParams` or
+:class:`frames.FramesParams`); the survey gates come from :class:`params.ControlParams` (the engine's
+``gcp_plugin/params.py``).
 
 Help texts are class attributes (``*_HELP``, and ``*_LABEL`` for a label that differs between the
 algorithms), translated at run time in the algorithm's own context, as ``HELP`` is; an algorithm
@@ -37,7 +38,7 @@ from qgis.core import (
 )
 
 from ..gcp_plugin.coded import CODED_TYPES, read_id_mapping
-from ..gcp_plugin.pipeline import ControlParams, DetectParams
+from ..gcp_plugin.params import ControlParams, DetectParams
 from ..gcp_plugin.targets import BUILTIN_TARGETS, resolve_templates
 from .base import (
     FILE_BEHAVIOR_FILE,
@@ -290,7 +291,7 @@ class SurveyParameters:
                  self.GCPS_HEIGHT_FIELD_HELP)
 
     def read_control(self, parameters, context, feedback) -> ControlParams:
-        """The survey parameters as the engine's :class:`pipeline.ControlParams`: the CSV (``gcps``, None when not
+        """The survey parameters as the engine's :class:`params.ControlParams`: the CSV (``gcps``, None when not
         given) with its CRS, or the point layer read into ``survey``; the heights; the gates where the algorithm
         has them (else the engine's defaults). The CSV and the layer exclude each other."""
         gcps = self.parameterAsFile(parameters, self.GCPS, context)

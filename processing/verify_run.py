@@ -9,7 +9,7 @@ from qgis.core import (
 
 from ..gcp_plugin.audit import verify_run
 from ..gcp_plugin.errors import VerifyError
-from ..gcp_plugin.pipeline import ControlParams
+from ..gcp_plugin.params import ControlParams
 from .base import FILE_BEHAVIOR_FILE, NUMBER_DOUBLE, GcpAlgorithm
 
 

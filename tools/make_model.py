@@ -15,7 +15,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "build", "pkgroot"))
 
-from gcp_detect.gcp_plugin.pipeline import ControlParams  # noqa: E402
+from gcp_detect.gcp_plugin.params import ControlParams  # noqa: E402
 from gcp_detect.processing.base import (  # noqa: E402
     FILE_BEHAVIOR_FILE,
     NUMBER_DOUBLE,

@@ -9,7 +9,7 @@ import pytest
 from gcp_detect.gcp_plugin import cli
 from gcp_detect.gcp_plugin.audit import verify_run
 from gcp_detect.gcp_plugin.frames import FramesParams
-from gcp_detect.gcp_plugin.pipeline import ControlParams, DetectParams
+from gcp_detect.gcp_plugin.params import ControlParams, DetectParams
 
 CLI = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "gcp_plugin", "cli.py")
 

@@ -53,7 +53,7 @@ def _engine_defaults(defaults):
     """{algorithm id: {parameter name: the engine's default}} for every parameter the engine has a default for."""
     from gcp_detect.gcp_plugin.audit import verify_run
     from gcp_detect.gcp_plugin.frames import FramesParams
-    from gcp_detect.gcp_plugin.pipeline import ControlParams, DetectParams
+    from gcp_detect.gcp_plugin.params import ControlParams, DetectParams
     from gcp_detect.gcp_plugin.report import write_report
 
     detect, frames, control = defaults(DetectParams), defaults(FramesParams), defaults(ControlParams)
@@ -207,8 +207,8 @@ def test_processing_imports_have_no_cycle():
 
 
 def test_processing_imports_are_at_the_top():
-    """A function-level import only where it must be (OpenCV, which QGIS lacks, after its probe), with its reason
-    on the line; no module imports a private name of another."""
+    """A function-level import only where it must be (the OpenCV probe of base.require_opencv), with its reason on
+    the line; no module imports a private name of another."""
     for module, text, tree in _sources():
         lines = text.splitlines()
         for node in ast.walk(tree):
