@@ -16,16 +16,15 @@ import math
 import os
 import sys
 
-import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic_ground as sg
 from gcp_detect.gcp_plugin.pipeline import DetectParams, parse_scales, run_detection
 from gcp_detect.gcp_plugin.records import VALIDATED
 from gcp_detect.gcp_plugin.synthetic import Shape
-from gcp_detect.gcp_plugin.targets import builtin_template, make_template
+from gcp_detect.gcp_plugin.targets import builtin_template
 
 sys.path.insert(0, os.path.dirname(__file__))
-from test_ordinary_ground import _templates  # noqa: E402  (the template sources a user has)
+from test_ordinary_ground import _templates, check_ground_run  # noqa: E402  (the template sources a user has, the checks)
 
 
 @pytest.mark.parametrize("kind, expected", [("checkerboard", True), ("cross_square", False), ("cross", False),
@@ -81,14 +80,4 @@ def preset(tmp_path_factory):
 def test_held_out_look_alikes_and_shadows(preset, name, seed, source):
     scene, path = preset(name, seed)
     image, scales = _templates(scene, path)[source]
-    result = run_detection([path], [make_template("target", image)], DetectParams(scales=parse_scales(scales)),
-                           hash_inputs=False)
-    truth = scene.centres
-    validated = [r for r in result.records if r.status == VALIDATED]
-    d = np.array([np.hypot(truth[:, 0] - r.pixel[0], truth[:, 1] - r.pixel[1]) for r in validated]).reshape(-1, len(truth))
-    nearest, which = d.min(axis=1), d.argmin(axis=1)
-    assert (nearest <= 3.0).all(), [validated[i].pixel for i in np.nonzero(nearest > 3.0)[0]]  # no false marker
-    found = {int(j): float(e) for j, e in zip(which, nearest)}
-    assert not [j for j in np.nonzero(~scene.shadowed)[0] if j not in found]  # every clear target
-    off = {j: round(e, 3) for j, e in found.items() if scene.shadowed[j] and e > 0.1}
-    assert not off, off  # a shadow-crossed target validated only with a good centre
+    check_ground_run(scene, path, image, scales)

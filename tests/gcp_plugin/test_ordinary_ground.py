@@ -59,6 +59,13 @@ def _scales(scene, mid):
 def test_ordinary_ground_validates_every_clear_target_and_nothing_false(rendered, name, source):
     scene, path = rendered(name)
     image, scales = _templates(scene, path)[source]
+    check_ground_run(scene, path, image, scales)
+
+
+def check_ground_run(scene, path, image, scales) -> None:
+    """Run the engine on one rendered scene with one template and check what the issue asks: no false
+    marker, one marker per target, every clear target validated within 0.05 px RMSE, a shadow-crossed
+    target validated only with its centre within 0.1 px."""
     result = run_detection([path], [make_template("target", image)], DetectParams(scales=parse_scales(scales)),
                            hash_inputs=False)
     truth = scene.centres
@@ -73,5 +80,5 @@ def test_ordinary_ground_validates_every_clear_target_and_nothing_false(rendered
     assert not missing, [(j, round(float(scene.targets[j].size), 1)) for j in missing]
     errors = np.array([found[j] for j in np.nonzero(clear)[0]])
     assert math.sqrt(float(np.mean(errors ** 2))) <= 0.05
-    off = {j: e for j, e in found.items() if scene.shadowed[j] and e > 0.1}
+    off = {j: round(e, 3) for j, e in found.items() if scene.shadowed[j] and e > 0.1}
     assert not off, off  # a shadow-crossed target validated only with a good centre
