@@ -1,9 +1,12 @@
-"""The engine's exception hierarchy.
+"""The engine's exception hierarchy, and the warnings a run collects.
 
 Every error the engine raises on purpose derives from :class:`GcpError` and carries a
 one-line message that names the input and the problem. The CLI turns these into exit
 code 2 and one line on stderr; the Processing algorithms into ``QgsProcessingException``.
 """
+
+import logging
+from typing import Callable, List, Optional
 
 
 class GcpError(Exception):
@@ -36,3 +39,16 @@ class VerifyError(GcpError):
 
 class Cancelled(GcpError):
     """The run was cancelled by the caller."""
+
+
+def warning_sink(warnings: List[str], logger: logging.Logger, on_warning: Optional[Callable[[str], None]] = None):
+    """``warn(message)`` for a run: kept in ``warnings`` (the audit's), logged, and handed to the
+    caller's ``on_warning`` (the Processing feedback, the CLI) when there is one."""
+
+    def warn(message: str) -> None:
+        warnings.append(message)
+        logger.warning(message)
+        if on_warning is not None:
+            on_warning(message)
+
+    return warn

@@ -19,7 +19,7 @@ import numpy as np
 
 from .associate import associate
 from .coded import dictionary, gcp_name
-from .errors import Cancelled, CrsError, GcpError, InputError
+from .errors import Cancelled, CrsError, GcpError, InputError, warning_sink
 from .executor import pool_kind, task_pool
 from .gate import Aoi, apply_gate
 from .georef import Georef, TransformerCache, build_georef, crs_label, mixed_crs_warning, parse_crs
@@ -237,12 +237,7 @@ def run_detection(
                 f"target CRS {params.target_crs} is geographic (degrees); choose a projected CRS such as a UTM zone"
             )
     warnings: List[str] = []
-
-    def warn(message: str) -> None:
-        warnings.append(message)
-        log.warning(message)
-        if on_warning is not None:
-            on_warning(message)
+    warn = warning_sink(warnings, log, on_warning)
 
     def fail(report: dict, message: str) -> None:
         # A failed input is reported once, in ``inputs``; the caller shows it as an error. It is

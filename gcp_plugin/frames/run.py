@@ -12,7 +12,7 @@ import numpy as np
 from ..camera import list_frames, perturbation_shifts, place_pose, read_pose, window_radii
 from ..coded import dictionary
 from ..decode import frame_grey
-from ..errors import Cancelled, InputError, TemplateError
+from ..errors import Cancelled, InputError, TemplateError, warning_sink
 from ..executor import task_pool
 from ..georef import TransformerCache, crs_label, parse_crs
 from ..match import suppress, symmetry_order
@@ -167,12 +167,7 @@ def run_frames(
     moved = survey_to_crs(survey, local, TransformerCache())
     heights = [p.z for p in moved.points if p.z is not None]
     warnings: List[str] = []
-
-    def warn(message: str) -> None:
-        warnings.append(message)
-        log.warning(message)
-        if on_warning is not None:
-            on_warning(message)
+    warn = warning_sink(warnings, log, on_warning)
 
     ground_z = float(np.median(heights)) if heights else 0.0
     surveyed_in = parse_crs(survey.crs)
