@@ -56,7 +56,7 @@ def opencv_corner_to_centre(col, row, width, height):
 
 
 @lru_cache(maxsize=512)
-def _disc(size: int) -> np.ndarray:
+def disc_mask(size: int) -> np.ndarray:
     """The disc inscribed in a ``size`` px square (read-only: shared between calls)."""
     c = size / 2.0
     yy, xx = np.mgrid[0:size, 0:size] + 0.5
@@ -97,7 +97,7 @@ def disc_kernel(image: np.ndarray, size: int, angle_deg: float, stretch: float =
     mat[0, 2] += size / 2.0 - w / 2.0
     mat[1, 2] += size / 2.0 - h / 2.0
     k = cv2.warpAffine(src, mat, (size, size), flags=cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-    disc = _disc(size)
+    disc = disc_mask(size)
     k = k.astype(np.float64)
     k = np.where(disc, k - k[disc].mean(), 0.0)
     norm = float(np.linalg.norm(k))
@@ -200,7 +200,7 @@ class Bank:
 
 def make_bank(image: np.ndarray, size: int, order: int, rotation: bool) -> Bank:
     angles = angle_grid(order, size, rotation)
-    disc = _disc(size)
+    disc = disc_mask(size)
     copies = np.array([disc_kernel(image, size, a)[0][disc].astype(np.float64) for a in angles])
     if len(angles) == 1:
         vecs, coeffs = copies, np.ones((1, 1))

@@ -18,6 +18,8 @@ from typing import Optional
 
 import numpy as np
 
+from .match import SCALE_TIE, Candidate, disc_kernel, disc_mask, local_norm
+
 
 @dataclass
 class Refined:
@@ -575,8 +577,6 @@ def verify(grey: np.ndarray, plan, cand, search_px: float, min_score: float = -1
     does not lie inside ``grey`` (a neighbouring tile holds the target whole), or when the best scale
     scores below ``min_score - VERIFY_REJECT_MARGIN``.
     """
-    from .match import SCALE_TIE, Candidate
-
     template = plan.templates[cand.template].image
     base = float(min(template.shape))
     full = base * cand.scale  # expected disc diameter at full resolution, px
@@ -710,8 +710,6 @@ def edge_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footp
     that texture shares with many patterns."""
     import cv2
 
-    from .match import _disc
-
     size = max(8, int(round(footprint)))
     sigma = max(EDGE_SIGMA, footprint / 40.0)
     h, w = grey.shape
@@ -723,7 +721,7 @@ def edge_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footp
     side = size + 2 * pad
     patch = _square_about(grey, x, y, side)
     kern = _posed(template, footprint, angle, side, cv2.BORDER_REPLICATE)
-    disc = _disc(size)
+    disc = disc_mask(size)
     a = _band_pass(patch, sigma)[pad:pad + size, pad:pad + size][disc]
     b = _band_pass(kern, sigma)[pad:pad + size, pad:pad + size][disc]
     return _ncc(a, b)
@@ -865,14 +863,12 @@ def growth_cost(template: np.ndarray, factor: float) -> float:
     the template drawn ``factor`` times larger, measured with the template."""
     import cv2
 
-    from .match import _disc
-
     side = int(round(GROWTH_PX))
     image = np.asarray(template, dtype=np.float32)
     # both drawn the same way and blurred alike, so that only the pattern's change is measured
     drawn, grown = (cv2.GaussianBlur(_posed(image, GROWTH_PX * f, 0.0, side, cv2.BORDER_REPLICATE), (0, 0), 1.0)
                     for f in (1.0, factor))
-    disc = _disc(side)
+    disc = disc_mask(side)
     score = _ncc(grown[disc], drawn[disc])
     return 1.0 if score is None else min(1.0, max(0.0, 1.0 - score))
 
@@ -891,8 +887,6 @@ def self_similar(template: np.ndarray) -> bool:
 def _kernel(template: np.ndarray, size: int, angle: float, stretch: float) -> np.ndarray:
     """The template at ``angle``, ``size`` px across its disc, scaled by ``stretch`` inside it (so a
     scale between two integer sizes is matched exactly)."""
-    from .match import disc_kernel
-
     if abs(stretch - 1.0) < 1e-3:
         return disc_kernel(template, size, angle)[0]
     return disc_kernel(template, size, angle, stretch)[0]
@@ -905,9 +899,7 @@ def _ccorr(patch: np.ndarray, kern: np.ndarray) -> np.ndarray:
 
 
 def _local_norm(patch: np.ndarray, size: int) -> np.ndarray:
-    from .match import _disc, local_norm
-
-    return local_norm(patch, _disc(size))
+    return local_norm(patch, disc_mask(size))
 
 
 def _parabola(vals, k: int) -> float:
@@ -996,8 +988,6 @@ def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
     """Sub-pixel centre and its uncertainty, in place: symmetric targets by their centre of
     symmetry (with ``shadows``, fitted with a shadow edge when one breaks the symmetry), others by
     a least-squares fit of the matched template."""
-    from .match import disc_kernel
-
     if plan.point_symmetric(cand.template):
         res = symmetric_centre(grey, cand.x, cand.y, 0.35 * cand.footprint)
         # a plain fit that did not converge (a shadow pulls it away) leaves the shadow fit to start at the match
