@@ -16,7 +16,6 @@ from .report import write_report
 EXPORT_FORMATS = ("odm", "metashape", "pix4d", "points")
 
 
-
 def parse_exports(text: Optional[str], allowed: Sequence[str] = EXPORT_FORMATS, what: str = "export") -> Tuple[str, ...]:
     """'odm,metashape' -> ('odm', 'metashape'); names are checked against ``allowed``."""
     names = tuple(dict.fromkeys(v.strip().lower() for v in (text or "").split(",") if v.strip()))
@@ -24,7 +23,6 @@ def parse_exports(text: Optional[str], allowed: Sequence[str] = EXPORT_FORMATS, 
     if unknown:
         raise InputError(f"unknown {what} format(s) {', '.join(unknown)}; choose from {', '.join(allowed)}")
     return names
-
 
 
 def export_paths(out_dir: str, project_id: str, fmt: str) -> Dict[str, str]:
@@ -38,7 +36,6 @@ def export_paths(out_dir: str, project_id: str, fmt: str) -> Dict[str, str]:
         "points": {"points": f"{project_id}.points"},
     }[fmt]
     return {k: os.path.join(out_dir, v) for k, v in names.items()}
-
 
 
 def write_control_exports(association, fmt: str, paths: Dict[str, str], height_kind: Optional[str] = None) -> list:
@@ -62,9 +59,7 @@ def write_control_exports(association, fmt: str, paths: Dict[str, str], height_k
     return [("points", ex.write_qgis_points(paths["points"], matches, crs))]
 
 
-
 PROJECT_ID = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]{0,99}$")
-
 
 
 def check_project_id(project_id: str) -> str:
@@ -75,7 +70,6 @@ def check_project_id(project_id: str) -> str:
     return project_id
 
 
-
 def output_paths(out_dir: str, project_id: str) -> Dict[str, str]:
     check_project_id(project_id)
     return {
@@ -83,7 +77,6 @@ def output_paths(out_dir: str, project_id: str) -> Dict[str, str]:
         "csv": os.path.join(out_dir, f"{project_id}_gcp_export.csv"),
         "review": os.path.join(out_dir, f"{project_id}_gcp_review.csv"),
     }
-
 
 
 def write_outputs(
@@ -103,7 +96,6 @@ def write_outputs(
     with atomic_group():  # all or nothing: when one output fails, every previous output is put back
         return _write_outputs(result, project_id, audit_path, csv_path, review_path, extra_versions,
                               control_exports, report_path, on_warning)
-
 
 
 def _write_outputs(result, project_id, audit_path, csv_path, review_path, extra_versions, control_exports,

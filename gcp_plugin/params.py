@@ -48,7 +48,6 @@ class DetectParams:
         return d
 
 
-
 def parse_scales(text: str) -> Tuple[float, ...]:
     """'1.0,0.75,0.5' -> (1.0, 0.75, 0.5); a range 'MIN:MAX' -> geometric steps from MIN to MAX."""
     text = str(text).strip()
@@ -68,7 +67,6 @@ def parse_scales(text: str) -> Tuple[float, ...]:
     if not values:
         raise InputError("scales must list at least one scale, e.g. 1.0,0.75,0.5")
     return values
-
 
 
 @dataclass

@@ -45,9 +45,7 @@ from .targets import Template
 log = logging.getLogger("gcp_plugin")
 
 
-
 Progress = Callable[..., None]
-
 
 
 @dataclass
@@ -70,7 +68,6 @@ class RunResult:
         return [r for r in self.records if r.status != VALIDATED]
 
 
-
 @dataclass
 class _FileJob:
     path: str
@@ -82,9 +79,7 @@ class _FileJob:
     factor: int = 1  # overview factor of the coarse search (1: full-resolution reads)
 
 
-
 CANCEL_POLL_S = 0.2  # how often a run waiting for its tiles looks at the caller's cancel request
-
 
 
 def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, cancelled, warn) -> List[Candidate]:
@@ -110,15 +105,14 @@ def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, ca
             fut.add_done_callback(finished.put)
         try:
             for _ in range(len(futures)):
-                while True:
+                fut = None
+                while fut is None:
                     try:
                         fut = finished.get(timeout=CANCEL_POLL_S)
-                        break
                     except queue.Empty:
-                        if cancelled is not None and cancelled():
-                            raise Cancelled("cancelled") from None
-                if cancelled is not None and cancelled():
-                    raise Cancelled("cancelled")
+                        pass
+                    if cancelled is not None and cancelled():
+                        raise Cancelled("cancelled")
                 results[futures[fut].index] = fut.result()
                 tick()
         except BrokenExecutor as exc:
@@ -154,7 +148,6 @@ def _search_file(job: _FileJob, plan: SearchPlan, params: DetectParams, tick, ca
     return suppress(merged)
 
 
-
 def _records(job: _FileJob, cands: List[Candidate], plan: Optional[SearchPlan], params: DetectParams,
              georef: Optional[Georef], aoi: Optional[Aoi], cache) -> List[Detection]:
     recs = []
@@ -185,7 +178,6 @@ def _records(job: _FileJob, cands: List[Candidate], plan: Optional[SearchPlan], 
     return recs
 
 
-
 def _metric_plan(job: _FileJob, templates: Sequence[Template], params: DetectParams, georef: Optional[Georef]) -> SearchPlan:
     """The search plan of one raster when target sizes are given in metres (GSD from the raster)."""
     if georef is None:
@@ -196,7 +188,6 @@ def _metric_plan(job: _FileJob, templates: Sequence[Template], params: DetectPar
     job.report["gsd_m"] = gsd
     factors = [t.size_m / gsd / float(min(t.image.shape)) if t.size_m else 1.0 for t in templates]
     return build_plan(templates, params.scales, params.rotation, factors)
-
 
 
 def run_detection(
@@ -342,7 +333,6 @@ def run_detection(
         entry["support"] = note
     parameters["aoi"] = aoi.source if aoi is not None else None
     return RunResult(records, inputs, warnings, parameters, proj_dir, target_label)
-
 
 
 def tie_to_survey(result: RunResult, control: ControlParams) -> None:

@@ -43,11 +43,9 @@ def search_margin(footprint: float) -> float:
     return max(2.0, 1.5 * footprint / COARSE_KERNEL)
 
 
-
 def needed_overlap(footprint: float) -> int:
     """Overlap that holds a target of ``footprint`` px and its verification window whole."""
     return int(math.ceil(2 * verify_reach(footprint, search_margin(footprint)) + 2))
-
 
 
 DEFAULT_OVERLAP = 256  # coded targets (their size is not known before decoding)
@@ -55,7 +53,6 @@ DEFAULT_OVERLAP = 256  # coded targets (their size is not known before decoding)
 
 DEFAULT_OVERLAP = 256  # coded targets (their size is not known before decoding)
 MIN_OVERLAP = 64  # the automatic overlap of template searches: what the largest template needs, at least this
-
 
 
 def tiling(params: DetectParams, plan: SearchPlan) -> Tuple[int, int]:
@@ -75,7 +72,6 @@ def tiling(params: DetectParams, plan: SearchPlan) -> Tuple[int, int]:
     return params.chunk_size, params.overlap
 
 
-
 def coded_tile(grey, valid, params: DetectParams):
     """Coded markers of one tile as candidates in tile coordinates (their IDs decoded)."""
 
@@ -92,7 +88,6 @@ def coded_tile(grey, valid, params: DetectParams):
         cands.append(Candidate(m.x, m.y, fit_score(grey, m, params.coded), None, angle, -1, 1.5 * m.side_px,
                                float(box) / area, sigma_px=m.sigma_px, marker_id=m.marker_id))
     return suppress(cands), len(cands)
-
 
 
 def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, cancelled=None):
@@ -114,7 +109,6 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
     return suppress(hits), raw
 
 
-
 # A shadow fit is tried only for hits whose edges are there: a shadow edge costs some of the edge
 # score (it adds an edge of its own), so the bar sits below gate.MIN_EDGE_SCORE.
 SHADOW_EDGE = 0.6
@@ -122,7 +116,6 @@ SHADOW_EDGE = 0.6
 
 SHADOW_EDGE = 0.6
 SHADOW_SCORE_MARGIN = 0.1
-
 
 
 def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams) -> Optional[Candidate]:
@@ -186,7 +179,6 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     return hit
 
 
-
 GROW_STEP, GROW_MAX = 1.08, 3.0  # growth of self-similar matches: steps, and how far at most
 
 
@@ -195,12 +187,10 @@ GROW_STEP, GROW_MAX = 1.08, 3.0  # growth of self-similar matches: steps, and ho
 GROW_TIE_PX = 0.5
 
 
-
 # A step of _extend may cost this much of the best score, far less than verification's SCALE_TIE:
 # a ring of plate or ground beyond a checker costs it 0.005-0.01 per 8 % step, so only a pattern
 # that truly goes on (a bowtie matched at 0.8 of its size keeps 0.999) is carried further.
 EXTEND_TIE = 0.003
-
 
 
 def _extend(grey, template, hit: Candidate, largest: float) -> bool:
@@ -222,7 +212,6 @@ def _extend(grey, template, hit: Candidate, largest: float) -> bool:
         return False
     hit.scale, hit.footprint = hit.scale * footprint / hit.footprint, footprint
     return True
-
 
 
 def _grow(grey, template, mask, hit: Candidate) -> None:
@@ -250,7 +239,6 @@ def _grow(grey, template, mask, hit: Candidate) -> None:
             return
 
 
-
 def _valid_share(valid: np.ndarray, x: float, y: float, footprint: float) -> float:
     """Share of valid pixels in the square of side ``footprint`` centred on (x, y)."""
     h, w = valid.shape
@@ -260,7 +248,6 @@ def _valid_share(valid: np.ndarray, x: float, y: float, footprint: float) -> flo
     if x1 <= x0 or y1 <= y0:
         return 0.0
     return float(valid[y0:y1, x0:x1].mean())
-
 
 
 def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectParams, cancelled=None,

@@ -29,10 +29,8 @@ def fit_similarity(src: np.ndarray, dst: np.ndarray) -> np.ndarray:
     return np.hstack([m, t[:, None]])
 
 
-
 def _apply(model: np.ndarray, pts: np.ndarray) -> np.ndarray:
     return pts @ model[:, :2].T + model[:, 2]
-
 
 
 def similarity_bound(uv: np.ndarray, shifts: np.ndarray) -> np.ndarray:
@@ -48,7 +46,6 @@ def similarity_bound(uv: np.ndarray, shifts: np.ndarray) -> np.ndarray:
     return np.sqrt(out)
 
 
-
 def _assign(pred: np.ndarray, tol: np.ndarray, cxy: np.ndarray, allowed: np.ndarray):
     """One-to-one assignment of predictions to candidates within tolerances: ({gcp: cand}, cost)."""
     d = np.hypot(pred[:, None, 0] - cxy[None, :, 0], pred[:, None, 1] - cxy[None, :, 1]) / tol[:, None]
@@ -61,9 +58,7 @@ def _assign(pred: np.ndarray, tol: np.ndarray, cxy: np.ndarray, allowed: np.ndar
     return pairs, float(sum(d[i, j] ** 2 for i, j in pairs.items()))
 
 
-
 MAX_PAIRS = 40
-
 
 
 def _leave_one_out(assign: Dict[int, int], uv: np.ndarray, cxy: np.ndarray, sim_tol: np.ndarray, reason: str,
@@ -86,7 +81,6 @@ def _leave_one_out(assign: Dict[int, int], uv: np.ndarray, cxy: np.ndarray, sim_
         reasons.setdefault(assign.pop(keys[worst]), []).append(reason)
 
 
-
 def _fit_summary(assign: Dict[int, int], uv: np.ndarray, cxy: np.ndarray, fit: dict) -> np.ndarray:
     """The similarity of the tied predictions to their detections (the fit summary, in place)."""
     keys = sorted(assign)
@@ -99,7 +93,6 @@ def _fit_summary(assign: Dict[int, int], uv: np.ndarray, cxy: np.ndarray, fit: d
                rotation_deg=float(math.degrees(math.atan2(model[1, 0], model[0, 0]))),
                shift_px=[float(v) for v in (dst - src).mean(axis=0)])
     return model
-
 
 
 def associate_coded(names: Sequence[str], idx: np.ndarray, uv: np.ndarray, radii: np.ndarray, shifts: np.ndarray,
@@ -149,7 +142,6 @@ def associate_coded(names: Sequence[str], idx: np.ndarray, uv: np.ndarray, radii
     _leave_one_out(assign, sub, cxy, sim_tol, "code_far_from_survey", reasons)
     _fit_summary(assign, sub, cxy, fit)
     return assign, reasons, fit, named
-
 
 
 def associate_frame(uv: np.ndarray, radii: np.ndarray, shifts: np.ndarray, tol0: Sequence[float], cands: list,

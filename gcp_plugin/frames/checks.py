@@ -23,7 +23,6 @@ def _ground_angle(cam, det: Detection, z: float) -> Optional[float]:
     return math.degrees(math.atan2(g[1, 1] - g[0, 1], g[1, 0] - g[0, 0]))
 
 
-
 def cross_frame_check(outcomes: Sequence[FrameOutcome], orders: Dict[str, int], yaw_tol_deg: float,
                       size_tol: float = 0.15) -> None:
     """Mark observations whose target differs in ground orientation or ground size from what the
@@ -79,7 +78,6 @@ def cross_frame_check(outcomes: Sequence[FrameOutcome], orders: Dict[str, int], 
         set_reasons(d, list(d.reasons) + ["inconsistent_across_frames"])
 
 
-
 def unconfirmed_check(outcomes: Sequence[FrameOutcome]) -> None:
     """Send to review (``unconfirmed_observation``) an observation that nothing checks: the only
     untroubled observation of its GCP in the whole run, in a frame where it is the only untroubled
@@ -96,7 +94,6 @@ def unconfirmed_check(outcomes: Sequence[FrameOutcome]) -> None:
     lone = [d for o, d in clean if per_gcp[d.gcp_name] == 1 and per_frame[o.index] == 1]
     for d in lone:
         set_reasons(d, list(d.reasons) + ["unconfirmed_observation"])
-
 
 
 def _disagreeing(values: Sequence[Tuple[int, float, float]], clean: Sequence[bool], dist, tol: float) -> List[int]:

@@ -17,7 +17,6 @@ from .model import FrameContext
 _LOCAL = threading.local()
 
 
-
 def to_local(crs_wkt: str):
     cache = getattr(_LOCAL, "transformers", None)
     if cache is None:
@@ -27,7 +26,6 @@ def to_local(crs_wkt: str):
         ensure_proj_data()
         cache[crs_wkt] = Transformer.from_crs(CRS.from_epsg(4326), CRS.from_wkt(crs_wkt), always_xy=True)
     return cache[crs_wkt]
-
 
 
 def ground_jacobian(cam, xyz: np.ndarray, step_m: float = 0.05) -> np.ndarray:
@@ -43,7 +41,6 @@ def ground_jacobian(cam, xyz: np.ndarray, step_m: float = 0.05) -> np.ndarray:
     return jac
 
 
-
 def ground_scale(cam, xyz: np.ndarray) -> np.ndarray:
     """Per point, pixels per metre of a flat (horizontal) target there: the square root of the
     area scale of the ground-to-image mapping (a target seen obliquely is compressed along the
@@ -52,7 +49,6 @@ def ground_scale(cam, xyz: np.ndarray) -> np.ndarray:
     jac = ground_jacobian(cam, xyz)
     det = np.abs(jac[:, 0, 0] * jac[:, 1, 1] - jac[:, 0, 1] * jac[:, 1, 0])
     return np.sqrt(det)
-
 
 
 def oblique_slack(cam, xyz) -> Tuple[float, float]:
@@ -69,7 +65,6 @@ def oblique_slack(cam, xyz) -> Tuple[float, float]:
     return 0.5 * math.log(1.0 / c), 45.0 - math.degrees(math.atan(c))
 
 
-
 def size_range(expected: float, depth: float, unc: PoseUncertainty) -> Tuple[float, float]:
     """Smallest and largest target side (px) the height and focal uncertainties allow."""
     f = unc.focal_pct / 100.0
@@ -78,13 +73,11 @@ def size_range(expected: float, depth: float, unc: PoseUncertainty) -> Tuple[flo
     return lo * 0.97, hi * 1.03
 
 
-
 def target_size(ctx: FrameContext) -> Optional[float]:
     if ctx.params.target_size_m:
         return float(ctx.params.target_size_m)
     sizes = [t.size_m for t in ctx.templates if t.size_m]
     return float(max(sizes)) if sizes else None
-
 
 
 def local_crs_for(survey, wanted: Optional[str] = None):

@@ -15,7 +15,6 @@ from ..records import REASONS, REVIEW, VALIDATED, Detection
 FRAME_EXPORTS = ("odm", "metashape", "pix4d")
 
 
-
 @dataclass
 class FramesParams:
     """Parameters of a frames run. Sizes in metres, angles in degrees."""
@@ -65,7 +64,6 @@ class FramesParams:
         return d
 
 
-
 @dataclass(frozen=True)
 class FrameContext:
     """Everything a frame job needs, as plain picklable data (a Dask worker gets a copy)."""
@@ -76,7 +74,6 @@ class FrameContext:
     ground_z: float
     templates: tuple
     params: FramesParams
-
 
 
 @dataclass
@@ -106,7 +103,6 @@ class FrameOutcome:
             "observations": len(self.observations), "unassigned": len(self.unassigned),
             "searched_px": self.searched_px, "decoded": self.decoded,
         }
-
 
 
 @dataclass
@@ -164,12 +160,10 @@ class FramesResult:
                            height_kind=self.local_survey.height_kind)
 
 
-
 def chip_key(d: Detection) -> tuple:
     """What a chip is filed under: the frame and the detected pixel (one detection per place and
     frame), so that it follows its detection's data, not one Python object (a copy keeps its chip)."""
     return (d.file, float(d.pixel[0]), float(d.pixel[1]))
-
 
 
 def chip_name(d: Detection) -> str:
@@ -180,9 +174,7 @@ def chip_name(d: Detection) -> str:
     return f"{safe}_{int(round(d.pixel[0]))}_{int(round(d.pixel[1]))}.png"
 
 
-
 _ORDER = {code: i for i, code in enumerate(REASONS)}
-
 
 
 def set_reasons(d: Detection, codes: Sequence[str]) -> None:

@@ -26,7 +26,6 @@ def _chip(grey: np.ndarray, x: float, y: float, size: int) -> bytes:
     return buf.tobytes() if ok else b""
 
 
-
 def gate_reasons(c, min_threshold: float) -> List[str]:
     reasons = []
     if weak(c.score, c.sigma_px, c.symmetry, c.edge, min_threshold, c.shadow, c.extent, c.continuation,
@@ -35,7 +34,6 @@ def gate_reasons(c, min_threshold: float) -> List[str]:
     if c.ambiguous:
         reasons.append("ambiguous")
     return reasons
-
 
 
 def frame_records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, cands, assign, reasons, grey,

@@ -27,11 +27,9 @@ def frame_output_paths(out_dir: str, project_id: str) -> Dict[str, str]:
     }
 
 
-
 def parse_frame_exports(text: Optional[str]) -> Tuple[str, ...]:
     """'odm,pix4d' -> ('odm', 'pix4d'): the export formats of raw frames (no QGIS .points)."""
     return parse_exports(text, FRAME_EXPORTS, "frame export")
-
 
 
 def export_refusal(result: FramesResult, project_id: str, fmt: str) -> Optional[str]:
@@ -49,7 +47,6 @@ def export_refusal(result: FramesResult, project_id: str, fmt: str) -> Optional[
     except (InputError, OutputError) as exc:
         return str(exc)
     return None
-
 
 
 def write_frame_outputs(result: FramesResult, out_dir: str, project_id: str, formats: Sequence[str] = (),
@@ -95,7 +92,6 @@ def write_frame_outputs(result: FramesResult, out_dir: str, project_id: str, for
     return doc
 
 
-
 def _swap_chips(staging: str, final: str, keep: bool) -> Optional[str]:
     """Put the new chips folder ``staging`` in place of ``final`` (none when ``keep`` is False);
     returns where the previous folder was moved (to be removed once the outputs are committed)."""
@@ -117,7 +113,6 @@ def _swap_chips(staging: str, final: str, keep: bool) -> Optional[str]:
                 os.rename(old, final)
         raise OutputError(f"{final}: the chips folder cannot be written ({exc.strerror})") from None
     return old
-
 
 
 def _write_frame_outputs(result, out_dir, project_id, formats, refused, staging, extra_versions, on_warning) -> dict:

@@ -30,14 +30,12 @@ from .windows import Searcher, merge_rects, progressive_search, window_rect
 log = logging.getLogger("gcp_plugin")
 
 
-
 def frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
     """Predict, search and associate one frame. A plain function of plain inputs (thread or Dask worker)."""
     try:
         return _frame_job(index, path, ctx)
     except (InputError, TemplateError) as exc:
         return FrameOutcome(index, path, "skipped", str(exc))
-
 
 
 def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
@@ -107,7 +105,6 @@ def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
     return out
 
 
-
 def repeated_names(paths: Sequence[str]) -> Dict[int, str]:
     """{index: reason} of the frames whose file name repeats an earlier one's (case ignored).
 
@@ -124,7 +121,6 @@ def repeated_names(paths: Sequence[str]) -> Dict[int, str]:
         else:
             first[key] = p
     return out
-
 
 
 def run_frames(

@@ -27,13 +27,11 @@ _PLANS_LOCK = threading.Lock()
 SIZE_STEP = 1.02  # expected sizes are rounded to 2 % steps, so windows share search plans
 
 
-
 def _size_keys(lo_px: float, hi_px: float) -> Tuple[int, int]:
     """The 2 % steps (powers of SIZE_STEP) that hold target sides lo_px to hi_px."""
     lo_k = int(math.floor(math.log(max(lo_px, 1.0)) / math.log(SIZE_STEP)))
     hi_k = int(math.ceil(math.log(max(hi_px, lo_px, 1.0)) / math.log(SIZE_STEP)))
     return lo_k, hi_k
-
 
 
 def _plan(templates, lo_px: float, hi_px: float, rotation: bool):
@@ -54,22 +52,18 @@ def _plan(templates, lo_px: float, hi_px: float, rotation: bool):
     return plan
 
 
-
 def window_rect(cx: float, cy: float, half: float, w: int, h: int) -> Optional[Tuple[int, int, int, int]]:
     x0, y0 = int(max(0, math.floor(cx - half))), int(max(0, math.floor(cy - half)))
     x1, y1 = int(min(w, math.ceil(cx + half))), int(min(h, math.ceil(cy + half)))
     return (x0, y0, x1, y1) if x1 - x0 >= 8 and y1 - y0 >= 8 else None
 
 
-
 def _contains(a, b) -> bool:
     return a[0] <= b[0] and a[1] <= b[1] and a[2] >= b[2] and a[3] >= b[3]
 
 
-
 def _area(r) -> int:
     return (r[2] - r[0]) * (r[3] - r[1])
-
 
 
 def merge_rects(items: List[Tuple[Tuple[int, int, int, int], float, float]]):
@@ -90,7 +84,6 @@ def merge_rects(items: List[Tuple[Tuple[int, int, int, int], float, float]]):
             if merged:
                 break
     return items
-
 
 
 class Searcher:
@@ -138,7 +131,6 @@ class Searcher:
         self.pixels += _area(rect)
 
 
-
 FIT_SIGMA_PX = 2.0  # a detection's error plus what the pinhole model leaves out (distortion, relief), px
 
 
@@ -148,7 +140,6 @@ FIT_K = 1.5  # window radius: this many times the predicted spread, plus the GCP
 
 FIT_K = 1.5  # window radius: this many times the predicted spread, plus the GCP's base tolerance
 FIT_MIN_RADIUS_PX = 8.0
-
 
 
 def progressive_search(searcher: "Searcher", placed, unc, xyz, uv, radii, order, ranges, sizes, tol0, full, pad, w, h) -> bool:
