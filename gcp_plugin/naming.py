@@ -24,14 +24,16 @@ detections to GCP names from the shape of the point pattern alone:
    similarities) must explain 3 or more. Any refined fit with 3 or more matches that conflicts with
    it (another name for one of its detections, or one of its names on another detection) and does
    not explain ``min_lead`` fewer detections nor have an RMS over ``residual_ratio`` times the
-   best's makes the best not unique: every detection is ``ambiguous_match``, with the names the
-   fits give it. Two survey points within tolerance of one detection, or a left-out detection
-   within ``rival_factor`` tolerances of a named point, make those ``ambiguous_match`` too.
+   best's is a rival: every detection a rival names otherwise (another point for it, or its point to
+   another detection) is ``ambiguous_match``, with the names the fits give it; the detections every
+   rival agrees on keep their names (a loose survey lets two close points swap, not the others).
+   Two survey points within tolerance of one detection, or a left-out detection within
+   ``rival_factor`` tolerances of a named point, make those ``ambiguous_match`` too.
 5. **Chance.** :func:`chance_fits` counts the fits expected by chance as good as the best (a
    contrario: the hypotheses tried, the matches beyond the 2 (4 for a homography) that fix the fit,
-   each within the fit's largest residual, from the density of the mapped survey there,
-   :func:`chance_p`). Over ``max_nfa`` nothing is named (``not_enough_geometry``, the best fit's
-   names as candidates).
+   each as close as its own residual, from the density of the mapped survey there,
+   :func:`chance_ps`, :func:`product_tail`). Over ``max_nfa`` nothing is named
+   (``not_enough_geometry``, the best fit's names as candidates).
 6. **Each name.** A name that the fit of the others (leave one out) misses by more than
    ``loo_factor`` times their RMS is ``frame_fit_outlier``.
 
@@ -96,7 +98,7 @@ class NamingParams:
     rival_factor: float = 2.0  # a left-out detection this many final tolerances from a named point contests it
     loo_factor: float = 4.0  # a name the others' fit misses by this many times their RMS is frame_fit_outlier
     nfa_floor_px: float = 3.0  # chance fits counted within the best fit's largest residual, at least this
-    density_frac: float = 0.1  # chance_p looks at the mapped survey within this fraction of the diagonal
+    density_frac: float = 0.1  # chance_ps looks at the mapped survey within this fraction of the diagonal
 
 
 @dataclass
@@ -231,30 +233,64 @@ def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fi
     return _Fit(kind, h, new, res, rms, amb, _scale(sim))
 
 
+def _disputed(best: Dict[int, int], rivals: Sequence["_Fit"]) -> set:
+    """The detections of ``best`` that a rival names otherwise: it gives the detection another point,
+    or gives the detection's point to another detection. The others keep their names: every fit
+    about as good agrees on them (a loose survey lets two close points swap, not the whole frame)."""
+    out = set()
+    for f in rivals:
+        owner = {k: li for li, k in f.pairs.items()}
+        for li, k in best.items():
+            if f.pairs.get(li, k) != k or owner.get(k, li) != li:
+                out.add(li)
+    return out
+
+
 def _conflicts(a: Dict[int, int], b: Dict[int, int]) -> bool:
     inv = {k: i for i, k in a.items()}
     return any((i in a and a[i] != k) or (k in inv and inv[k] != i) for i, k in b.items())
 
 
-def chance_p(mapped: np.ndarray, matched: Sequence[int], radius: float, reach: float) -> float:
-    """Probability that a detection falls within ``radius`` of a mapped survey point by chance, from the
-    density of the mapped points where the fit matched: around each matched point ``k``, the other
-    mapped points within ``reach`` (plus one) share a disc of that radius; the densest place counts.
-    A fit that squeezes the survey into a corner of the image is dense there and gets no credit for it."""
-    worst = 0.0
-    for k in matched:
+def chance_ps(mapped: np.ndarray, matched: Sequence[int], radii: Sequence[float], reach: float) -> np.ndarray:
+    """Per matched point ``matched[i]``, the probability that a detection falls within ``radii[i]`` of it
+    by chance, from the density of the mapped survey around it: the other mapped points within
+    ``reach`` (plus one) share a disc of that radius. A fit that squeezes the survey into a corner of
+    the image is dense there and gets no credit for it."""
+    out = np.ones(len(matched))
+    for i, k in enumerate(matched):
         near = int((np.hypot(*(mapped - mapped[k]).T) <= reach).sum()) - 1
-        worst = max(worst, (near + 1) * radius * radius / (reach * reach))
-    return min(1.0, worst)
+        out[i] = min(1.0, (near + 1) * radii[i] * radii[i] / (reach * reach))
+    return out
 
 
-def chance_fits(hypotheses: int, n: int, k: int, p: float, free: int = 2) -> float:
-    """A-contrario number of false alarms of a fit explaining ``k`` of ``n`` detections: among
-    ``hypotheses`` fits, each fixed by ``free`` correspondences, the ``k - free`` other matches each
-    happen by chance with probability ``p``: ``hypotheses * C(n - free, k - free) * p ** (k - free)``."""
+def product_tail(t: float, m: int) -> float:
+    """P(U1 * ... * Um <= t) for ``m`` independent uniform variables: ``t * sum_j<m (-ln t)^j / j!``."""
+    if m <= 0:
+        return 1.0
+    if t <= 0.0:
+        return 0.0
+    if t >= 1.0:
+        return 1.0
+    lt = -math.log(t)
+    return min(1.0, t * sum(lt ** j / math.factorial(j) for j in range(m)))
+
+
+def chance_fits(hypotheses: int, n: int, ps: Sequence[float], free: int = 2) -> float:
+    """A-contrario number of false alarms of a fit explaining ``len(ps)`` of ``n`` detections: among
+    ``hypotheses`` fits, each fixed by ``free`` correspondences, the other matches happen by chance,
+    each with its own probability (:func:`chance_ps`). The ``free`` most probable are taken as the ones
+    that fixed the fit; the others' product ``t`` is compared with chance by :func:`product_tail`:
+    ``hypotheses * C(n - free, k - free) * P(product <= t)``; or every match as likely as the least
+    likely one, ``p_max ** (k - free)``: the smaller of the two tests, doubled for having two. A fit
+    with most residuals far below its largest gets the credit the product gives it."""
+    k = len(ps)
     if k < free or n < k:
         return float("inf")
-    return float(hypotheses) * math.comb(n - free, k - free) * p ** (k - free)
+    rest = sorted(float(x) for x in ps)[: k - free]
+    t = float(np.prod(rest)) if rest else 1.0
+    # two tests, the smaller doubled: each match as likely as the least likely one, or the product
+    worst = max(rest) ** len(rest) if rest else 1.0
+    return 2.0 * float(hypotheses) * math.comb(n - free, k - free) * min(worst, product_tail(t, len(rest)))
 
 
 def _collinear(z: np.ndarray, tol: float) -> bool:
@@ -338,9 +374,10 @@ def _coarse(z, g, diag, hints, p, anchors):
 
 def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, p: NamingParams) -> set:
     """Matched detections that the fit of the others misses by more than ``loo_factor`` times the
-    others' RMS (floored at ``nfa_floor_px``): a point that fell near a survey point by chance, or a
-    target moved since the survey. The worst is taken out and the test repeated while 4 remain; the
-    model is a similarity, or an affine map when a similarity leaves more than twice the floor."""
+    others' RMS (floored at ``nfa_floor_px`` and at half the survey tolerance ``ground_tol_m``): a
+    point that fell near a survey point by chance, or a target moved since the survey. The worst is
+    taken out and the test repeated while 4 remain; the model is a similarity, or an affine map when a
+    similarity leaves more than twice the floor."""
     out: set = set()
     similar = best.kind == "similarity" or best.sim_rms <= 2.0 * p.nfa_floor_px
     while True:
@@ -356,7 +393,8 @@ def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, p: NamingParams) -> 
                 h = np.vstack([sol.T, [0.0, 0.0, 1.0]])
             else:
                 h = _lsq_similarity(g[[best.pairs[j] for j in rest]], z[rest])
-            rms = max(float(np.sqrt(np.mean(((_apply_h(h, src) - dst) ** 2).sum(axis=1)))), p.nfa_floor_px)
+            rms = max(float(np.sqrt(np.mean(((_apply_h(h, src) - dst) ** 2).sum(axis=1)))), p.nfa_floor_px,
+                      0.5 * p.ground_tol_m * best.scale)
             miss = float(np.hypot(*(_apply_h(h, _pixels(g[[best.pairs[li]]]))[0] - _pixels(z[[li]])[0])))
             if miss / rms > worst_ratio:
                 worst, worst_ratio = li, miss / rms
@@ -367,22 +405,22 @@ def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, p: NamingParams) -> 
 
 def _nfa(best: _Fit, g: np.ndarray, z: np.ndarray, use: List[int], diag: float, p: NamingParams, hypotheses: int) -> float:
     """Expected number of chance fits as good as ``best``: as a similarity (two correspondences fix it,
-    the others within the similarity's largest residual) and, for a homography, as one (four fix it,
-    the others within its largest residual, over every ordered choice of four); the smaller of the two
-    tests, doubled for having two. Radii are floored at ``nfa_floor_px``, capped at the tolerance."""
+    each other match as close as its residual under the similarity) and, for a homography, as one
+    (four fix it, over every ordered choice of four); the smaller of the two tests, doubled for having
+    two. Radii are floored at ``nfa_floor_px``, capped at the tolerance."""
     cap = p.final_tol_frac * diag + p.ground_tol_m * best.scale
     reach = p.density_frac * diag
     idx = sorted(best.pairs)
     ks = [best.pairs[i] for i in idx]
-    n, k, m = len(use), len(idx), len(g)
+    n, m = len(use), len(g)
     sim = _lsq_similarity(g[ks], z[idx])
-    sim_res = float(np.abs(_apply_h(sim, _pixels(g[ks])) - _pixels(z[idx])).max()) if idx else 0.0
-    r = min(max(sim_res, p.nfa_floor_px), cap)
-    out = chance_fits(hypotheses, n, k, chance_p(_apply_h(sim, _pixels(g)), ks, r, reach))
+    res = np.hypot(*(_apply_h(sim, _pixels(g[ks])) - _pixels(z[idx])).T) if idx else np.zeros(0)
+    radii = np.clip(res, p.nfa_floor_px, cap)
+    out = chance_fits(hypotheses, n, chance_ps(_apply_h(sim, _pixels(g)), ks, radii, reach))
     if best.kind == "homography":
-        r = min(max(max(best.res.values()), p.nfa_floor_px), cap)
+        radii = np.clip([best.res[i] for i in idx], p.nfa_floor_px, cap)
         fours = math.comb(n, 4) * math.perm(m, 4)
-        out = 2.0 * min(out, chance_fits(fours, n, k, chance_p(_apply_h(best.h, _pixels(g)), ks, r, reach), free=4))
+        out = 2.0 * min(out, chance_fits(fours, n, chance_ps(_apply_h(best.h, _pixels(g)), ks, radii, reach), free=4))
     return out
 
 
@@ -481,6 +519,7 @@ def name_points(
         return fail(NOT_ENOUGH, {i: (snames[best.pairs[li]],) for li, i in enumerate(use) if li in best.pairs})
     mapped = _apply_h(best.h, _pixels(g))
     outliers = _loo_outliers(best, g, z, p)
+    disputed = _disputed(best.pairs, rivals)
     # a detection the fit leaves out, near a point it gave to another detection: which one is it?
     reach = p.rival_factor * (p.final_tol_frac * diag + p.ground_tol_m * best.scale)
     contested: Dict[int, set] = {}
@@ -503,7 +542,7 @@ def name_points(
             cands.update(best.ambiguous[li])
         if li not in best.pairs:
             obs[i].reason = AMBIGUOUS if len(cands) > 0 else UNMATCHED
-        elif rivals or len(cands) > 1 or li in contested:  # a rival fit anywhere: the best is not unique
+        elif li in disputed or len(cands) > 1 or li in contested:  # a rival fit names it otherwise
             obs[i].reason = AMBIGUOUS
         elif li in outliers:
             obs[i].reason = OUTLIER
