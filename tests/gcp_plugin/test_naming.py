@@ -4,6 +4,7 @@ name checked against the truth, and the refusals (ambiguous grid, too little geo
 The cross-frame part renders overlapping frames with :mod:`synthetic_frames`."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -14,8 +15,11 @@ from gcp_detect.gcp_plugin.naming import (
     NOT_ENOUGH,
     UNMATCHED,
     NamingHints,
+    NamingParams,
+    chance_fits,
     gsd_from_camera,
     name_points,
+    product_tail,
 )
 from gcp_detect.gcp_plugin.naming_block import BlockFrame, BlockParams, keypoint_to_engine, name_block
 
@@ -351,3 +355,30 @@ def test_neighbour_without_enough_targets_names_nothing(rendered):
     assert not res.links
     for key in ("B", "C"):
         assert all(o.name is None and o.reason == NOT_CONNECTED for o in res.frames[key].observations)
+
+
+def test_loose_survey_names_the_points_every_close_fit_agrees_on():
+    """A handheld-GNSS survey (0.7 m per axis) of 10 points: fits about as good as the best swap a
+    pair of close points at most. The points they agree on are named; none is named wrong; the
+    chance test credits each match with its own residual (most are far below the largest)."""
+    right = wrong = total = 0
+    for seed in range(12):
+        rng = np.random.default_rng(seed)
+        names, xy = survey(10, seed, (40.0, 40.0))
+        true = [(x + rng.normal(0, 0.7), y + rng.normal(0, 0.7)) for x, y in xy]
+        centre = (E0 + 20.0, N0 + 20.0)
+        pix = similarity(true, 0.005, float(rng.uniform(0, 360)), centre, (9000, 9000))
+        res = name_points(pix, names, xy, (9000, 9000), hints=NamingHints(gsd_m=0.005, gsd_tolerance=0.3),
+                          params=replace(NamingParams(), ground_tol_m=1.5))
+        r, w, _ = check(res, names)
+        right, wrong, total = right + r, wrong + w, total + len(names)
+    assert wrong == 0
+    assert right >= 0.9 * total, (right, total)
+
+
+def test_product_tail():
+    assert product_tail(0.3, 1) == pytest.approx(0.3)
+    assert product_tail(0.3, 2) == pytest.approx(0.3 * (1 - math.log(0.3)))
+    assert product_tail(1e-12, 3) < 1e-9 and product_tail(2.0, 3) == 1.0
+    # one match far off, the others close: far fewer chance fits than if every match were that far off
+    assert chance_fits(1000, 8, [0.3] + [0.01] * 7) < 1e-3 * chance_fits(1000, 8, [0.3] * 8)
