@@ -24,7 +24,7 @@ the frame. Keypoints are converted once from OpenCV's index convention to the en
 centres at +0.5) by :func:`keypoint_to_engine`. SIFT and OpenCV's RANSAC are deterministic.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -58,6 +58,7 @@ class BlockFrame:
     grey: Optional[np.ndarray] = None  # uint8 image of the frame at any resolution (features)
     scores: Optional[Sequence[Optional[float]]] = None
     ids: Optional[Sequence[Optional[str]]] = None
+    gsd_m: Optional[float] = None  # this frame's ground metres per px, measured (target size / its px size)
 
 
 @dataclass
@@ -253,8 +254,8 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
             if got is not None:
                 links.append(Link(a, b, got[0], got[1].tolist()))
     comps = _components(keys, links)
-    own = {k: name_points(by_key[k].pixels, names, ground, by_key[k].size, by_key[k].scores, by_key[k].ids, hints, p.frame_naming)
-           for k in keys}
+    own = {k: name_points(by_key[k].pixels, names, ground, by_key[k].size, by_key[k].scores, by_key[k].ids,
+                          _hints(hints, by_key[k]), p.frame_naming) for k in keys}
     out = BlockNaming({}, links, comps, {})
     for members in comps:
         if len(members) == 1:
@@ -274,7 +275,8 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
             got = sorted({by_key[k].ids[i] for k, i in c if by_key[k].ids is not None and by_key[k].ids[i] is not None})
             ids.append(got[0] if len(got) == 1 else None)
         scores = [max((by_key[k].scores[i] or 0.0) if by_key[k].scores is not None else 0.0 for k, i in c) for c in clusters]
-        block = name_points([tuple(c) for c in centres], names, ground, by_key[root].size, scores, ids, hints, p.naming)
+        block = name_points([tuple(c) for c in centres], names, ground, by_key[root].size, scores, ids,
+                            _hints(hints, by_key[root]), p.naming)
         out.blocks[root] = block
         where = {m: ci for ci, c in enumerate(clusters) for m in c}
         fitted = _fitted(block, names, ground)
@@ -282,6 +284,11 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
             out.how[k] = f"block:{root}" if k in to_root else "not connected"
             out.frames[k] = _combine(by_key[k], own[k], block, where, k, to_root.get(k), fitted)
     return out
+
+
+def _hints(hints: NamingHints, frame: BlockFrame) -> NamingHints:
+    """The frame's measured GSD replaces a rough one given for the whole block."""
+    return replace(hints, gsd_m=frame.gsd_m) if frame.gsd_m else hints
 
 
 def _fitted(block: FrameNaming, names, ground) -> Dict[str, np.ndarray]:

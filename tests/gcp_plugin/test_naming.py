@@ -382,3 +382,17 @@ def test_product_tail():
     assert product_tail(1e-12, 3) < 1e-9 and product_tail(2.0, 3) == 1.0
     # one match far off, the others close: far fewer chance fits than if every match were that far off
     assert chance_fits(1000, 8, [0.3] + [0.01] * 7) < 1e-3 * chance_fits(1000, 8, [0.3] * 8)
+
+
+def test_a_frame_s_measured_gsd_shrinks_its_hypotheses(rendered):
+    """A's GSD (30 m up, focal 900 px: 33 mm/px), as the target's size in px would give it, prunes
+    the hypotheses of A alone and of the block rooted at A; the names stay right."""
+    scene, _ = rendered
+    frames, truth = _block_frames(rendered, ["A", "B"])
+    names, xy = _survey(scene)
+    free = name_block(frames, names, xy, params=BlockParams(max_side=W))
+    frames[0].gsd_m = 30.0 / 900.0
+    hinted = name_block(frames, names, xy, params=BlockParams(max_side=W))
+    assert hinted.blocks["A"].hypotheses < 0.7 * free.blocks["A"].hypotheses
+    for key in ("A", "B"):
+        assert [o.name for o in hinted.frames[key].observations] == truth[key]
