@@ -15,9 +15,11 @@ resolution) and the survey, and names every detection it can:
 3. **Naming.** The targets of a component are named together by :func:`naming.name_points` in the
    root's pixels (looser tolerances: chained homographies drift). A frame with three or more
    detections is also named alone; an observation gets a name when the block and the frame agree
-   (or one of them has no opinion: too few points), and is ``ambiguous_match`` when either is
-   ambiguous or they disagree. A frame with fewer than three detections and no link is
-   ``frame_not_connected``; a component with fewer than three targets ``not_enough_geometry``.
+   (or one of them has no opinion: too few points, or a fit over its residual budget), or when one
+   names it and the other is ambiguous among candidates that include that name (a frame alone with
+   three targets often cannot choose; the block can). It is ``ambiguous_match`` when they disagree.
+   A frame with fewer than three detections and no link is ``frame_not_connected``; a component
+   with fewer than three targets ``not_enough_geometry``.
 
 Residuals are in each frame's own pixels: the block fit's position of the name mapped back into
 the frame. Keypoints are converted once from OpenCV's index convention to the engine's (pixel
@@ -29,7 +31,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .naming import AMBIGUOUS, NOT_CONNECTED, NOT_ENOUGH, FrameNaming, NamedObservation, NamingHints, NamingParams, name_points
+from .naming import AMBIGUOUS, NOT_CONNECTED, NOT_ENOUGH, OVER_BUDGET, FrameNaming, NamedObservation, NamingHints, NamingParams, name_points
 from .opencv import cv2
 
 BLOCK_NAMING = NamingParams(tol_frac=0.02, tol_rel=0.05, final_tol_frac=0.015, max_rms_frac=0.008)
@@ -314,12 +316,13 @@ def _combine(frame: BlockFrame, own: FrameNaming, block: FrameNaming, where, key
             continue
         b = block.observations[where[(key, i)]] if (key, i) in where else None
         mine = own.observations[i]
-        opinions = [x for x in (b, mine) if x is not None and x.reason not in (NOT_ENOUGH, NOT_CONNECTED)]
+        opinions = [x for x in (b, mine) if x is not None and x.reason not in (NOT_ENOUGH, NOT_CONNECTED, OVER_BUDGET)]
         named = sorted({x.name for x in opinions if x.name})
         cands = sorted({c for x in opinions for c in x.candidates} | set(named))
         if not opinions:
             o.reason = NOT_ENOUGH if b is not None else NOT_CONNECTED
-        elif len(named) == 1 and all(x.name == named[0] for x in opinions):
+        elif len(named) == 1 and all(x.name == named[0] or (x.reason == AMBIGUOUS and named[0] in x.candidates)
+                                     for x in opinions):
             o.name, o.reason = named[0], None
             if inv is not None and o.name in fitted:
                 q = _map(inv, [fitted[o.name]])[0]

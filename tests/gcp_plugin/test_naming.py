@@ -396,3 +396,22 @@ def test_a_frame_s_measured_gsd_shrinks_its_hypotheses(rendered):
     assert hinted.blocks["A"].hypotheses < 0.7 * free.blocks["A"].hypotheses
     for key in ("A", "B"):
         assert [o.name for o in hinted.frames[key].observations] == truth[key]
+
+
+def test_block_name_stands_when_the_frame_alone_is_ambiguous_among_it():
+    """A frame alone with three targets often cannot choose between two fits; the block can. Its name
+    stands when the frame's candidates include it, and is refused when they do not."""
+    from gcp_detect.gcp_plugin.naming import FrameNaming, NamedObservation
+    from gcp_detect.gcp_plugin.naming_block import _combine
+
+    def naming(obs):
+        return FrameNaming("similarity", np.eye(3).tolist(), (0.0, 0.0), 0.01, 0.0, 1, 1.0, 1.0, 0, None, 10, obs)
+
+    frame = BlockFrame("A", [(10.0, 10.0), (50.0, 10.0)], (100, 100))
+    block = naming([NamedObservation(0, (10.0, 10.0), name="P1"), NamedObservation(1, (50.0, 10.0), name="P2")])
+    own = naming([NamedObservation(0, (10.0, 10.0), reason=AMBIGUOUS, candidates=("P1", "P7")),
+                  NamedObservation(1, (50.0, 10.0), reason=AMBIGUOUS, candidates=("P3", "P7"))])
+    where = {("A", 0): 0, ("A", 1): 1}
+    got = _combine(frame, own, block, where, "A", np.eye(3), {})
+    assert [(o.name, o.reason) for o in got.observations] == [("P1", None), (None, AMBIGUOUS)]
+    assert got.observations[1].candidates == ("P2", "P3", "P7")
