@@ -3,9 +3,12 @@
 :func:`name_block` takes the frames of a block (detections per frame and a grey image of each, any
 resolution) and the survey, and names every detection it can:
 
-1. **Links.** SIFT features on each frame (longest side at most ``max_side`` px), matched between
-   every two frames (at most ``max_gap`` apart in the sorted frame order, when set) with the ratio
-   test, and a RANSAC homography. A link is kept when it has ``min_inliers`` inliers whose convex
+1. **Links.** SIFT features on each frame (longest side at most ``max_side`` px). Frames within
+   ``window`` of each other in the sorted order (a flight's) are matched in full; other pairs (at
+   most ``max_gap`` apart, when set) first by their strongest ``probe_features`` only, which is
+   cheap, and each frame's ``max_candidates`` best of those in full (:func:`candidate_pairs`: a block
+   of hundreds of frames costs a few full matches per frame, not one per pair). Full matches use
+   the ratio test and a RANSAC homography. A link is kept when it has ``min_inliers`` inliers whose convex
    hull covers ``min_hull_frac`` of both frames, and the homography keeps orientation and a sane
    scale over the frame (a few matches on one bush make a degenerate homography: refused).
 2. **Mosaic.** Linked frames form components. In each, the frame with the most detections is the
@@ -39,14 +42,18 @@ BLOCK_NAMING = NamingParams(tol_frac=0.02, tol_rel=0.05, final_tol_frac=0.015, m
 
 @dataclass(frozen=True)
 class BlockParams:
-    max_side: int = 1100  # features on each frame reduced to this longest side
-    n_features: int = 4000
+    max_side: int = 800  # features on each frame reduced to this longest side
+    n_features: int = 2000
     ratio: float = 0.8
     ransac_px: float = 3.0  # RANSAC threshold at the reduced scale
     min_inliers: int = 30
     min_hull_frac: float = 0.03  # the inliers' convex hull, fraction of each frame's area
     max_scale_ratio: float = 4.0  # a link's local scale and anisotropy stay within this factor
     max_gap: Optional[int] = None  # only frames at most this far apart in the sorted order are matched
+    window: int = 2  # frames this close in the sorted order (the flight's) are always matched in full
+    probe_features: int = 400  # the strongest features of each frame, matched between every two frames first
+    probe_min: int = 12  # RANSAC inliers among those for a pair to be matched in full ...
+    max_candidates: int = 4  # ... for each frame's pairs with most of them, at most this many
     merge_frac: float = 0.015  # detections this close in the root's pixels (of its diagonal) are one target
     naming: NamingParams = BLOCK_NAMING  # for the mosaic of a component
     frame_naming: NamingParams = NamingParams()  # for a frame alone
@@ -92,6 +99,8 @@ class _Features:
     pts: np.ndarray  # (k, 2) full-resolution engine px
     desc: Optional[np.ndarray]
     factor: float  # full px per px of the image the features were found on
+    probe: Optional[np.ndarray] = None  # descriptors of the strongest features (candidate pairs)
+    probe_pts: Optional[np.ndarray] = None  # their points, px of the reduced image
 
 
 def frame_features(frame: BlockFrame, p: BlockParams) -> _Features:
@@ -106,7 +115,48 @@ def frame_features(frame: BlockFrame, p: BlockParams) -> _Features:
         factor = frame.size[0] / float(grey.shape[1])
     kps, desc = cv2.SIFT_create(nfeatures=p.n_features).detectAndCompute(grey, None)
     pts = np.array([keypoint_to_engine(k.pt, factor) for k in kps], dtype=np.float64).reshape(-1, 2)
-    return _Features(pts, desc, factor)
+    strongest = sorted(range(len(kps)), key=lambda i: (-kps[i].response, i))[: p.probe_features]
+    if desc is None or not strongest:
+        return _Features(pts, desc, factor)
+    probe_pts = np.array([kps[i].pt for i in strongest], dtype=np.float32)
+    return _Features(pts, desc, factor, desc[strongest], probe_pts)
+
+
+def _probe(fa: "_Features", fb: "_Features", p: BlockParams) -> int:
+    """RANSAC inliers of a homography among the ratio-test matches of the two frames' strongest features."""
+    if fa.probe is None or fb.probe is None or len(fa.probe) < 2 or len(fb.probe) < 2:
+        return 0
+    good = [m[0] for m in cv2.BFMatcher(cv2.NORM_L2).knnMatch(fa.probe, fb.probe, k=2)
+            if len(m) == 2 and m[0].distance < p.ratio * m[1].distance]
+    if len(good) < max(p.probe_min, 4):
+        return 0
+    good.sort(key=lambda m: (m.queryIdx, m.trainIdx))
+    _, mask = cv2.findHomography(fa.probe_pts[[m.queryIdx for m in good]], fb.probe_pts[[m.trainIdx for m in good]],
+                                 cv2.RANSAC, p.ransac_px, maxIters=2000, confidence=0.995)
+    return int(mask.sum()) if mask is not None else 0
+
+
+def candidate_pairs(keys: Sequence[str], feats: Dict[str, "_Features"], p: BlockParams) -> List[Tuple[str, str]]:
+    """The pairs of frames worth matching in full: neighbours within ``window`` in the sorted order,
+    and for each frame the ``max_candidates`` other frames whose strongest features agree best (at
+    least ``probe_min`` RANSAC inliers, :func:`_probe`: cheap). A pair kept by either frame is matched.
+    Sorted, so the links never depend on the input order."""
+    keep = set()
+    score: Dict[Tuple[str, str], int] = {}
+    for ia, a in enumerate(keys):
+        for ib in range(ia + 1, len(keys)):
+            if p.max_gap is not None and ib - ia > p.max_gap:
+                break
+            if ib - ia <= p.window:
+                keep.add((a, keys[ib]))
+                continue
+            n = _probe(feats[a], feats[keys[ib]], p)
+            if n >= p.probe_min:
+                score[(a, keys[ib])] = n
+    for k in keys:
+        mine = sorted(((n, pair) for pair, n in score.items() if k in pair), key=lambda t: (-t[0], t[1]))
+        keep.update(pair for _, pair in mine[: p.max_candidates])
+    return sorted(keep)
 
 
 def _map(h: np.ndarray, pts: np.ndarray) -> np.ndarray:
@@ -248,13 +298,10 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
     keys = sorted(by_key)
     feats = {k: frame_features(by_key[k], p) for k in keys}
     links: List[Link] = []
-    for ia, a in enumerate(keys):
-        for b in keys[ia + 1:]:
-            if p.max_gap is not None and keys.index(b) - ia > p.max_gap:
-                continue
-            got = link(feats[a], feats[b], by_key[a].size, by_key[b].size, p)
-            if got is not None:
-                links.append(Link(a, b, got[0], got[1].tolist()))
+    for a, b in candidate_pairs(keys, feats, p):
+        got = link(feats[a], feats[b], by_key[a].size, by_key[b].size, p)
+        if got is not None:
+            links.append(Link(a, b, got[0], got[1].tolist()))
     comps = _components(keys, links)
     own = {k: name_points(by_key[k].pixels, names, ground, by_key[k].size, by_key[k].scores, by_key[k].ids,
                           _hints(hints, by_key[k]), p.frame_naming) for k in keys}

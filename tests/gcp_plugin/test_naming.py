@@ -21,7 +21,7 @@ from gcp_detect.gcp_plugin.naming import (
     name_points,
     product_tail,
 )
-from gcp_detect.gcp_plugin.naming_block import BlockFrame, BlockParams, keypoint_to_engine, name_block
+from gcp_detect.gcp_plugin.naming_block import BlockFrame, BlockParams, candidate_pairs, frame_features, keypoint_to_engine, name_block
 
 SIZE = (4000, 3000)
 E0, N0 = 500000.0, 5000000.0
@@ -415,3 +415,15 @@ def test_block_name_stands_when_the_frame_alone_is_ambiguous_among_it():
     got = _combine(frame, own, block, where, "A", np.eye(3), {})
     assert [(o.name, o.reason) for o in got.observations] == [("P1", None), (None, AMBIGUOUS)]
     assert got.observations[1].candidates == ("P2", "P3", "P7")
+
+
+def test_candidate_pairs_find_an_overlap_beyond_the_window(rendered):
+    """With no neighbour window, the cheap probe of the strongest features still finds that A and B
+    overlap, and matches nothing in full with C (70 m away); with a window, neighbours always are."""
+    frames, _ = _block_frames(rendered, ["A", "B", "C"])
+    p = BlockParams(max_side=W, window=0)
+    feats = {f.key: frame_features(f, p) for f in frames}
+    assert candidate_pairs(["A", "B", "C"], feats, p) == [("A", "B")]
+    assert candidate_pairs(["A", "B", "C"], feats, replace(p, window=1)) == [("A", "B"), ("B", "C")]
+    res = name_block(frames, *_survey(rendered[0]), params=p)
+    assert [(ln.a, ln.b) for ln in res.links] == [("A", "B")]
