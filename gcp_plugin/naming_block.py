@@ -13,8 +13,9 @@ resolution) and the survey, and names every detection it can:
    scale over the frame (a few matches on one bush make a degenerate homography: refused).
 2. **Mosaic.** Linked frames form components. In each, the frame with the most detections is the
    root; every other frame is mapped into the root's pixels through the strongest links (a maximum
-   spanning tree on inlier counts). Detections of different frames closer than ``merge_frac`` of the
-   root's diagonal there are one target (never two of one frame).
+   spanning tree on inlier counts). Two detections of linked frames are one target when the link
+   maps one within ``merge_frac`` of the other frame's diagonal of the other, each the other's
+   nearest (a link's own accuracy, not a chain's drift); never two of one frame.
 3. **Naming.** The targets of a component are named together by :func:`naming.name_points` in the
    root's pixels (looser tolerances: chained homographies drift). A frame with three or more
    detections is also named alone; an observation gets a name when the block and the frame agree
@@ -54,7 +55,7 @@ class BlockParams:
     probe_features: int = 400  # the strongest features of each frame, matched between every two frames first
     probe_min: int = 12  # RANSAC inliers among those for a pair to be matched in full ...
     max_candidates: int = 4  # ... for each frame's pairs with most of them, at most this many
-    merge_frac: float = 0.015  # detections this close in the root's pixels (of its diagonal) are one target
+    merge_frac: float = 0.015  # detections this close through a link (of the frame's diagonal) are one target
     naming: NamingParams = BLOCK_NAMING  # for the mosaic of a component
     frame_naming: NamingParams = NamingParams()  # for a frame alone
 
@@ -251,31 +252,43 @@ def _to_root(root: str, members: List[str], links: List[Link]) -> Dict[str, np.n
     return to_root
 
 
-def _merge(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], tol: float):
-    """Targets of a component: lists of (frame key, detection index), and their mean positions."""
-    clusters: List[List[Tuple[str, int]]] = []
-    centres: List[np.ndarray] = []
-    for key in sorted(to_root):
-        f = frames[key]
-        if not len(f.pixels):
+def _merge(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], links: Sequence[Link], merge_frac: float):
+    """Targets of a component: lists of (frame key, detection index), and their mean positions in the
+    root's px. Two detections are one target when a direct link maps one within ``merge_frac`` of the
+    other frame's diagonal of the other, each the other's nearest: only a link's own accuracy counts,
+    never the drift of a chain of them. A target never holds two detections of one frame."""
+    node = {(k, i): (k, i) for k in to_root for i in range(len(frames[k].pixels))}
+
+    def find(x):
+        while node[x] != x:
+            node[x] = node[node[x]]
+            x = node[x]
+        return x
+
+    members = {x: {x[0]} for x in node}
+    for ln in sorted(links, key=lambda ln: (ln.a, ln.b)):
+        if ln.a not in to_root or ln.b not in to_root:
             continue
-        mapped = _map(to_root[key], f.pixels)
-        taken = set()
-        for i, q in enumerate(mapped):
-            best, bd = None, tol
-            for c, ctr in enumerate(centres):
-                d = float(np.hypot(*(ctr - q)))
-                if d <= bd and c not in taken and all(k != key for k, _ in clusters[c]):
-                    best, bd = c, d
-            if best is None:
-                clusters.append([(key, i)])
-                centres.append(q.copy())
-                taken.add(len(clusters) - 1)
-            else:
-                n = len(clusters[best])
-                centres[best] = (centres[best] * n + q) / (n + 1)
-                clusters[best].append((key, i))
-                taken.add(best)
+        fa, fb = frames[ln.a], frames[ln.b]
+        if not len(fa.pixels) or not len(fb.pixels):
+            continue
+        mapped = _map(np.array(ln.homography), fa.pixels)
+        pb = np.asarray(fb.pixels, float).reshape(-1, 2)
+        d = np.hypot(mapped[:, None, 0] - pb[None, :, 0], mapped[:, None, 1] - pb[None, :, 1])
+        tol = merge_frac * float(np.hypot(*fb.size))
+        pairs = sorted((float(d[i, j]), i, j) for i in range(len(mapped)) for j in range(len(pb))
+                       if d[i, j] <= tol and d[i, j] == d[i].min() and d[i, j] == d[:, j].min())
+        for _, i, j in pairs:
+            ra, rb = find((ln.a, i)), find((ln.b, j))
+            if ra != rb and not (members[ra] & members[rb]):
+                keep, gone = min(ra, rb), max(ra, rb)
+                node[gone] = keep
+                members[keep] |= members.pop(gone)
+    groups: Dict[Tuple[str, int], List[Tuple[str, int]]] = {}
+    for x in sorted(node):
+        groups.setdefault(find(x), []).append(x)
+    clusters = sorted(groups.values())
+    centres = [np.mean([_map(to_root[k], [frames[k].pixels[i]])[0] for k, i in c], axis=0) for c in clusters]
     return clusters, centres
 
 
@@ -318,7 +331,7 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
         root = sorted(members, key=lambda k: (-len(by_key[k].pixels), -sum(ln.inliers for ln in links if k in (ln.a, ln.b)), k))[0]
         to_root = _to_root(root, members, links)
         out.to_root.update({k: h.tolist() for k, h in to_root.items()})
-        clusters, centres = _merge(by_key, to_root, p.merge_frac * float(np.hypot(*by_key[root].size)))
+        clusters, centres = _merge(by_key, to_root, links, p.merge_frac)
         ids = []
         for c in clusters:
             got = sorted({by_key[k].ids[i] for k, i in c if by_key[k].ids is not None and by_key[k].ids[i] is not None})

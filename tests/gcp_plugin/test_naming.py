@@ -427,3 +427,19 @@ def test_candidate_pairs_find_an_overlap_beyond_the_window(rendered):
     assert candidate_pairs(["A", "B", "C"], feats, replace(p, window=1)) == [("A", "B"), ("B", "C")]
     res = name_block(frames, *_survey(rendered[0]), params=p)
     assert [(ln.a, ln.b) for ln in res.links] == [("A", "B")]
+
+
+def test_targets_merge_through_direct_links_not_the_chain_drift():
+    """C's detection is B's target seen again: their direct link says so, even when the chain into
+    the root has drifted 150 px there; two detections of one frame never merge."""
+    from gcp_detect.gcp_plugin.naming_block import Link, _merge
+
+    frames = {"A": BlockFrame("A", [(100.0, 100.0)], (1000, 800)),
+              "B": BlockFrame("B", [(300.0, 300.0), (310.0, 305.0)], (1000, 800)),
+              "C": BlockFrame("C", [(200.0, 300.0)], (1000, 800))}
+    shift = np.array([[1.0, 0, 100.0], [0, 1.0, 0], [0, 0, 1.0]])
+    links = [Link("A", "B", 100, np.eye(3).tolist()), Link("B", "C", 100, np.linalg.inv(shift).tolist())]
+    drifted = shift @ np.array([[1.0, 0, 150.0], [0, 1.0, 0], [0, 0, 1.0]])
+    clusters, centres = _merge(frames, {"A": np.eye(3), "B": np.eye(3), "C": drifted}, links, 0.015)
+    assert clusters == [[("A", 0)], [("B", 0), ("C", 0)], [("B", 1)]]
+    assert np.allclose(centres[1], [(300 + 450) / 2, 300])
