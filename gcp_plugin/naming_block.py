@@ -13,7 +13,8 @@ resolution) and the survey, and names every detection it can:
    scale over the frame (a few matches on one bush make a degenerate homography: refused).
 2. **Mosaic.** Linked frames form components. In each, the frame with the most detections is the
    root; every other frame is mapped into the root's pixels through the strongest links (a maximum
-   spanning tree on inlier counts). Two detections of linked frames are one target when the link
+   spanning tree on inlier counts), then adjusted together over every link so that loops share out
+   the drift (:func:`adjust_to_root`). Two detections of linked frames are one target when the link
    maps one within ``merge_frac`` of the other frame's diagonal of the other, each the other's
    nearest (a link's own accuracy, not a chain's drift); never two of one frame.
 3. **Naming.** The targets of a component are named together by :func:`naming.name_points` in the
@@ -34,6 +35,7 @@ from dataclasses import dataclass, field, replace
 from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+from scipy.optimize import least_squares
 
 from .naming import AMBIGUOUS, NOT_CONNECTED, NOT_ENOUGH, OVER_BUDGET, FrameNaming, NamedObservation, NamingHints, NamingParams, name_points
 from .opencv import cv2
@@ -160,7 +162,7 @@ def candidate_pairs(keys: Sequence[str], feats: Dict[str, "_Features"], p: Block
     return sorted(keep)
 
 
-def _map(h: np.ndarray, pts: np.ndarray) -> np.ndarray:
+def map_points(h: np.ndarray, pts: np.ndarray) -> np.ndarray:
     pts = np.asarray(pts, float).reshape(-1, 2)
     q = pts @ h[:, :2].T + h[:, 2]
     return q[:, :2] / q[:, 2:3]
@@ -178,7 +180,7 @@ def _sane(h: np.ndarray, size: Tuple[int, int], p: BlockParams) -> bool:
         return False
     for x, y in np.vstack([corners, [[w / 2, hh / 2]]]):
         e = 1.0
-        a = _map(h, [[x, y], [x + e, y], [x, y + e]])
+        a = map_points(h, [[x, y], [x + e, y], [x, y + e]])
         j = np.column_stack([a[1] - a[0], a[2] - a[0]])
         s = np.linalg.svd(j, compute_uv=False)
         if np.linalg.det(j) <= 0 or s[1] <= 0 or s[0] / s[1] > p.max_scale_ratio:
@@ -233,7 +235,7 @@ def _components(keys: List[str], links: List[Link]) -> List[List[str]]:
     return sorted((sorted(v) for v in groups.values()), key=lambda v: v[0])
 
 
-def _to_root(root: str, members: List[str], links: List[Link]) -> Dict[str, np.ndarray]:
+def tree_to_root(root: str, members: List[str], links: List[Link]) -> Dict[str, np.ndarray]:
     """Homography of each member into the root's px along a maximum spanning tree (Prim, by inliers)."""
     to_root = {root: np.eye(3)}
     edges = [ln for ln in links if ln.a in members and ln.b in members]
@@ -252,7 +254,51 @@ def _to_root(root: str, members: List[str], links: List[Link]) -> Dict[str, np.n
     return to_root
 
 
-def _merge(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], links: Sequence[Link], merge_frac: float):
+def adjust_to_root(root: str, to_root: Dict[str, np.ndarray], links: Sequence[Link],
+                   sizes: Dict[str, Tuple[int, int]], grid: int = 4) -> Dict[str, np.ndarray]:
+    """The homographies into the root's px adjusted together over every link of the component, not
+    only the spanning tree's: where links close a loop (strips of a flight), the drift a chain piles
+    up is shared out. Each link asks that a grid of points of its first frame (those its homography
+    keeps inside the second) land at the same root px through either frame. The root stays fixed;
+    without a loop the tree's homographies already satisfy every link and come back unchanged."""
+    keys = sorted(k for k in to_root if k != root)
+    inner = [ln for ln in links if ln.a in to_root and ln.b in to_root]
+    if not keys or len(inner) <= len(keys):
+        return to_root
+    pts = {}
+    for ln in inner:
+        w, h = sizes[ln.a]
+        gx, gy = np.meshgrid((np.arange(grid) + 0.5) * w / grid, (np.arange(grid) + 0.5) * h / grid)
+        src = np.column_stack([gx.ravel(), gy.ravel()])
+        dst = map_points(np.array(ln.homography), src)
+        wb, hb = sizes[ln.b]
+        keep = (dst[:, 0] >= 0) & (dst[:, 0] <= wb) & (dst[:, 1] >= 0) & (dst[:, 1] <= hb)
+        if keep.sum() >= 4:
+            pts[(ln.a, ln.b)] = (src[keep], dst[keep])
+    scale = float(np.hypot(*sizes[root]))
+    start = {k: to_root[k] / to_root[k][2, 2] for k in keys}
+
+    def unpack(x) -> Dict[str, np.ndarray]:
+        out = {root: to_root[root]}
+        for n, k in enumerate(keys):
+            out[k] = np.append(x[8 * n: 8 * n + 8], 1.0).reshape(3, 3)
+        return out
+
+    def residuals(x):
+        hs = unpack(x)
+        r = [(map_points(hs[a], src) - map_points(hs[b], dst)).ravel() / scale for (a, b), (src, dst) in sorted(pts.items())]
+        return np.concatenate(r) if r else np.zeros(1)
+
+    x0 = np.concatenate([start[k].ravel()[:8] for k in keys])
+    if 2 * sum(len(src) for src, _ in pts.values()) < len(x0):
+        return to_root  # too little overlap on the grid to adjust anything
+    sol = least_squares(residuals, x0, method="lm", x_scale="jac", max_nfev=200 * len(x0))
+    if not sol.success or not np.all(np.isfinite(sol.x)):
+        return to_root
+    return unpack(sol.x)
+
+
+def merge_targets(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], links: Sequence[Link], merge_frac: float):
     """Targets of a component: lists of (frame key, detection index), and their mean positions in the
     root's px. Two detections are one target when a direct link maps one within ``merge_frac`` of the
     other frame's diagonal of the other, each the other's nearest: only a link's own accuracy counts,
@@ -272,7 +318,7 @@ def _merge(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], links:
         fa, fb = frames[ln.a], frames[ln.b]
         if not len(fa.pixels) or not len(fb.pixels):
             continue
-        mapped = _map(np.array(ln.homography), fa.pixels)
+        mapped = map_points(np.array(ln.homography), fa.pixels)
         pb = np.asarray(fb.pixels, float).reshape(-1, 2)
         d = np.hypot(mapped[:, None, 0] - pb[None, :, 0], mapped[:, None, 1] - pb[None, :, 1])
         tol = merge_frac * float(np.hypot(*fb.size))
@@ -288,7 +334,7 @@ def _merge(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], links:
     for x in sorted(node):
         groups.setdefault(find(x), []).append(x)
     clusters = sorted(groups.values())
-    centres = [np.mean([_map(to_root[k], [frames[k].pixels[i]])[0] for k, i in c], axis=0) for c in clusters]
+    centres = [np.mean([map_points(to_root[k], [frames[k].pixels[i]])[0] for k, i in c], axis=0) for c in clusters]
     return clusters, centres
 
 
@@ -329,9 +375,9 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
             out.how[k] = "alone" if len(by_key[k].pixels) >= 3 else "not connected"
             continue
         root = sorted(members, key=lambda k: (-len(by_key[k].pixels), -sum(ln.inliers for ln in links if k in (ln.a, ln.b)), k))[0]
-        to_root = _to_root(root, members, links)
+        to_root = adjust_to_root(root, tree_to_root(root, members, links), links, {k: by_key[k].size for k in members})
         out.to_root.update({k: h.tolist() for k, h in to_root.items()})
-        clusters, centres = _merge(by_key, to_root, links, p.merge_frac)
+        clusters, centres = merge_targets(by_key, to_root, links, p.merge_frac)
         ids = []
         for c in clusters:
             got = sorted({by_key[k].ids[i] for k, i in c if by_key[k].ids is not None and by_key[k].ids[i] is not None})
@@ -344,7 +390,7 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
         fitted = _fitted(block, names, ground)
         for k in members:
             out.how[k] = f"block:{root}" if k in to_root else "not connected"
-            out.frames[k] = _combine(by_key[k], own[k], block, where, k, to_root.get(k), fitted)
+            out.frames[k] = combine_namings(by_key[k], own[k], block, where, k, to_root.get(k), fitted)
     return out
 
 
@@ -360,10 +406,10 @@ def _fitted(block: FrameNaming, names, ground) -> Dict[str, np.ndarray]:
     h = np.array(block.matrix)
     e0, n0 = block.origin
     g = np.array([[x - e0, -(y - n0)] for x, y in ground], float)
-    return {n: q for n, q in zip(names, _map(h, g))}
+    return {n: q for n, q in zip(names, map_points(h, g))}
 
 
-def _combine(frame: BlockFrame, own: FrameNaming, block: FrameNaming, where, key: str, h_root, fitted) -> FrameNaming:
+def combine_namings(frame: BlockFrame, own: FrameNaming, block: FrameNaming, where, key: str, h_root, fitted) -> FrameNaming:
     """One frame's observations from its own naming and its component's."""
     res = _empty(frame, None)
     res.fit, res.matrix, res.origin = block.fit, block.matrix, block.origin
@@ -385,7 +431,7 @@ def _combine(frame: BlockFrame, own: FrameNaming, block: FrameNaming, where, key
                                      for x in opinions):
             o.name, o.reason = named[0], None
             if inv is not None and o.name in fitted:
-                q = _map(inv, [fitted[o.name]])[0]
+                q = map_points(inv, [fitted[o.name]])[0]
                 o.residual_px = float(np.hypot(q[0] - o.pixel[0], q[1] - o.pixel[1]))
         else:
             reasons = [x.reason for x in opinions if x.reason]

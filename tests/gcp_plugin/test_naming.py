@@ -14,6 +14,8 @@ from gcp_detect.gcp_plugin.naming import (
     NOT_CONNECTED,
     NOT_ENOUGH,
     UNMATCHED,
+    FrameNaming,
+    NamedObservation,
     NamingHints,
     NamingParams,
     chance_fits,
@@ -21,7 +23,20 @@ from gcp_detect.gcp_plugin.naming import (
     name_points,
     product_tail,
 )
-from gcp_detect.gcp_plugin.naming_block import BlockFrame, BlockParams, candidate_pairs, frame_features, keypoint_to_engine, name_block
+from gcp_detect.gcp_plugin.naming_block import (
+    BlockFrame,
+    BlockParams,
+    Link,
+    adjust_to_root,
+    candidate_pairs,
+    combine_namings,
+    frame_features,
+    keypoint_to_engine,
+    map_points,
+    merge_targets,
+    name_block,
+    tree_to_root,
+)
 
 SIZE = (4000, 3000)
 E0, N0 = 500000.0, 5000000.0
@@ -401,8 +416,6 @@ def test_a_frame_s_measured_gsd_shrinks_its_hypotheses(rendered):
 def test_block_name_stands_when_the_frame_alone_is_ambiguous_among_it():
     """A frame alone with three targets often cannot choose between two fits; the block can. Its name
     stands when the frame's candidates include it, and is refused when they do not."""
-    from gcp_detect.gcp_plugin.naming import FrameNaming, NamedObservation
-    from gcp_detect.gcp_plugin.naming_block import _combine
 
     def naming(obs):
         return FrameNaming("similarity", np.eye(3).tolist(), (0.0, 0.0), 0.01, 0.0, 1, 1.0, 1.0, 0, None, 10, obs)
@@ -412,7 +425,7 @@ def test_block_name_stands_when_the_frame_alone_is_ambiguous_among_it():
     own = naming([NamedObservation(0, (10.0, 10.0), reason=AMBIGUOUS, candidates=("P1", "P7")),
                   NamedObservation(1, (50.0, 10.0), reason=AMBIGUOUS, candidates=("P3", "P7"))])
     where = {("A", 0): 0, ("A", 1): 1}
-    got = _combine(frame, own, block, where, "A", np.eye(3), {})
+    got = combine_namings(frame, own, block, where, "A", np.eye(3), {})
     assert [(o.name, o.reason) for o in got.observations] == [("P1", None), (None, AMBIGUOUS)]
     assert got.observations[1].candidates == ("P2", "P3", "P7")
 
@@ -432,7 +445,6 @@ def test_candidate_pairs_find_an_overlap_beyond_the_window(rendered):
 def test_targets_merge_through_direct_links_not_the_chain_drift():
     """C's detection is B's target seen again: their direct link says so, even when the chain into
     the root has drifted 150 px there; two detections of one frame never merge."""
-    from gcp_detect.gcp_plugin.naming_block import Link, _merge
 
     frames = {"A": BlockFrame("A", [(100.0, 100.0)], (1000, 800)),
               "B": BlockFrame("B", [(300.0, 300.0), (310.0, 305.0)], (1000, 800)),
@@ -440,6 +452,43 @@ def test_targets_merge_through_direct_links_not_the_chain_drift():
     shift = np.array([[1.0, 0, 100.0], [0, 1.0, 0], [0, 0, 1.0]])
     links = [Link("A", "B", 100, np.eye(3).tolist()), Link("B", "C", 100, np.linalg.inv(shift).tolist())]
     drifted = shift @ np.array([[1.0, 0, 150.0], [0, 1.0, 0], [0, 0, 1.0]])
-    clusters, centres = _merge(frames, {"A": np.eye(3), "B": np.eye(3), "C": drifted}, links, 0.015)
+    clusters, centres = merge_targets(frames, {"A": np.eye(3), "B": np.eye(3), "C": drifted}, links, 0.015)
     assert clusters == [[("A", 0)], [("B", 0), ("C", 0)], [("B", 1)]]
     assert np.allclose(centres[1], [(300 + 450) / 2, 300])
+
+
+def _sim3(scale, deg, tx, ty):
+    c, s = scale * math.cos(math.radians(deg)), scale * math.sin(math.radians(deg))
+    return np.array([[c, -s, tx], [s, c, ty], [0.0, 0.0, 1.0]])
+
+
+def test_links_closing_a_loop_share_out_the_chain_drift():
+    """Eight frames on a ring, each linked to the next and the last to the first, every link a little
+    off (0.5 % scale, 0.3 deg, 2 px): the spanning tree piles the errors up along the ring; adjusted
+    over every link, the frames' centres land closer to the truth in the root's px (over 8 rings).
+    Without the loop, the tree comes back unchanged."""
+    keys = [f"F{k}" for k in range(8)]
+    # frame n's centre on a ring of 300 px round the root's centre, turned 45 deg a frame
+    true = {k: _sim3(1.0, 0.0, 500 + 300 * math.cos(math.radians(45 * n)) - 300, 400 + 300 * math.sin(math.radians(45 * n)))
+            @ _sim3(1.0, 45.0 * n, 0, 0) @ _sim3(1.0, 0.0, -500, -400) for n, k in enumerate(keys)}
+    sizes = {k: (1000, 800) for k in keys}
+
+    def error(hs):
+        return sum(float(np.hypot(*(map_points(hs[k], [[500, 400]])[0] - map_points(true[k], [[500, 400]])[0]))) for k in keys)
+
+    tree_err = adjusted_err = 0.0
+    for seed in range(8):
+        rng = np.random.default_rng(seed)
+        links = []
+        for n, a in enumerate(keys):
+            b = keys[(n + 1) % len(keys)]
+            err = _sim3(1 + rng.normal(0, 0.005), rng.normal(0, 0.3), rng.normal(0, 2), rng.normal(0, 2))
+            h = err @ np.linalg.inv(true[b]) @ true[a]
+            links.append(Link(*sorted((a, b)), 200, (h if a < b else np.linalg.inv(h)).tolist()))
+        tree = tree_to_root("F0", keys, links)
+        tree_err += error(tree)
+        adjusted_err += error(adjust_to_root("F0", tree, links, sizes))
+        chain = [ln for ln in links if {ln.a, ln.b} != {"F0", "F7"}]
+        alone = tree_to_root("F0", keys, chain)
+        assert all(np.allclose(adjust_to_root("F0", alone, chain, sizes)[k], alone[k]) for k in keys)
+    assert adjusted_err < 0.9 * tree_err, (tree_err, adjusted_err)
