@@ -171,6 +171,22 @@ def truth_fit(result, truth, names, ground) -> List[str]:
     return lines
 
 
+def survey_check(truth, names, ground) -> List[str]:
+    """The survey against the image, frame by frame (no mosaic, no naming): for every two labelled
+    targets of one frame, the ground metres per px their survey distance and their px distance give.
+    Within a frame of a near-nadir view these agree up to foreshortening (a few %); a survey good to
+    a few cm gives the same GSD from every pair of one frame."""
+    by_name = dict(zip(names, ground))
+    lines = []
+    for frame in sorted(truth.labels):
+        pts = [(t.names[-1], (t.x, t.y)) for t in truth.labels[frame]]
+        for (na, pa), (nb, pb) in itertools.combinations(pts, 2):
+            dm = math.hypot(by_name[na][0] - by_name[nb][0], by_name[na][1] - by_name[nb][1])
+            dp = math.hypot(pa[0] - pb[0], pa[1] - pb[1])
+            lines.append(f"{frame}: {na}-{nb} {dm:.2f} m over {dp:.0f} px: {1000 * dm / dp:.2f} mm/px")
+    return lines
+
+
 def _similarity_rms(g: np.ndarray, z: np.ndarray) -> Tuple[float, float]:
     gc = (g[:, 0] - g[:, 0].mean()) + 1j * (g[:, 1] - g[:, 1].mean())
     zc = (z[:, 0] - z[:, 0].mean()) + 1j * (z[:, 1] - z[:, 1].mean())
@@ -293,7 +309,7 @@ def main(argv=None) -> int:
         print(f"block {root}: fit {b.fit}, explains {b.explained}, rms {_px(b.rms_px)}, similarity rms {_px(b.similarity_rms_px)}, "
               f"rival {b.rival_explained} (similarity rms {_px(b.rival_rms_px)}), {b.reason or 'named'}")
     if args.survey == "labels":
-        for line in truth_fit(result, truth, names, ground):
+        for line in truth_fit(result, truth, names, ground) + survey_check(truth, names, ground):
             print(line)
     print("| frame | connected | labelled | right | wrong | review (reason) | missed | other named |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
