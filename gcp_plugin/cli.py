@@ -15,7 +15,7 @@ from .audit import verify_run
 from .camera import ALTITUDE_MODES, PoseUncertainty
 from .coded import CODED_TYPES, read_id_mapping
 from .errors import Cancelled, GcpError, VerifyError
-from .frames import FramesParams, frame_output_paths, parse_frame_exports, run_frames, write_frame_outputs
+from .frames import POSE_MODES, FramesParams, frame_output_paths, parse_frame_exports, run_frames, write_frame_outputs
 from .gate import read_aoi
 from .match import COARSE_MARGIN
 from .outputs import export_paths, output_paths, parse_exports, write_outputs
@@ -116,10 +116,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="residual above which a marker goes to review (default %(default)s)")
     d.add_argument("--report", action="store_true", help="with --gcps: write DIR/ID_accuracy_report.html")
 
-    f = sub.add_parser("frames", help="find the surveyed GCPs in raw drone frames (pose from EXIF/XMP)")
+    f = sub.add_parser("frames", help="find the surveyed GCPs in raw drone frames (pose from EXIF/XMP, or named by "
+                                      "the survey's geometry when a frame has none)")
     f.add_argument("frames", nargs="+", metavar="FRAME", help="JPEG/TIFF frames, or folders of them")
     _survey_arguments(f, required=True)
-    _target_arguments(f, FRAMES_DEFAULTS, "side of the target in metres, e.g. 0.6m (needed)")
+    _target_arguments(f, FRAMES_DEFAULTS, "side of the target in metres, e.g. 0.6m (needed for frames with poses); "
+                                          "frames without poses also take pixels (150px) with --scales")
     _output_arguments(f, "any of odm,metashape,pix4d (comma separated)")
     f.add_argument("--altitude", choices=ALTITUDE_MODES, default=FRAMES_DEFAULTS.altitude,
                    help="camera height from DJI RelativeAltitude + take-off height (auto prefers it) or the absolute altitude")
@@ -133,6 +135,26 @@ def build_parser() -> argparse.ArgumentParser:
         f.add_argument(option, type=float, default=default, help=f"{what} (default %(default)s)")
     f.add_argument("--local-crs", metavar="EPSG:n", help="projected CRS to work in (default: the survey's, or its UTM zone)")
     _matching_arguments(f, FRAMES_DEFAULTS, "frames", "frames processed at once")
+    posefree = f.add_argument_group("frames without poses", "searched whole, then every target named by the shape of "
+                                    "the survey (and through overlapping frames)")
+    posefree.add_argument("--poses", choices=POSE_MODES, default=FRAMES_DEFAULTS.poses,
+                          help="auto: a frame without a usable pose (no GPS, heading or focal length) is named by "
+                               "geometry; yes: such frames are skipped; no: every frame is named by geometry "
+                               "(default %(default)s)")
+    posefree.add_argument("--no-poses", dest="poses", action="store_const", const="no",
+                          help="the same as --poses no: ignore the frames' tags, name every target by geometry")
+    posefree.add_argument("--gsd", type=float, metavar="M", default=FRAMES_DEFAULTS.gsd_m,
+                          help="rough ground sampling distance in m/px (within a factor 1.5): it sets the target size "
+                               "in pixels from --target-size in metres and prunes the naming's hypotheses")
+    posefree.add_argument("--flight-height", type=float, metavar="M", default=FRAMES_DEFAULTS.flight_height_m,
+                          help="instead of --gsd: the height above ground, m, with --focal-mm and --pixel-um")
+    posefree.add_argument("--focal-mm", type=float, metavar="MM", default=FRAMES_DEFAULTS.focal_mm,
+                          help="focal length in mm (with --flight-height)")
+    posefree.add_argument("--pixel-um", type=float, metavar="UM", default=FRAMES_DEFAULTS.pixel_um,
+                          help="pixel pitch in micrometres (with --flight-height)")
+    posefree.add_argument("--scales", default=",".join(str(v) for v in FRAMES_DEFAULTS.scales),
+                          help="without --gsd: template scales, comma separated, or a range MIN:MAX such as 0.6:1.7 "
+                               "(default %(default)s)")
 
     v = sub.add_parser("verify", help="check an audit log; exit 1 when the run must not be trusted")
     v.add_argument("audit", metavar="JSON")
@@ -216,14 +238,16 @@ def _frames(args) -> int:
     size_m = None
     if args.target_size:
         value, unit = parse_size(args.target_size)
-        if unit != "m":
-            raise GcpError(f"--target-size '{args.target_size}': raw frames need the target side in metres (e.g. 0.6m)")
-        size_m = value
+        if unit != "m" and args.poses != "no":
+            raise GcpError(f"--target-size '{args.target_size}': raw frames need the target side in metres (e.g. 0.6m); "
+                           f"a size in pixels is for frames without poses (--no-poses, with --scales)")
+        size_m = value if unit == "m" else None
     params = FramesParams(
         uncertainty=PoseUncertainty(horizontal_m=args.horizontal_m, vertical_m=args.vertical_m, yaw_deg=args.yaw_deg,
                                     tilt_deg=args.tilt_deg),
         altitude=args.altitude, takeoff_z=args.takeoff_height, target_size_m=size_m, local_crs=args.local_crs,
-        **_search_values(args),
+        poses=args.poses, gsd_m=args.gsd, flight_height_m=args.flight_height, focal_mm=args.focal_mm,
+        pixel_um=args.pixel_um, scales=parse_scales(args.scales), **_search_values(args),
     )
     coded = _coded(args, params)
     params.check()
@@ -246,6 +270,12 @@ def _frames(args) -> int:
         gcps = sorted({d.gcp_name for d in result.exported})
         print(f"{len(result.exported)} observations of {len(gcps)} GCPs validated, {len(result.review)} for review, in "
               f"{len(result.frames) - len(skipped)} of {len(result.frames)} frames; local CRS {result.crs}")
+        pose_free = [fr for fr in result.frames if fr.get("pose_free") and fr["status"] == "ok"]
+        if pose_free:
+            how = [(fr.get("fit") or {}).get("connected", "") for fr in pose_free]
+            print(f"{len(pose_free)} frames without pose named by geometry: {how.count('alone')} alone, "
+                  f"{sum(h.startswith('block:') for h in how)} through overlapping frames, "
+                  f"{how.count('not connected')} not connected")
         for key in ("observations", "review", "missing", "audit"):
             print(f"  {key:<13}{paths[key]}")
     return 2 if skipped else 0

@@ -85,11 +85,12 @@ def write_csv(records: Iterable[Detection], path: str, fields: Sequence[str] = C
 
 # Raw frames (gcp_plugin.frames): one row per observation of a GCP in a frame, engine pixel
 # convention on the frame's *stored* pixel grid (the EXIF Orientation tag is reported in its own
-# column, never applied). predicted_x/y: where the camera pose put the GCP, before any fit.
+# column, never applied). predicted_x/y: where the camera pose put the GCP, before any fit (frames
+# without pose: where the fit of the survey puts it); candidates: the names a doubtful one may have.
 FRAME_FIELDS = (
     "image_path", "gcp_name", "pixel_x", "pixel_y", "predicted_x", "predicted_y", "offset_px", "confidence",
     "sigma_px", "scale", "angle_deg", "template", "marker_id", "exif_orientation", "survey_x", "survey_y",
-    "survey_z", "status", "reason", "reasons", "chip",
+    "survey_z", "status", "reason", "reasons", "candidates", "chip",
 )
 FRAME_NUMERIC = frozenset(("pixel_x", "pixel_y", "predicted_x", "predicted_y", "offset_px", "confidence", "sigma_px",
                            "scale", "angle_deg", "exif_orientation", "survey_x", "survey_y", "survey_z"))
@@ -108,7 +109,8 @@ def frame_row(d: Detection, orientation=None, chip=None) -> dict:
         "angle_deg": _fmt(d.angle_deg, 2), "template": d.template, "marker_id": d.marker_id,
         "exif_orientation": "" if orientation is None else str(int(orientation)),
         "survey_x": _fmt(surveyed[0], 4), "survey_y": _fmt(surveyed[1], 4), "survey_z": _fmt(surveyed[2], 4),
-        "status": d.status, "reason": d.reason, "reasons": ";".join(d.reasons), "chip": chip,
+        "status": d.status, "reason": d.reason, "reasons": ";".join(d.reasons),
+        "candidates": ";".join(d.candidates), "chip": chip,
     }
 
 

@@ -19,9 +19,11 @@ REASONS = {
     "ambiguous": "another target type matches the same place almost as well",
     # Association with the survey (gcp_plugin.associate), checked after the gate above.
     "duplicate": "another detection of the same target in the same image is the better match",
-    "unmatched_detection": "no surveyed point lies within match_radius_m (or its code names no surveyed point)",
+    "unmatched_detection": "no surveyed point lies within match_radius_m (or its code names no surveyed point; in a "
+                           "frame without pose: the frame's fit puts no surveyed point on it)",
     "code_far_from_survey": "the coded target's ID names a surveyed point farther than match_radius_m away",
-    "ambiguous_match": "another detection or surveyed point is almost as close: the identity is uncertain",
+    "ambiguous_match": "another detection or surveyed point is almost as close, or (frames without poses) another fit "
+                       "of the survey explains the frame almost as well: the identity is uncertain",
     "residual_exceeds_budget": "the horizontal residual to the surveyed point exceeds residual_budget_m",
     # Raw frames (gcp_plugin.frames): association of detections with GCPs predicted from the camera pose.
     "frame_fit_outlier": "the observation disagrees with the frame's other observations (robust fit of predicted "
@@ -31,6 +33,11 @@ REASONS = {
     "unassigned_detection": "a target found in a frame that matches no predicted GCP",
     "unconfirmed_observation": "the only observation of its GCP in any frame, and alone in its frame: no other "
                                "frame and no other GCP checks it",
+    # Frames without poses (gcp_plugin.frames.posefree): named by the survey's own geometry (gcp_plugin.naming).
+    "not_enough_geometry": "too few targets (or collinear ones) in the frame and the frames it overlaps, or a fit that "
+                           "chance explains as well, to name it by geometry",
+    "frame_not_connected": "a frame without pose with fewer than three targets that overlaps no other frame: nothing "
+                           "names them",
 }
 
 
@@ -72,8 +79,11 @@ class Detection:
     status: str = REVIEW
     reason: Optional[str] = None
     reasons: List[str] = field(default_factory=list)
-    # Raw frames: where the camera pose put the GCP (pixels, the stored grid), before any fit.
+    # Raw frames: where the camera pose put the GCP (pixels, the stored grid), before any fit; frames
+    # without pose: where the frame's fit of the survey puts it.
     predicted: Optional[Tuple[float, float]] = None
+    # Frames without pose: the GCP names a doubtful detection could have (review); () otherwise.
+    candidates: Tuple[str, ...] = ()
 
     def sort_key(self):
         return (self.file, self.pixel[1], self.pixel[0], self.template)
@@ -83,4 +93,8 @@ class Detection:
         for key in ("pixel", "projected", "geographic", "surveyed", "predicted"):
             if d[key] is not None:
                 d[key] = [None if v is None else float(v) for v in d[key]]
+        if self.candidates:
+            d["candidates"] = list(self.candidates)
+        else:
+            del d["candidates"]  # only frames without pose have candidates: other records read as before
         return d

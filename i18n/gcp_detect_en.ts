@@ -1480,61 +1480,81 @@
         </message>
         <message>
             <location filename="../review/reasons.py" line="53" />
-            <source>Another detection or surveyed point is almost as close, so which GCP this is is uncertain. Check the GCP name before accepting.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../review/reasons.py" line="56" />
-            <source>Too far from its surveyed point</source>
+            <source>Another detection or surveyed point is almost as close (frames without pose: another layout of the survey fits almost as well), so which GCP this is is uncertain. Check the GCP name (the candidates are listed) before accepting.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../review/reasons.py" line="57" />
+            <source>Too far from its surveyed point</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="58" />
             <source>The detected centre is farther from its surveyed point than the residual budget allows. Check the centre on the chip (move it if needed), then the survey.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/reasons.py" line="60" />
+            <location filename="../review/reasons.py" line="61" />
             <source>Disagrees with the frame's other GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/reasons.py" line="61" />
+            <location filename="../review/reasons.py" line="62" />
             <source>This observation does not fit the shift the frame's other observations agree on. Check that the right target was found in this frame.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/reasons.py" line="64" />
+            <location filename="../review/reasons.py" line="65" />
             <source>Looks different in other frames</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/reasons.py" line="65" />
+            <location filename="../review/reasons.py" line="66" />
             <source>The target's size or orientation on the ground differs from its other frames: perhaps another object. Compare with the chips of the same GCP.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/reasons.py" line="68" />
+            <location filename="../review/reasons.py" line="69" />
             <source>Target not predicted here</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/reasons.py" line="69" />
+            <location filename="../review/reasons.py" line="70" />
             <source>A target was found in this frame where no surveyed GCP is predicted. Name it (gcp_name and its survey) and accept, or reject it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/reasons.py" line="72" />
+            <location filename="../review/reasons.py" line="73" />
             <source>Seen once, nothing to check it</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/reasons.py" line="73" />
+            <location filename="../review/reasons.py" line="74" />
             <source>The only observation of this GCP in any frame, and alone in its frame: nothing confirms it. Accept only if the chip clearly shows the right target.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../review/reasons.py" line="81" />
+            <location filename="../review/reasons.py" line="77" />
+            <source>Too few targets to name it</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="78" />
+            <source>This frame has no pose, and it and the frames it overlaps show too few targets (or targets in a line) to tell which GCP this is by their layout. Name it from the candidates (or by eye), then accept.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="82" />
+            <source>Frame overlaps no other frame</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="83" />
+            <source>This frame has no pose, shows fewer than three targets and shares no ground with the other frames, so nothing names them. Name the target by eye (gcp_name and its survey) and accept, or reject it.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../review/reasons.py" line="92" />
             <source>Validated</source>
             <translation type="unfinished" />
         </message>

@@ -290,7 +290,8 @@ FRAME_FIELDS = (
     ("template", "str"), ("marker_id", "str"), ("exif_orientation", "int"),
     ("survey_x", "float"), ("survey_y", "float"), ("survey_z", "float"),
     ("projected_x", "float"), ("projected_y", "float"), ("local_crs", "str"),
-    ("status", "str"), ("reason", "str"), ("reasons", "str"), ("chip", "str"), ("accept", "bool"), ("note", "str"),
+    ("status", "str"), ("reason", "str"), ("reasons", "str"), ("candidates", "str"), ("chip", "str"), ("accept", "bool"),
+    ("note", "str"),
 )
 # The fields that mark a layer as a frames layer (gcp:exportmarkers branches on them).
 FRAME_MARKER_FIELDS = ("image", "detected_x", "detected_y", "predicted_x", "predicted_y")
@@ -338,7 +339,8 @@ def frame_feature(record, fields: QgsFields, point=None, orientation=None, chip=
         "survey_z": point.z if point is not None else None,
         "projected_x": proj[0] if proj else None, "projected_y": proj[1] if proj else None,
         "local_crs": record.target_crs, "status": record.status, "reason": record.reason,
-        "reasons": ";".join(record.reasons) or None, "chip": chip, "accept": None, "note": None,
+        "reasons": ";".join(record.reasons) or None, "candidates": ";".join(record.candidates) or None,
+        "chip": chip, "accept": None, "note": None,
     }
     feat = QgsFeature(fields)
     feat.setAttributes([_plain(values[name]) for name, _ in FRAME_FIELDS])

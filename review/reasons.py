@@ -50,8 +50,9 @@ def reason_texts() -> dict:
                "and the survey.")),
         "ambiguous_match": (
             tr("Identity uncertain"),
-            tr("Another detection or surveyed point is almost as close, so which GCP this is is uncertain. Check "
-               "the GCP name before accepting.")),
+            tr("Another detection or surveyed point is almost as close (frames without pose: another layout of the "
+               "survey fits almost as well), so which GCP this is is uncertain. Check the GCP name (the candidates "
+               "are listed) before accepting.")),
         "residual_exceeds_budget": (
             tr("Too far from its surveyed point"),
             tr("The detected centre is farther from its surveyed point than the residual budget allows. Check "
@@ -72,6 +73,16 @@ def reason_texts() -> dict:
             tr("Seen once, nothing to check it"),
             tr("The only observation of this GCP in any frame, and alone in its frame: nothing confirms it. "
                "Accept only if the chip clearly shows the right target.")),
+        "not_enough_geometry": (
+            tr("Too few targets to name it"),
+            tr("This frame has no pose, and it and the frames it overlaps show too few targets (or targets in a "
+               "line) to tell which GCP this is by their layout. Name it from the candidates (or by eye), then "
+               "accept.")),
+        "frame_not_connected": (
+            tr("Frame overlaps no other frame"),
+            tr("This frame has no pose, shows fewer than three targets and shares no ground with the other "
+               "frames, so nothing names them. Name the target by eye (gcp_name and its survey) and accept, or "
+               "reject it.")),
     }
 
 

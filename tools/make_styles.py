@@ -62,7 +62,7 @@ ORTHO_GROUPS = (
 )
 FRAME_GROUPS = (
     ("Your decision", ("accept", "note", "pixel_x", "pixel_y", "gcp_name")),
-    ("Why it is here", ("status", "reason", "reasons")),
+    ("Why it is here", ("status", "reason", "reasons", "candidates")),
     ("Chip", ("chip",)),
     ("Measurement", ("score", "sigma_px", "offset_px", "detected_x", "detected_y", "predicted_x", "predicted_y",
                      "scale", "angle_deg", "template", "marker_id")),
@@ -78,6 +78,7 @@ FRAME_EDITABLE = ("accept", "note", "pixel_x", "pixel_y", "gcp_name", "survey_x"
 # Labels in the form and the attribute table (the field names stay what the algorithms read).
 ALIASES = {
     "accept": "Accept as control", "note": "Note", "status": "Status", "reason": "Reason", "reasons": "All reasons",
+    "candidates": "Candidate GCPs",
     "gcp_name": "GCP", "score": "Score", "sigma_px": "Sigma (px)", "residual_m": "Residual (m)",
     "scale": "Scale", "angle_deg": "Angle (°)", "template": "Template", "file": "Raster", "image": "Frame",
     "pixel_x": "Pixel x", "pixel_y": "Pixel y", "detected_x": "Detected x (px)", "detected_y": "Detected y (px)",

@@ -36,10 +36,17 @@ writes its result. Per frame (one job each, through :func:`executor.task_pool`, 
    orientation on the ground in all its frames; an observation outside the majority that agrees
    is ``inconsistent_across_frames``, and without a majority (two that disagree) all are.
 
+6. **Frames without poses** (:mod:`.posefree`): with ``poses="no"``, or ``"auto"`` for a frame
+   without a usable pose, the frame is searched whole (tiles, the orthophoto search) and its
+   gate-passing detections are named with those of the other pose-free frames by the survey's own
+   geometry (:func:`naming_block.name_block`): alone with three or more targets, else through the
+   frames it overlaps. Unnamed ones go to review with the naming's reason and candidate names.
+
 The package's modules, from the bottom up: :mod:`.model` (parameters, job and result data),
 :mod:`.geometry` (local CRS, ground scale), :mod:`.observations` (records, gate reasons, chips),
 :mod:`.windows` (search windows, the progressive search), :mod:`.association` (the per-frame fit),
-:mod:`.checks` (across frames), :mod:`.outputs` (files and exports) and :mod:`.run` (the run).
+:mod:`.checks` (across frames), :mod:`.posefree` (frames without poses), :mod:`.outputs` (files and
+exports) and :mod:`.run` (the run).
 
 Pixel positions are in the engine's convention on the stored pixel grid (EXIF Orientation is
 reported per frame, never applied). Results are collected by frame index: the outputs do not
@@ -49,15 +56,17 @@ depend on the number of workers.
 from .association import associate_coded, associate_frame, fit_similarity, similarity_bound
 from .checks import cross_frame_check, unconfirmed_check
 from .geometry import ground_jacobian, ground_scale, local_crs_for, oblique_slack
-from .model import FRAME_EXPORTS, FrameContext, FrameOutcome, FramesParams, FramesResult, chip_key, chip_name, set_reasons
+from .model import FRAME_EXPORTS, POSE_MODES, FrameContext, FrameOutcome, FramesParams, FramesResult, chip_key, chip_name, set_reasons
 from .outputs import export_refusal, frame_output_paths, parse_frame_exports, write_frame_outputs
+from .posefree import name_frames, pose_problem, posefree_job, search_plan
 from .run import frame_job, repeated_names, run_frames
 from .windows import Searcher, merge_rects
 
 __all__ = [
-    "FRAME_EXPORTS", "FrameContext", "FrameOutcome", "FramesParams", "FramesResult", "Searcher",
+    "FRAME_EXPORTS", "POSE_MODES", "FrameContext", "FrameOutcome", "FramesParams", "FramesResult", "Searcher",
     "associate_coded", "associate_frame", "chip_key", "chip_name", "cross_frame_check", "export_refusal",
     "fit_similarity", "frame_job", "frame_output_paths", "ground_jacobian", "ground_scale", "local_crs_for",
-    "merge_rects", "oblique_slack", "parse_frame_exports", "repeated_names", "run_frames", "set_reasons",
+    "merge_rects", "name_frames", "oblique_slack", "parse_frame_exports", "pose_problem", "posefree_job",
+    "repeated_names", "run_frames", "search_plan", "set_reasons",
     "similarity_bound", "unconfirmed_check", "write_frame_outputs",
 ]

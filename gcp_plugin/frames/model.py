@@ -9,10 +9,14 @@ from typing import Dict, List, Optional, Sequence, Tuple
 from ..associate import Association, Match
 from ..camera import ALTITUDE_MODES, PoseUncertainty
 from ..errors import InputError
+from ..naming import NamingHints, gsd_from_camera
 from ..params import DetectParams
 from ..records import REASONS, REVIEW, VALIDATED, Detection
 
 FRAME_EXPORTS = ("odm", "metashape", "pix4d")
+# Whether frames are placed from their pose: "auto" (a frame without a usable pose goes pose-free),
+# "yes" (every frame needs one; the others are skipped) or "no" (every frame is named by geometry).
+POSE_MODES = ("auto", "yes", "no")
 
 
 @dataclass
@@ -35,9 +39,31 @@ class FramesParams:
     max_candidates_per_window: int = 200
     progressive: bool = True  # search the best-predicted GCP first, then shrink the other windows
     chip_px: int = 96
+    # Frames without poses (module frames.posefree): the mode, the naming hints and, without a GSD hint,
+    # the template scales (as for orthophotos: target sides in template pixels).
+    poses: str = "auto"
+    gsd_m: Optional[float] = None  # rough ground sampling distance, m/px
+    flight_height_m: Optional[float] = None  # or the height above ground with the focal length and pixel pitch
+    focal_mm: Optional[float] = None
+    pixel_um: Optional[float] = None
+    scales: Tuple[float, ...] = DetectParams().scales
 
     def check(self) -> None:
         self.uncertainty.check()
+        if self.poses not in POSE_MODES:
+            raise InputError(f"poses must be one of {', '.join(POSE_MODES)}, got '{self.poses}'")
+        if self.gsd_m is not None and not 0 < self.gsd_m < 10:
+            raise InputError(f"the GSD hint must be between 0 and 10 m/px, got {self.gsd_m}")
+        camera = (self.flight_height_m, self.focal_mm, self.pixel_um)
+        if any(v is not None for v in camera):
+            if any(v is None for v in camera):
+                raise InputError("a GSD from the camera needs the flight height, the focal length and the pixel pitch")
+            if self.gsd_m is not None:
+                raise InputError("give the GSD hint or the flight height with the camera, not both")
+            try:
+                gsd_from_camera(*camera)
+            except ValueError as exc:
+                raise InputError(str(exc)) from None
         if self.altitude not in ALTITUDE_MODES:
             raise InputError(f"altitude must be one of {', '.join(ALTITUDE_MODES)}, got '{self.altitude}'")
         if self.target_size_m is not None and not 0 < self.target_size_m < 50:
@@ -56,10 +82,23 @@ class FramesParams:
         """The :class:`params.DetectParams` every search window of a frame is searched with."""
         return DetectParams(min_threshold=self.min_threshold, k_sigma=self.k_sigma, rotation=self.rotation,
                             max_candidates_per_tile=self.max_candidates_per_window, coded=self.coded,
-                            gcp_pattern=self.gcp_pattern, id_mapping=self.id_mapping, max_workers=1)
+                            gcp_pattern=self.gcp_pattern, id_mapping=self.id_mapping, max_workers=1,
+                            scales=tuple(self.scales))
+
+    def naming_gsd(self) -> Optional[float]:
+        """The GSD hint of pose-free frames (m/px): given, or from flight height and camera; None without one."""
+        if self.gsd_m is not None:
+            return float(self.gsd_m)
+        if self.flight_height_m is not None and self.focal_mm is not None and self.pixel_um is not None:
+            return gsd_from_camera(self.flight_height_m, self.focal_mm, self.pixel_um)
+        return None
+
+    def naming_hints(self) -> NamingHints:
+        return NamingHints(gsd_m=self.naming_gsd())
 
     def to_dict(self) -> dict:
         d = asdict(self)
+        d["scales"] = list(self.scales)
         d["id_mapping"] = None if self.id_mapping is None else {str(k): v for k, v in sorted(self.id_mapping.items())}
         return d
 
@@ -74,6 +113,7 @@ class FrameContext:
     ground_z: float
     templates: tuple
     params: FramesParams
+    plan: Optional[object] = None  # match.SearchPlan of the whole-frame search of pose-free frames
 
 
 @dataclass
@@ -95,14 +135,24 @@ class FrameOutcome:
     gsd_m: Optional[float] = None
     yaw_grid_deg: Optional[float] = None
     camera: Optional[object] = None  # camera.Camera in the local CRS
+    # Pose-free frames: why the frame has no pose, its detections (all of them, frame order) and the
+    # grey image the features are found on (reduced); ``fit`` then holds the naming (frames.posefree).
+    pose_free: Optional[str] = None
+    detections: List[Detection] = field(default_factory=list)
+    features_grey: Optional[object] = None
+    size: Optional[Tuple[int, int]] = None
 
     def report(self) -> dict:
-        return {
+        out = {
             "index": self.index, "path": self.path, "status": self.status, "reason": self.reason,
             "pose": self.pose, "predicted": self.predictions, "fit": self.fit,
             "observations": len(self.observations), "unassigned": len(self.unassigned),
             "searched_px": self.searched_px, "decoded": self.decoded,
+            "pose_free": self.pose_free is not None,
         }
+        if self.pose_free is not None:
+            out["pose_free_reason"] = self.pose_free
+        return out
 
 
 @dataclass
@@ -122,6 +172,7 @@ class FramesResult:
     proj_data_dir: str
     chips: Dict[tuple, bytes] = field(default_factory=dict)  # chip_key(Detection) -> PNG
     orientations: Dict[str, Optional[int]] = field(default_factory=dict)
+    naming: Optional[dict] = None  # pose-free frames: links, components and block fits (frames.posefree)
 
     @property
     def records(self) -> List[Detection]:

@@ -154,6 +154,8 @@ def _write_frame_outputs(result, out_dir, project_id, formats, refused, staging,
     doc = build_audit(result, project_id, exports, extra_versions)
     doc["kind"] = "frames"
     doc["frames"] = result.frames
+    if result.naming is not None:  # frames without pose: the links between them and the block fits
+        doc["naming"] = result.naming
     doc["missing"] = result.missing
     doc["exports_skipped"] = skipped
     doc["chips"] = {"folder": os.path.relpath(paths["chips"], out_dir) if chip_paths else None, "count": len(chip_paths)}

@@ -4,7 +4,7 @@ across frames and the result (:func:`run_frames`)."""
 import logging
 import os
 from concurrent.futures import as_completed
-from dataclasses import asdict
+from dataclasses import asdict, replace
 from typing import Callable, Dict, List, Optional, Sequence
 
 import numpy as np
@@ -25,9 +25,12 @@ from .checks import cross_frame_check, unconfirmed_check
 from .geometry import ground_scale, local_crs_for, size_range, target_size, to_local
 from .model import FrameContext, FrameOutcome, FramesParams, FramesResult, chip_key
 from .observations import frame_records, gate_reasons
+from .posefree import drop_images, name_frames, pose_problem, posefree_job, search_plan
 from .windows import Searcher, merge_rects, progressive_search, window_rect
 
 log = logging.getLogger("gcp_plugin")
+NEEDS_METRES = ("raw frames need the target size in metres (e.g. 0.6 m): the camera height and focal length turn "
+                "it into pixels")
 
 
 def frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
@@ -136,7 +139,8 @@ def run_frames(
 
     ``templates`` are the target templates (:func:`targets.resolve_templates`; empty with
     ``params.coded``); their side in metres comes from ``params.target_size_m`` or the
-    templates' ``size_m``. Bad frames are listed with their reason; the run raises only for
+    templates' ``size_m``. Frames without a usable pose (``params.poses``) are searched whole
+    and named by the survey's geometry (:mod:`.posefree`). Bad frames are listed with their reason; the run raises only for
     problems of the whole run (parameters, templates, survey, CRS). ``progress(done, total,
     label)`` after each frame; ``cancelled()`` polled between frames.
     """
@@ -147,11 +151,11 @@ def run_frames(
         raise InputError("no frame given (JPEG or TIFF files, or folders of them)")
     if not params.coded and not templates:
         raise TemplateError("give a template or a built-in target type (or a coded target dictionary)")
+    metric = bool(params.target_size_m or any(t.size_m for t in templates))
     if params.coded:
         dictionary(params.coded)
-    elif not (params.target_size_m or any(t.size_m for t in templates)):
-        raise InputError("raw frames need the target size in metres (e.g. 0.6 m): the camera "
-                         "height and focal length turn it into pixels")
+    elif not metric and params.poses == "yes":
+        raise InputError(NEEDS_METRES)
     if not survey.points:
         raise InputError(f"{survey.path}: the survey holds no point")
     given = list(templates)
@@ -181,8 +185,28 @@ def run_frames(
     for i, reason in repeated_names(paths).items():
         outcomes[i] = FrameOutcome(i, paths[i], "skipped", reason)
     todo = [i for i in range(len(paths)) if i not in outcomes]
+    why = {}  # index -> why the frame is pose-free
+    for i in todo:
+        problem = "poses=no: named by the survey's geometry" if params.poses == "no" else (
+            pose_problem(paths[i], ctx) if params.poses == "auto" else None)
+        if problem is not None:
+            why[i] = problem
+    if not params.coded and not metric and len(why) < len(todo):
+        raise InputError(NEEDS_METRES)
+    if why:
+        try:
+            ctx = replace(ctx, plan=search_plan(templates, params))
+        except InputError as exc:
+            if params.poses == "no":
+                raise
+            # auto: the frames without a pose cannot be searched (no size in pixels); each is skipped, named
+            for i in sorted(why):
+                outcomes[i] = FrameOutcome(i, paths[i], "skipped", f"{why[i]}; {exc}", pose_free=why[i])
+            todo, why = [i for i in todo if i not in why], {}
+    check = None if params.scheduler else cancelled
     with task_pool(params.max_workers, params.scheduler, max(1, len(todo))) as pool:
-        futures = {pool.submit(frame_job, i, paths[i], ctx): i for i in todo}
+        futures = {(pool.submit(posefree_job, i, paths[i], ctx, why[i], check) if i in why
+                    else pool.submit(frame_job, i, paths[i], ctx)): i for i in todo}
         try:
             for fut in as_completed(futures):
                 if cancelled is not None and cancelled():
@@ -196,10 +220,13 @@ def run_frames(
                 f.cancel()
             raise
     ordered = [outcomes[i] for i in range(len(paths))]
+    naming = name_frames(ordered, ctx)
+    drop_images(ordered)
+    posed = [o for o in ordered if o.pose_free is None]
     orders = {t.name: symmetry_order(t.image) for t in templates}
     unc = params.uncertainty
-    cross_frame_check(ordered, orders, yaw_tol_deg=2 * max(unc.yaw_deg, unc.tilt_deg) + 5.0)
-    unconfirmed_check(ordered)
+    cross_frame_check(posed, orders, yaw_tol_deg=2 * max(unc.yaw_deg, unc.tilt_deg) + 5.0)
+    unconfirmed_check(posed)
     observations, unassigned, chips, missing = [], [], {}, []
     orientations = {}
     for o in ordered:
@@ -219,10 +246,15 @@ def run_frames(
                                 else "not_found"})
     found = {d.gcp_name for d in observations if d.status == VALIDATED}
     predicted_anywhere = {p["gcp_name"] for o in ordered for p in o.predictions if p["inside"]}
+    # Frames without pose predict nothing: a GCP they may see is not said to be in no frame.
+    doubtful = {d.gcp_name for d in observations} | {c for d in observations + unassigned for c in d.candidates}
+    pose_free = any(o.pose_free is not None and o.status == "ok" for o in ordered)
     for p in moved.points:
         if p.name not in found:
-            missing.append({"gcp_name": p.name, "image_path": None, "predicted": None,
-                            "reason": "not_found_in_any_frame" if p.name in predicted_anywhere else "in_no_frame"})
+            reason = "not_found_in_any_frame" if (p.name in predicted_anywhere or pose_free) else "in_no_frame"
+            if pose_free and p.name in doubtful:
+                reason = "not_validated"
+            missing.append({"gcp_name": p.name, "image_path": None, "predicted": None, "reason": reason})
     # The prediction needed a height for every GCP (ground_z where the survey has none); the record
     # says what was surveyed: an unknown height stays unknown.
     surveyed_z = {p.name: p.z for p in moved.points}
@@ -243,4 +275,4 @@ def run_frames(
     parameters["local_crs"] = crs_label(local)
     parameters["ground_z"] = ground_z
     return FramesResult([o.report() for o in ordered], observations, unassigned, missing, survey, moved,
-                        crs_label(local), parameters, warnings, proj_dir, chips, orientations)
+                        crs_label(local), parameters, warnings, proj_dir, chips, orientations, naming)

@@ -34,7 +34,7 @@ def _size_keys(lo_px: float, hi_px: float) -> Tuple[int, int]:
     return lo_k, hi_k
 
 
-def _plan(templates, lo_px: float, hi_px: float, rotation: bool):
+def size_plan(templates, lo_px: float, hi_px: float, rotation: bool):
     """The search plan for targets between lo_px and hi_px (sides in pixels), cached by 2 % steps."""
     lo_k, hi_k = _size_keys(lo_px, hi_px)
     key = (tuple(t.name for t in templates), lo_k, hi_k, rotation)
@@ -113,7 +113,7 @@ class Searcher:
         if self.covered(rect, keys):
             return
         x0, y0, x1, y1 = rect
-        plan = None if coded else _plan(self.ctx.templates, lo_px, hi_px, self.ctx.params.rotation)
+        plan = None if coded else size_plan(self.ctx.templates, lo_px, hi_px, self.ctx.params.rotation)
         if plan is not None and min(y1 - y0, x1 - x0) < plan.largest_footprint + 4:
             return  # too small for these sizes (not recorded: smaller sizes may fit)
         sub = np.ascontiguousarray(self.grey[y0:y1, x0:x1], dtype=np.float32)

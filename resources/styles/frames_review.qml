@@ -1,20 +1,20 @@
 <!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>
-<qgis maxScale="0" labelsEnabled="1" simplifyDrawingHints="1" styleCategories="AllStyleCategories" symbologyReferenceScale="-1" simplifyAlgorithm="0" simplifyMaxScale="1" readOnly="0" simplifyDrawingTol="1" simplifyLocal="1" hasScaleBasedVisibilityFlag="0" minScale="100000000" version="3.22.16-Białowieża">
+<qgis styleCategories="AllStyleCategories" hasScaleBasedVisibilityFlag="0" simplifyDrawingTol="1" symbologyReferenceScale="-1" maxScale="0" minScale="100000000" simplifyAlgorithm="0" version="3.22.16-Białowieża" simplifyDrawingHints="1" simplifyMaxScale="1" readOnly="0" labelsEnabled="1" simplifyLocal="1">
   <flags>
     <Identifiable>1</Identifiable>
     <Removable>1</Removable>
     <Searchable>1</Searchable>
     <Private>0</Private>
   </flags>
-  <temporal startExpression="" endField="" durationField="" startField="" accumulate="0" enabled="0" fixedDuration="0" endExpression="" mode="0" durationUnit="min" limitMode="0">
+  <temporal endField="" durationUnit="min" startField="" accumulate="0" enabled="0" fixedDuration="0" durationField="" limitMode="0" endExpression="" mode="0" startExpression="">
     <fixedRange>
       <start></start>
       <end></end>
     </fixedRange>
   </temporal>
-  <renderer-v2 forceraster="0" type="singleSymbol" referencescale="-1" symbollevels="0" enableorderby="0">
+  <renderer-v2 forceraster="0" referencescale="-1" enableorderby="0" type="singleSymbol" symbollevels="0">
     <symbols>
-      <symbol clip_to_extent="1" type="marker" name="0" force_rhr="0" alpha="1">
+      <symbol alpha="1" clip_to_extent="1" force_rhr="0" type="marker" name="0">
         <data_defined_properties>
           <Option type="Map">
             <Option value="" type="QString" name="name"/>
@@ -22,7 +22,7 @@
             <Option value="collection" type="QString" name="type"/>
           </Option>
         </data_defined_properties>
-        <layer locked="0" pass="0" enabled="1" class="SimpleMarker">
+        <layer enabled="1" pass="0" locked="0" class="SimpleMarker">
           <Option type="Map">
             <Option value="0" type="QString" name="angle"/>
             <Option value="square" type="QString" name="cap_style"/>
@@ -71,7 +71,7 @@
             </Option>
           </data_defined_properties>
         </layer>
-        <layer locked="0" pass="0" enabled="1" class="SimpleMarker">
+        <layer enabled="1" pass="0" locked="0" class="SimpleMarker">
           <Option type="Map">
             <Option value="0" type="QString" name="angle"/>
             <Option value="square" type="QString" name="cap_style"/>
@@ -127,12 +127,12 @@
   </renderer-v2>
   <labeling type="simple">
     <settings calloutType="simple">
-      <text-style fontSizeMapUnitScale="3x:0,0,0,0,0,0" textOpacity="1" fontFamily="DejaVu LGC Sans" fontStrikeout="0" allowHtml="0" fontSize="9" capitalization="0" textColor="215,25,28,255" fontKerning="1" fieldName="coalesce(&quot;gcp_name&quot; || ': ', '') || represent_value(&quot;reason&quot;)" legendString="Aa" fontSizeUnit="Point" fontUnderline="0" useSubstitutions="0" namedStyle="" textOrientation="horizontal" previewBkgrdColor="255,255,255,255" fontWeight="50" multilineHeight="1" fontWordSpacing="0" fontItalic="0" fontLetterSpacing="0" isExpression="1" blendMode="0">
+      <text-style blendMode="0" fontWeight="50" allowHtml="0" textOrientation="horizontal" fontSizeMapUnitScale="3x:0,0,0,0,0,0" multilineHeight="1" fontLetterSpacing="0" fontKerning="1" fieldName="coalesce(&quot;gcp_name&quot; || ': ', '') || represent_value(&quot;reason&quot;)" legendString="Aa" fontSizeUnit="Point" fontItalic="0" fontSize="9" capitalization="0" fontWordSpacing="0" fontUnderline="0" textOpacity="1" isExpression="1" textColor="215,25,28,255" fontFamily="DejaVu LGC Sans" namedStyle="" previewBkgrdColor="255,255,255,255" fontStrikeout="0" useSubstitutions="0">
         <families/>
-        <text-buffer bufferNoFill="1" bufferColor="255,255,255,255" bufferDraw="1" bufferSizeMapUnitScale="3x:0,0,0,0,0,0" bufferJoinStyle="128" bufferSize="0.80000000000000004" bufferSizeUnits="MM" bufferBlendMode="0" bufferOpacity="1"/>
-        <text-mask maskSizeUnits="MM" maskType="0" maskSize="1.5" maskOpacity="1" maskSizeMapUnitScale="3x:0,0,0,0,0,0" maskJoinStyle="128" maskedSymbolLayers="" maskEnabled="0"/>
-        <background shapeSVGFile="" shapeRotationType="0" shapeBorderColor="128,128,128,255" shapeOpacity="1" shapeRotation="0" shapeOffsetMapUnitScale="3x:0,0,0,0,0,0" shapeSizeUnit="MM" shapeOffsetUnit="MM" shapeJoinStyle="64" shapeBlendMode="0" shapeFillColor="255,255,255,255" shapeSizeX="0" shapeOffsetX="0" shapeSizeMapUnitScale="3x:0,0,0,0,0,0" shapeRadiiY="0" shapeSizeY="0" shapeBorderWidthUnit="MM" shapeSizeType="0" shapeDraw="0" shapeRadiiMapUnitScale="3x:0,0,0,0,0,0" shapeOffsetY="0" shapeBorderWidthMapUnitScale="3x:0,0,0,0,0,0" shapeRadiiX="0" shapeRadiiUnit="MM" shapeType="0" shapeBorderWidth="0">
-          <symbol clip_to_extent="1" type="fill" name="fillSymbol" force_rhr="0" alpha="1">
+        <text-buffer bufferSizeUnits="MM" bufferNoFill="1" bufferDraw="1" bufferColor="255,255,255,255" bufferSize="0.80000000000000004" bufferOpacity="1" bufferJoinStyle="128" bufferSizeMapUnitScale="3x:0,0,0,0,0,0" bufferBlendMode="0"/>
+        <text-mask maskSizeUnits="MM" maskEnabled="0" maskOpacity="1" maskJoinStyle="128" maskSize="1.5" maskType="0" maskSizeMapUnitScale="3x:0,0,0,0,0,0" maskedSymbolLayers=""/>
+        <background shapeSizeUnit="MM" shapeOpacity="1" shapeSVGFile="" shapeJoinStyle="64" shapeDraw="0" shapeOffsetX="0" shapeBorderWidthUnit="MM" shapeType="0" shapeRotation="0" shapeOffsetY="0" shapeRotationType="0" shapeSizeMapUnitScale="3x:0,0,0,0,0,0" shapeBorderColor="128,128,128,255" shapeSizeX="0" shapeRadiiMapUnitScale="3x:0,0,0,0,0,0" shapeOffsetMapUnitScale="3x:0,0,0,0,0,0" shapeSizeY="0" shapeRadiiY="0" shapeFillColor="255,255,255,255" shapeSizeType="0" shapeBorderWidthMapUnitScale="3x:0,0,0,0,0,0" shapeRadiiX="0" shapeBlendMode="0" shapeOffsetUnit="MM" shapeRadiiUnit="MM" shapeBorderWidth="0">
+          <symbol alpha="1" clip_to_extent="1" force_rhr="0" type="fill" name="fillSymbol">
             <data_defined_properties>
               <Option type="Map">
                 <Option value="" type="QString" name="name"/>
@@ -140,7 +140,7 @@
                 <Option value="collection" type="QString" name="type"/>
               </Option>
             </data_defined_properties>
-            <layer locked="0" pass="0" enabled="1" class="SimpleFill">
+            <layer enabled="1" pass="0" locked="0" class="SimpleFill">
               <Option type="Map">
                 <Option value="3x:0,0,0,0,0,0" type="QString" name="border_width_map_unit_scale"/>
                 <Option value="255,255,255,255" type="QString" name="color"/>
@@ -175,7 +175,7 @@
             </layer>
           </symbol>
         </background>
-        <shadow shadowOffsetDist="1" shadowOffsetMapUnitScale="3x:0,0,0,0,0,0" shadowOffsetUnit="MM" shadowColor="0,0,0,255" shadowRadiusMapUnitScale="3x:0,0,0,0,0,0" shadowUnder="0" shadowOffsetAngle="135" shadowOffsetGlobal="1" shadowRadius="1.5" shadowRadiusUnit="MM" shadowBlendMode="6" shadowRadiusAlphaOnly="0" shadowDraw="0" shadowOpacity="0.69999999999999996" shadowScale="100"/>
+        <shadow shadowOffsetGlobal="1" shadowUnder="0" shadowColor="0,0,0,255" shadowBlendMode="6" shadowDraw="0" shadowRadius="1.5" shadowOffsetMapUnitScale="3x:0,0,0,0,0,0" shadowOpacity="0.69999999999999996" shadowOffsetAngle="135" shadowOffsetDist="1" shadowRadiusAlphaOnly="0" shadowScale="100" shadowRadiusUnit="MM" shadowRadiusMapUnitScale="3x:0,0,0,0,0,0" shadowOffsetUnit="MM"/>
         <dd_properties>
           <Option type="Map">
             <Option value="" type="QString" name="name"/>
@@ -185,9 +185,9 @@
         </dd_properties>
         <substitutions/>
       </text-style>
-      <text-format wrapChar="" multilineAlign="3" reverseDirectionSymbol="0" autoWrapLength="0" decimals="3" leftDirectionSymbol="&lt;" placeDirectionSymbol="0" plussign="0" addDirectionSymbol="0" rightDirectionSymbol=">" useMaxLineLengthForAutoWrap="1" formatNumbers="0"/>
-      <placement priority="5" repeatDistanceMapUnitScale="3x:0,0,0,0,0,0" placement="0" lineAnchorPercent="0.5" polygonPlacementFlags="2" distMapUnitScale="3x:0,0,0,0,0,0" overrunDistance="0" fitInPolygonOnly="0" repeatDistanceUnits="MM" repeatDistance="0" predefinedPositionOrder="TR,TL,BR,BL,R,L,TSR,BSR" geometryGenerator="" dist="0" overrunDistanceMapUnitScale="3x:0,0,0,0,0,0" quadOffset="4" geometryGeneratorType="PointGeometry" centroidInside="0" distUnits="MM" offsetUnits="MM" lineAnchorType="0" offsetType="0" layerType="UnknownGeometry" rotationUnit="AngleDegrees" maxCurvedCharAngleOut="-25" overrunDistanceUnit="MM" rotationAngle="0" maxCurvedCharAngleIn="25" xOffset="0" yOffset="0" placementFlags="10" lineAnchorClipping="0" geometryGeneratorEnabled="0" labelOffsetMapUnitScale="3x:0,0,0,0,0,0" centroidWhole="0" preserveRotation="1"/>
-      <rendering scaleVisibility="0" fontLimitPixelSize="0" limitNumLabels="0" obstacleFactor="1" maxNumLabels="2000" labelPerPart="0" displayAll="0" upsidedownLabels="0" scaleMin="0" minFeatureSize="0" zIndex="0" scaleMax="0" unplacedVisibility="0" obstacle="1" obstacleType="1" fontMaxPixelSize="10000" fontMinPixelSize="0" drawLabels="1" mergeLines="0"/>
+      <text-format formatNumbers="0" wrapChar="" multilineAlign="3" leftDirectionSymbol="&lt;" useMaxLineLengthForAutoWrap="1" rightDirectionSymbol=">" placeDirectionSymbol="0" decimals="3" plussign="0" autoWrapLength="0" reverseDirectionSymbol="0" addDirectionSymbol="0"/>
+      <placement centroidInside="0" maxCurvedCharAngleIn="25" fitInPolygonOnly="0" lineAnchorClipping="0" dist="0" overrunDistance="0" geometryGeneratorType="PointGeometry" predefinedPositionOrder="TR,TL,BR,BL,R,L,TSR,BSR" distMapUnitScale="3x:0,0,0,0,0,0" placement="0" lineAnchorType="0" centroidWhole="0" distUnits="MM" rotationAngle="0" preserveRotation="1" offsetUnits="MM" yOffset="0" quadOffset="4" priority="5" repeatDistanceMapUnitScale="3x:0,0,0,0,0,0" geometryGeneratorEnabled="0" repeatDistance="0" layerType="UnknownGeometry" labelOffsetMapUnitScale="3x:0,0,0,0,0,0" overrunDistanceMapUnitScale="3x:0,0,0,0,0,0" repeatDistanceUnits="MM" rotationUnit="AngleDegrees" offsetType="0" xOffset="0" overrunDistanceUnit="MM" maxCurvedCharAngleOut="-25" lineAnchorPercent="0.5" placementFlags="10" polygonPlacementFlags="2" geometryGenerator=""/>
+      <rendering minFeatureSize="0" zIndex="0" scaleMin="0" obstacleFactor="1" unplacedVisibility="0" fontMaxPixelSize="10000" scaleVisibility="0" scaleMax="0" fontMinPixelSize="0" labelPerPart="0" mergeLines="0" drawLabels="1" maxNumLabels="2000" fontLimitPixelSize="0" displayAll="0" obstacle="1" obstacleType="1" upsidedownLabels="0" limitNumLabels="0"/>
       <dd_properties>
         <Option type="Map">
           <Option value="" type="QString" name="name"/>
@@ -207,7 +207,7 @@
           <Option value="false" type="bool" name="drawToAllParts"/>
           <Option value="0" type="QString" name="enabled"/>
           <Option value="point_on_exterior" type="QString" name="labelAnchorPoint"/>
-          <Option value="&lt;symbol clip_to_extent=&quot;1&quot; type=&quot;line&quot; name=&quot;symbol&quot; force_rhr=&quot;0&quot; alpha=&quot;1&quot;>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;layer locked=&quot;0&quot; pass=&quot;0&quot; enabled=&quot;1&quot; class=&quot;SimpleLine&quot;>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;align_dash_pattern&quot;/>&lt;Option value=&quot;square&quot; type=&quot;QString&quot; name=&quot;capstyle&quot;/>&lt;Option value=&quot;5;2&quot; type=&quot;QString&quot; name=&quot;customdash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;customdash_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;customdash_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;draw_inside_polygon&quot;/>&lt;Option value=&quot;bevel&quot; type=&quot;QString&quot; name=&quot;joinstyle&quot;/>&lt;Option value=&quot;60,60,60,255&quot; type=&quot;QString&quot; name=&quot;line_color&quot;/>&lt;Option value=&quot;solid&quot; type=&quot;QString&quot; name=&quot;line_style&quot;/>&lt;Option value=&quot;0.3&quot; type=&quot;QString&quot; name=&quot;line_width&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;line_width_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;ring_filter&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;use_custom_dash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;width_map_unit_scale&quot;/>&lt;/Option>&lt;prop v=&quot;0&quot; k=&quot;align_dash_pattern&quot;/>&lt;prop v=&quot;square&quot; k=&quot;capstyle&quot;/>&lt;prop v=&quot;5;2&quot; k=&quot;customdash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;customdash_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;customdash_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;dash_pattern_offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;dash_pattern_offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;draw_inside_polygon&quot;/>&lt;prop v=&quot;bevel&quot; k=&quot;joinstyle&quot;/>&lt;prop v=&quot;60,60,60,255&quot; k=&quot;line_color&quot;/>&lt;prop v=&quot;solid&quot; k=&quot;line_style&quot;/>&lt;prop v=&quot;0.3&quot; k=&quot;line_width&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;line_width_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;ring_filter&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_end&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_end_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_start&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_start_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;prop v=&quot;0&quot; k=&quot;use_custom_dash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;width_map_unit_scale&quot;/>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;/layer>&lt;/symbol>" type="QString" name="lineSymbol"/>
+          <Option value="&lt;symbol alpha=&quot;1&quot; clip_to_extent=&quot;1&quot; force_rhr=&quot;0&quot; type=&quot;line&quot; name=&quot;symbol&quot;>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;layer enabled=&quot;1&quot; pass=&quot;0&quot; locked=&quot;0&quot; class=&quot;SimpleLine&quot;>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;align_dash_pattern&quot;/>&lt;Option value=&quot;square&quot; type=&quot;QString&quot; name=&quot;capstyle&quot;/>&lt;Option value=&quot;5;2&quot; type=&quot;QString&quot; name=&quot;customdash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;customdash_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;customdash_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;draw_inside_polygon&quot;/>&lt;Option value=&quot;bevel&quot; type=&quot;QString&quot; name=&quot;joinstyle&quot;/>&lt;Option value=&quot;60,60,60,255&quot; type=&quot;QString&quot; name=&quot;line_color&quot;/>&lt;Option value=&quot;solid&quot; type=&quot;QString&quot; name=&quot;line_style&quot;/>&lt;Option value=&quot;0.3&quot; type=&quot;QString&quot; name=&quot;line_width&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;line_width_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;ring_filter&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;use_custom_dash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;width_map_unit_scale&quot;/>&lt;/Option>&lt;prop v=&quot;0&quot; k=&quot;align_dash_pattern&quot;/>&lt;prop v=&quot;square&quot; k=&quot;capstyle&quot;/>&lt;prop v=&quot;5;2&quot; k=&quot;customdash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;customdash_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;customdash_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;dash_pattern_offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;dash_pattern_offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;draw_inside_polygon&quot;/>&lt;prop v=&quot;bevel&quot; k=&quot;joinstyle&quot;/>&lt;prop v=&quot;60,60,60,255&quot; k=&quot;line_color&quot;/>&lt;prop v=&quot;solid&quot; k=&quot;line_style&quot;/>&lt;prop v=&quot;0.3&quot; k=&quot;line_width&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;line_width_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;ring_filter&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_end&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_end_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_start&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_start_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;prop v=&quot;0&quot; k=&quot;use_custom_dash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;width_map_unit_scale&quot;/>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;/layer>&lt;/symbol>" type="QString" name="lineSymbol"/>
           <Option value="0" type="double" name="minLength"/>
           <Option value="3x:0,0,0,0,0,0" type="QString" name="minLengthMapUnitScale"/>
           <Option value="MM" type="QString" name="minLengthUnit"/>
@@ -227,44 +227,44 @@
   <blendMode>0</blendMode>
   <featureBlendMode>0</featureBlendMode>
   <layerOpacity>1</layerOpacity>
-  <geometryOptions geometryPrecision="0" removeDuplicateNodes="0">
+  <geometryOptions removeDuplicateNodes="0" geometryPrecision="0">
     <activeChecks type="StringList">
       <Option value="" type="QString"/>
     </activeChecks>
     <checkConfiguration/>
   </geometryOptions>
-  <legend type="default-vector" showLabelLegend="0"/>
+  <legend showLabelLegend="0" type="default-vector"/>
   <referencedLayers/>
   <fieldConfiguration>
-    <field name="image" configurationFlags="None">
+    <field configurationFlags="None" name="image">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="gcp_name" configurationFlags="None">
+    <field configurationFlags="None" name="gcp_name">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="pixel_x" configurationFlags="None">
+    <field configurationFlags="None" name="pixel_x">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="pixel_y" configurationFlags="None">
+    <field configurationFlags="None" name="pixel_y">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="detected_x" configurationFlags="None">
+    <field configurationFlags="None" name="detected_x">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -278,7 +278,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="detected_y" configurationFlags="None">
+    <field configurationFlags="None" name="detected_y">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -292,7 +292,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="predicted_x" configurationFlags="None">
+    <field configurationFlags="None" name="predicted_x">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -306,7 +306,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="predicted_y" configurationFlags="None">
+    <field configurationFlags="None" name="predicted_y">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -320,7 +320,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="offset_px" configurationFlags="None">
+    <field configurationFlags="None" name="offset_px">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -334,7 +334,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="score" configurationFlags="None">
+    <field configurationFlags="None" name="score">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -348,7 +348,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="sigma_px" configurationFlags="None">
+    <field configurationFlags="None" name="sigma_px">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -362,7 +362,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="scale" configurationFlags="None">
+    <field configurationFlags="None" name="scale">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -376,7 +376,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="angle_deg" configurationFlags="None">
+    <field configurationFlags="None" name="angle_deg">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -390,49 +390,49 @@
         </config>
       </editWidget>
     </field>
-    <field name="template" configurationFlags="None">
+    <field configurationFlags="None" name="template">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="marker_id" configurationFlags="None">
+    <field configurationFlags="None" name="marker_id">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="exif_orientation" configurationFlags="None">
+    <field configurationFlags="None" name="exif_orientation">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="survey_x" configurationFlags="None">
+    <field configurationFlags="None" name="survey_x">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="survey_y" configurationFlags="None">
+    <field configurationFlags="None" name="survey_y">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="survey_z" configurationFlags="None">
+    <field configurationFlags="None" name="survey_z">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="projected_x" configurationFlags="None">
+    <field configurationFlags="None" name="projected_x">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -446,7 +446,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="projected_y" configurationFlags="None">
+    <field configurationFlags="None" name="projected_y">
       <editWidget type="Range">
         <config>
           <Option type="Map">
@@ -460,21 +460,21 @@
         </config>
       </editWidget>
     </field>
-    <field name="local_crs" configurationFlags="None">
+    <field configurationFlags="None" name="local_crs">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="status" configurationFlags="None">
+    <field configurationFlags="None" name="status">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="reason" configurationFlags="None">
+    <field configurationFlags="None" name="reason">
       <editWidget type="ValueMap">
         <config>
           <Option type="Map">
@@ -524,19 +524,32 @@
               <Option type="Map">
                 <Option value="unconfirmed_observation" type="QString" name="Seen once, nothing to check it"/>
               </Option>
+              <Option type="Map">
+                <Option value="not_enough_geometry" type="QString" name="Too few targets to name it"/>
+              </Option>
+              <Option type="Map">
+                <Option value="frame_not_connected" type="QString" name="Frame overlaps no other frame"/>
+              </Option>
             </Option>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="reasons" configurationFlags="None">
+    <field configurationFlags="None" name="reasons">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="chip" configurationFlags="None">
+    <field configurationFlags="None" name="candidates">
+      <editWidget type="">
+        <config>
+          <Option/>
+        </config>
+      </editWidget>
+    </field>
+    <field configurationFlags="None" name="chip">
       <editWidget type="ExternalResource">
         <config>
           <Option type="Map">
@@ -550,7 +563,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="accept" configurationFlags="None">
+    <field configurationFlags="None" name="accept">
       <editWidget type="CheckBox">
         <config>
           <Option type="Map">
@@ -561,7 +574,7 @@
         </config>
       </editWidget>
     </field>
-    <field name="note" configurationFlags="None">
+    <field configurationFlags="None" name="note">
       <editWidget type="">
         <config>
           <Option/>
@@ -570,165 +583,170 @@
     </field>
   </fieldConfiguration>
   <aliases>
-    <alias name="Frame" field="image" index="0"/>
-    <alias name="GCP" field="gcp_name" index="1"/>
-    <alias name="Pixel x" field="pixel_x" index="2"/>
-    <alias name="Pixel y" field="pixel_y" index="3"/>
-    <alias name="Detected x (px)" field="detected_x" index="4"/>
-    <alias name="Detected y (px)" field="detected_y" index="5"/>
-    <alias name="Predicted x (px)" field="predicted_x" index="6"/>
-    <alias name="Predicted y (px)" field="predicted_y" index="7"/>
-    <alias name="Offset from prediction (px)" field="offset_px" index="8"/>
-    <alias name="Score" field="score" index="9"/>
-    <alias name="Sigma (px)" field="sigma_px" index="10"/>
-    <alias name="Scale" field="scale" index="11"/>
-    <alias name="Angle (°)" field="angle_deg" index="12"/>
-    <alias name="Template" field="template" index="13"/>
-    <alias name="Code" field="marker_id" index="14"/>
-    <alias name="EXIF orientation" field="exif_orientation" index="15"/>
-    <alias name="Surveyed x" field="survey_x" index="16"/>
-    <alias name="Surveyed y" field="survey_y" index="17"/>
-    <alias name="Surveyed height" field="survey_z" index="18"/>
-    <alias name="Easting" field="projected_x" index="19"/>
-    <alias name="Northing" field="projected_y" index="20"/>
-    <alias name="Local CRS" field="local_crs" index="21"/>
-    <alias name="Status" field="status" index="22"/>
-    <alias name="Reason" field="reason" index="23"/>
-    <alias name="All reasons" field="reasons" index="24"/>
-    <alias name="Chip" field="chip" index="25"/>
-    <alias name="Accept as control" field="accept" index="26"/>
-    <alias name="Note" field="note" index="27"/>
+    <alias index="0" field="image" name="Frame"/>
+    <alias index="1" field="gcp_name" name="GCP"/>
+    <alias index="2" field="pixel_x" name="Pixel x"/>
+    <alias index="3" field="pixel_y" name="Pixel y"/>
+    <alias index="4" field="detected_x" name="Detected x (px)"/>
+    <alias index="5" field="detected_y" name="Detected y (px)"/>
+    <alias index="6" field="predicted_x" name="Predicted x (px)"/>
+    <alias index="7" field="predicted_y" name="Predicted y (px)"/>
+    <alias index="8" field="offset_px" name="Offset from prediction (px)"/>
+    <alias index="9" field="score" name="Score"/>
+    <alias index="10" field="sigma_px" name="Sigma (px)"/>
+    <alias index="11" field="scale" name="Scale"/>
+    <alias index="12" field="angle_deg" name="Angle (°)"/>
+    <alias index="13" field="template" name="Template"/>
+    <alias index="14" field="marker_id" name="Code"/>
+    <alias index="15" field="exif_orientation" name="EXIF orientation"/>
+    <alias index="16" field="survey_x" name="Surveyed x"/>
+    <alias index="17" field="survey_y" name="Surveyed y"/>
+    <alias index="18" field="survey_z" name="Surveyed height"/>
+    <alias index="19" field="projected_x" name="Easting"/>
+    <alias index="20" field="projected_y" name="Northing"/>
+    <alias index="21" field="local_crs" name="Local CRS"/>
+    <alias index="22" field="status" name="Status"/>
+    <alias index="23" field="reason" name="Reason"/>
+    <alias index="24" field="reasons" name="All reasons"/>
+    <alias index="25" field="candidates" name="Candidate GCPs"/>
+    <alias index="26" field="chip" name="Chip"/>
+    <alias index="27" field="accept" name="Accept as control"/>
+    <alias index="28" field="note" name="Note"/>
   </aliases>
   <defaults>
-    <default expression="" applyOnUpdate="0" field="image"/>
-    <default expression="" applyOnUpdate="0" field="gcp_name"/>
-    <default expression="" applyOnUpdate="0" field="pixel_x"/>
-    <default expression="" applyOnUpdate="0" field="pixel_y"/>
-    <default expression="" applyOnUpdate="0" field="detected_x"/>
-    <default expression="" applyOnUpdate="0" field="detected_y"/>
-    <default expression="" applyOnUpdate="0" field="predicted_x"/>
-    <default expression="" applyOnUpdate="0" field="predicted_y"/>
-    <default expression="" applyOnUpdate="0" field="offset_px"/>
-    <default expression="" applyOnUpdate="0" field="score"/>
-    <default expression="" applyOnUpdate="0" field="sigma_px"/>
-    <default expression="" applyOnUpdate="0" field="scale"/>
-    <default expression="" applyOnUpdate="0" field="angle_deg"/>
-    <default expression="" applyOnUpdate="0" field="template"/>
-    <default expression="" applyOnUpdate="0" field="marker_id"/>
-    <default expression="" applyOnUpdate="0" field="exif_orientation"/>
-    <default expression="" applyOnUpdate="0" field="survey_x"/>
-    <default expression="" applyOnUpdate="0" field="survey_y"/>
-    <default expression="" applyOnUpdate="0" field="survey_z"/>
-    <default expression="" applyOnUpdate="0" field="projected_x"/>
-    <default expression="" applyOnUpdate="0" field="projected_y"/>
-    <default expression="" applyOnUpdate="0" field="local_crs"/>
-    <default expression="" applyOnUpdate="0" field="status"/>
-    <default expression="" applyOnUpdate="0" field="reason"/>
-    <default expression="" applyOnUpdate="0" field="reasons"/>
-    <default expression="" applyOnUpdate="0" field="chip"/>
-    <default expression="" applyOnUpdate="0" field="accept"/>
-    <default expression="" applyOnUpdate="0" field="note"/>
+    <default applyOnUpdate="0" field="image" expression=""/>
+    <default applyOnUpdate="0" field="gcp_name" expression=""/>
+    <default applyOnUpdate="0" field="pixel_x" expression=""/>
+    <default applyOnUpdate="0" field="pixel_y" expression=""/>
+    <default applyOnUpdate="0" field="detected_x" expression=""/>
+    <default applyOnUpdate="0" field="detected_y" expression=""/>
+    <default applyOnUpdate="0" field="predicted_x" expression=""/>
+    <default applyOnUpdate="0" field="predicted_y" expression=""/>
+    <default applyOnUpdate="0" field="offset_px" expression=""/>
+    <default applyOnUpdate="0" field="score" expression=""/>
+    <default applyOnUpdate="0" field="sigma_px" expression=""/>
+    <default applyOnUpdate="0" field="scale" expression=""/>
+    <default applyOnUpdate="0" field="angle_deg" expression=""/>
+    <default applyOnUpdate="0" field="template" expression=""/>
+    <default applyOnUpdate="0" field="marker_id" expression=""/>
+    <default applyOnUpdate="0" field="exif_orientation" expression=""/>
+    <default applyOnUpdate="0" field="survey_x" expression=""/>
+    <default applyOnUpdate="0" field="survey_y" expression=""/>
+    <default applyOnUpdate="0" field="survey_z" expression=""/>
+    <default applyOnUpdate="0" field="projected_x" expression=""/>
+    <default applyOnUpdate="0" field="projected_y" expression=""/>
+    <default applyOnUpdate="0" field="local_crs" expression=""/>
+    <default applyOnUpdate="0" field="status" expression=""/>
+    <default applyOnUpdate="0" field="reason" expression=""/>
+    <default applyOnUpdate="0" field="reasons" expression=""/>
+    <default applyOnUpdate="0" field="candidates" expression=""/>
+    <default applyOnUpdate="0" field="chip" expression=""/>
+    <default applyOnUpdate="0" field="accept" expression=""/>
+    <default applyOnUpdate="0" field="note" expression=""/>
   </defaults>
   <constraints>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="image"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="gcp_name"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="pixel_x"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="pixel_y"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="detected_x"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="detected_y"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="predicted_x"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="predicted_y"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="offset_px"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="score"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="sigma_px"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="scale"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="angle_deg"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="template"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="marker_id"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="exif_orientation"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="survey_x"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="survey_y"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="survey_z"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="projected_x"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="projected_y"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="local_crs"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="status"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="reason"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="reasons"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="chip"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="accept"/>
-    <constraint unique_strength="0" notnull_strength="0" constraints="0" exp_strength="0" field="note"/>
+    <constraint unique_strength="0" exp_strength="0" field="image" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="gcp_name" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="pixel_x" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="pixel_y" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="detected_x" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="detected_y" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="predicted_x" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="predicted_y" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="offset_px" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="score" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="sigma_px" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="scale" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="angle_deg" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="template" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="marker_id" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="exif_orientation" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="survey_x" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="survey_y" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="survey_z" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="projected_x" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="projected_y" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="local_crs" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="status" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="reason" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="reasons" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="candidates" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="chip" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="accept" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="note" notnull_strength="0" constraints="0"/>
   </constraints>
   <constraintExpressions>
-    <constraint exp="" desc="" field="image"/>
-    <constraint exp="" desc="" field="gcp_name"/>
-    <constraint exp="" desc="" field="pixel_x"/>
-    <constraint exp="" desc="" field="pixel_y"/>
-    <constraint exp="" desc="" field="detected_x"/>
-    <constraint exp="" desc="" field="detected_y"/>
-    <constraint exp="" desc="" field="predicted_x"/>
-    <constraint exp="" desc="" field="predicted_y"/>
-    <constraint exp="" desc="" field="offset_px"/>
-    <constraint exp="" desc="" field="score"/>
-    <constraint exp="" desc="" field="sigma_px"/>
-    <constraint exp="" desc="" field="scale"/>
-    <constraint exp="" desc="" field="angle_deg"/>
-    <constraint exp="" desc="" field="template"/>
-    <constraint exp="" desc="" field="marker_id"/>
-    <constraint exp="" desc="" field="exif_orientation"/>
-    <constraint exp="" desc="" field="survey_x"/>
-    <constraint exp="" desc="" field="survey_y"/>
-    <constraint exp="" desc="" field="survey_z"/>
-    <constraint exp="" desc="" field="projected_x"/>
-    <constraint exp="" desc="" field="projected_y"/>
-    <constraint exp="" desc="" field="local_crs"/>
-    <constraint exp="" desc="" field="status"/>
-    <constraint exp="" desc="" field="reason"/>
-    <constraint exp="" desc="" field="reasons"/>
-    <constraint exp="" desc="" field="chip"/>
-    <constraint exp="" desc="" field="accept"/>
-    <constraint exp="" desc="" field="note"/>
+    <constraint desc="" field="image" exp=""/>
+    <constraint desc="" field="gcp_name" exp=""/>
+    <constraint desc="" field="pixel_x" exp=""/>
+    <constraint desc="" field="pixel_y" exp=""/>
+    <constraint desc="" field="detected_x" exp=""/>
+    <constraint desc="" field="detected_y" exp=""/>
+    <constraint desc="" field="predicted_x" exp=""/>
+    <constraint desc="" field="predicted_y" exp=""/>
+    <constraint desc="" field="offset_px" exp=""/>
+    <constraint desc="" field="score" exp=""/>
+    <constraint desc="" field="sigma_px" exp=""/>
+    <constraint desc="" field="scale" exp=""/>
+    <constraint desc="" field="angle_deg" exp=""/>
+    <constraint desc="" field="template" exp=""/>
+    <constraint desc="" field="marker_id" exp=""/>
+    <constraint desc="" field="exif_orientation" exp=""/>
+    <constraint desc="" field="survey_x" exp=""/>
+    <constraint desc="" field="survey_y" exp=""/>
+    <constraint desc="" field="survey_z" exp=""/>
+    <constraint desc="" field="projected_x" exp=""/>
+    <constraint desc="" field="projected_y" exp=""/>
+    <constraint desc="" field="local_crs" exp=""/>
+    <constraint desc="" field="status" exp=""/>
+    <constraint desc="" field="reason" exp=""/>
+    <constraint desc="" field="reasons" exp=""/>
+    <constraint desc="" field="candidates" exp=""/>
+    <constraint desc="" field="chip" exp=""/>
+    <constraint desc="" field="accept" exp=""/>
+    <constraint desc="" field="note" exp=""/>
   </constraintExpressions>
   <expressionfields/>
   <attributeactions>
-    <actionsetting action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;, [% $id %])&#xa;" capture="0" type="1" shortTitle="Review marker" isEnabledOnlyWhenEditable="0" notificationMessage="" name="Review this marker in the GCP review panel" icon="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e01}">
+    <actionsetting icon="" isEnabledOnlyWhenEditable="0" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e01}" shortTitle="Review marker" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;, [% $id %])&#xa;" capture="0" type="1" notificationMessage="" name="Review this marker in the GCP review panel">
       <actionScope id="Canvas"/>
       <actionScope id="Feature"/>
     </actionsetting>
-    <actionsetting action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;)&#xa;" capture="0" type="1" shortTitle="Review panel" isEnabledOnlyWhenEditable="0" notificationMessage="" name="Open the GCP review panel on this layer" icon="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e02}">
+    <actionsetting icon="" isEnabledOnlyWhenEditable="0" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e02}" shortTitle="Review panel" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;)&#xa;" capture="0" type="1" notificationMessage="" name="Open the GCP review panel on this layer">
       <actionScope id="Layer"/>
     </actionsetting>
   </attributeactions>
-  <attributetableconfig sortExpression="" actionWidgetStyle="dropDown" sortOrder="0">
+  <attributetableconfig sortOrder="0" sortExpression="" actionWidgetStyle="dropDown">
     <columns>
-      <column hidden="0" type="field" name="accept" width="-1"/>
-      <column hidden="0" type="field" name="note" width="200"/>
-      <column hidden="0" type="field" name="gcp_name" width="-1"/>
-      <column hidden="0" type="field" name="status" width="-1"/>
-      <column hidden="0" type="field" name="reason" width="240"/>
-      <column hidden="0" type="field" name="score" width="-1"/>
-      <column hidden="0" type="field" name="sigma_px" width="-1"/>
-      <column hidden="0" type="field" name="image" width="200"/>
-      <column hidden="0" type="field" name="pixel_x" width="-1"/>
-      <column hidden="0" type="field" name="pixel_y" width="-1"/>
-      <column hidden="0" type="field" name="detected_x" width="-1"/>
-      <column hidden="0" type="field" name="detected_y" width="-1"/>
-      <column hidden="0" type="field" name="predicted_x" width="-1"/>
-      <column hidden="0" type="field" name="predicted_y" width="-1"/>
-      <column hidden="0" type="field" name="offset_px" width="-1"/>
-      <column hidden="0" type="field" name="scale" width="-1"/>
-      <column hidden="0" type="field" name="angle_deg" width="-1"/>
-      <column hidden="0" type="field" name="template" width="-1"/>
-      <column hidden="0" type="field" name="marker_id" width="-1"/>
-      <column hidden="0" type="field" name="exif_orientation" width="-1"/>
-      <column hidden="0" type="field" name="survey_x" width="-1"/>
-      <column hidden="0" type="field" name="survey_y" width="-1"/>
-      <column hidden="0" type="field" name="survey_z" width="-1"/>
-      <column hidden="0" type="field" name="projected_x" width="-1"/>
-      <column hidden="0" type="field" name="projected_y" width="-1"/>
-      <column hidden="0" type="field" name="local_crs" width="-1"/>
-      <column hidden="0" type="field" name="reasons" width="240"/>
-      <column hidden="0" type="field" name="chip" width="200"/>
+      <column hidden="0" type="field" width="-1" name="accept"/>
+      <column hidden="0" type="field" width="200" name="note"/>
+      <column hidden="0" type="field" width="-1" name="gcp_name"/>
+      <column hidden="0" type="field" width="-1" name="status"/>
+      <column hidden="0" type="field" width="240" name="reason"/>
+      <column hidden="0" type="field" width="-1" name="score"/>
+      <column hidden="0" type="field" width="-1" name="sigma_px"/>
+      <column hidden="0" type="field" width="200" name="image"/>
+      <column hidden="0" type="field" width="-1" name="pixel_x"/>
+      <column hidden="0" type="field" width="-1" name="pixel_y"/>
+      <column hidden="0" type="field" width="-1" name="detected_x"/>
+      <column hidden="0" type="field" width="-1" name="detected_y"/>
+      <column hidden="0" type="field" width="-1" name="predicted_x"/>
+      <column hidden="0" type="field" width="-1" name="predicted_y"/>
+      <column hidden="0" type="field" width="-1" name="offset_px"/>
+      <column hidden="0" type="field" width="-1" name="scale"/>
+      <column hidden="0" type="field" width="-1" name="angle_deg"/>
+      <column hidden="0" type="field" width="-1" name="template"/>
+      <column hidden="0" type="field" width="-1" name="marker_id"/>
+      <column hidden="0" type="field" width="-1" name="exif_orientation"/>
+      <column hidden="0" type="field" width="-1" name="survey_x"/>
+      <column hidden="0" type="field" width="-1" name="survey_y"/>
+      <column hidden="0" type="field" width="-1" name="survey_z"/>
+      <column hidden="0" type="field" width="-1" name="projected_x"/>
+      <column hidden="0" type="field" width="-1" name="projected_y"/>
+      <column hidden="0" type="field" width="-1" name="local_crs"/>
+      <column hidden="0" type="field" width="240" name="reasons"/>
+      <column hidden="0" type="field" width="-1" name="candidates"/>
+      <column hidden="0" type="field" width="200" name="chip"/>
       <column hidden="1" type="actions" width="-1"/>
     </columns>
   </attributetableconfig>
@@ -745,48 +763,50 @@
   <featformsuppress>0</featformsuppress>
   <editorlayout>tablayout</editorlayout>
   <attributeEditorForm>
-    <attributeEditorContainer showLabel="1" groupBox="1" name="Your decision" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
-      <attributeEditorField showLabel="1" name="accept" index="26"/>
-      <attributeEditorField showLabel="1" name="note" index="27"/>
-      <attributeEditorField showLabel="1" name="pixel_x" index="2"/>
-      <attributeEditorField showLabel="1" name="pixel_y" index="3"/>
-      <attributeEditorField showLabel="1" name="gcp_name" index="1"/>
+    <attributeEditorContainer visibilityExpressionEnabled="0" groupBox="1" columnCount="1" showLabel="1" visibilityExpression="" name="Your decision">
+      <attributeEditorField index="27" showLabel="1" name="accept"/>
+      <attributeEditorField index="28" showLabel="1" name="note"/>
+      <attributeEditorField index="2" showLabel="1" name="pixel_x"/>
+      <attributeEditorField index="3" showLabel="1" name="pixel_y"/>
+      <attributeEditorField index="1" showLabel="1" name="gcp_name"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" groupBox="1" name="Why it is here" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
-      <attributeEditorField showLabel="1" name="status" index="22"/>
-      <attributeEditorField showLabel="1" name="reason" index="23"/>
-      <attributeEditorField showLabel="1" name="reasons" index="24"/>
+    <attributeEditorContainer visibilityExpressionEnabled="0" groupBox="1" columnCount="1" showLabel="1" visibilityExpression="" name="Why it is here">
+      <attributeEditorField index="22" showLabel="1" name="status"/>
+      <attributeEditorField index="23" showLabel="1" name="reason"/>
+      <attributeEditorField index="24" showLabel="1" name="reasons"/>
+      <attributeEditorField index="25" showLabel="1" name="candidates"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" groupBox="1" name="Chip" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
-      <attributeEditorField showLabel="1" name="chip" index="25"/>
+    <attributeEditorContainer visibilityExpressionEnabled="0" groupBox="1" columnCount="1" showLabel="1" visibilityExpression="" name="Chip">
+      <attributeEditorField index="26" showLabel="1" name="chip"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" groupBox="1" name="Measurement" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
-      <attributeEditorField showLabel="1" name="score" index="9"/>
-      <attributeEditorField showLabel="1" name="sigma_px" index="10"/>
-      <attributeEditorField showLabel="1" name="offset_px" index="8"/>
-      <attributeEditorField showLabel="1" name="detected_x" index="4"/>
-      <attributeEditorField showLabel="1" name="detected_y" index="5"/>
-      <attributeEditorField showLabel="1" name="predicted_x" index="6"/>
-      <attributeEditorField showLabel="1" name="predicted_y" index="7"/>
-      <attributeEditorField showLabel="1" name="scale" index="11"/>
-      <attributeEditorField showLabel="1" name="angle_deg" index="12"/>
-      <attributeEditorField showLabel="1" name="template" index="13"/>
-      <attributeEditorField showLabel="1" name="marker_id" index="14"/>
+    <attributeEditorContainer visibilityExpressionEnabled="0" groupBox="1" columnCount="1" showLabel="1" visibilityExpression="" name="Measurement">
+      <attributeEditorField index="9" showLabel="1" name="score"/>
+      <attributeEditorField index="10" showLabel="1" name="sigma_px"/>
+      <attributeEditorField index="8" showLabel="1" name="offset_px"/>
+      <attributeEditorField index="4" showLabel="1" name="detected_x"/>
+      <attributeEditorField index="5" showLabel="1" name="detected_y"/>
+      <attributeEditorField index="6" showLabel="1" name="predicted_x"/>
+      <attributeEditorField index="7" showLabel="1" name="predicted_y"/>
+      <attributeEditorField index="11" showLabel="1" name="scale"/>
+      <attributeEditorField index="12" showLabel="1" name="angle_deg"/>
+      <attributeEditorField index="13" showLabel="1" name="template"/>
+      <attributeEditorField index="14" showLabel="1" name="marker_id"/>
     </attributeEditorContainer>
-    <attributeEditorContainer showLabel="1" groupBox="1" name="Position" visibilityExpression="" visibilityExpressionEnabled="0" columnCount="1">
-      <attributeEditorField showLabel="1" name="image" index="0"/>
-      <attributeEditorField showLabel="1" name="exif_orientation" index="15"/>
-      <attributeEditorField showLabel="1" name="survey_x" index="16"/>
-      <attributeEditorField showLabel="1" name="survey_y" index="17"/>
-      <attributeEditorField showLabel="1" name="survey_z" index="18"/>
-      <attributeEditorField showLabel="1" name="projected_x" index="19"/>
-      <attributeEditorField showLabel="1" name="projected_y" index="20"/>
-      <attributeEditorField showLabel="1" name="local_crs" index="21"/>
+    <attributeEditorContainer visibilityExpressionEnabled="0" groupBox="1" columnCount="1" showLabel="1" visibilityExpression="" name="Position">
+      <attributeEditorField index="0" showLabel="1" name="image"/>
+      <attributeEditorField index="15" showLabel="1" name="exif_orientation"/>
+      <attributeEditorField index="16" showLabel="1" name="survey_x"/>
+      <attributeEditorField index="17" showLabel="1" name="survey_y"/>
+      <attributeEditorField index="18" showLabel="1" name="survey_z"/>
+      <attributeEditorField index="19" showLabel="1" name="projected_x"/>
+      <attributeEditorField index="20" showLabel="1" name="projected_y"/>
+      <attributeEditorField index="21" showLabel="1" name="local_crs"/>
     </attributeEditorContainer>
   </attributeEditorForm>
   <editable>
     <field editable="1" name="accept"/>
     <field editable="0" name="angle_deg"/>
+    <field editable="0" name="candidates"/>
     <field editable="0" name="chip"/>
     <field editable="0" name="detected_x"/>
     <field editable="0" name="detected_y"/>
@@ -815,7 +835,7 @@
     <field editable="0" name="template"/>
   </editable>
   <labelOnTop>
-    <field name="chip" labelOnTop="1"/>
+    <field labelOnTop="1" name="chip"/>
   </labelOnTop>
   <reuseLastValue/>
   <dataDefinedFieldProperties/>

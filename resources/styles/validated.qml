@@ -1,122 +1,122 @@
 <!DOCTYPE qgis PUBLIC 'http://mrcc.com/qgis.dtd' 'SYSTEM'>
-<qgis simplifyDrawingTol="1" simplifyAlgorithm="0" simplifyMaxScale="1" maxScale="0" minScale="100000000" simplifyLocal="1" hasScaleBasedVisibilityFlag="0" readOnly="0" styleCategories="AllStyleCategories" version="3.22.16-Białowieża" symbologyReferenceScale="-1" simplifyDrawingHints="1" labelsEnabled="1">
+<qgis styleCategories="AllStyleCategories" hasScaleBasedVisibilityFlag="0" simplifyDrawingTol="1" symbologyReferenceScale="-1" maxScale="0" minScale="100000000" simplifyAlgorithm="0" version="3.22.16-Białowieża" simplifyDrawingHints="1" simplifyMaxScale="1" readOnly="0" labelsEnabled="1" simplifyLocal="1">
   <flags>
     <Identifiable>1</Identifiable>
     <Removable>1</Removable>
     <Searchable>1</Searchable>
     <Private>0</Private>
   </flags>
-  <temporal limitMode="0" endField="" startField="" mode="0" accumulate="0" endExpression="" durationField="" durationUnit="min" startExpression="" fixedDuration="0" enabled="0">
+  <temporal endField="" durationUnit="min" startField="" accumulate="0" enabled="0" fixedDuration="0" durationField="" limitMode="0" endExpression="" mode="0" startExpression="">
     <fixedRange>
       <start></start>
       <end></end>
     </fixedRange>
   </temporal>
-  <renderer-v2 enableorderby="0" referencescale="-1" forceraster="0" symbollevels="0" type="singleSymbol">
+  <renderer-v2 forceraster="0" referencescale="-1" enableorderby="0" type="singleSymbol" symbollevels="0">
     <symbols>
-      <symbol alpha="1" force_rhr="0" name="0" clip_to_extent="1" type="marker">
+      <symbol alpha="1" clip_to_extent="1" force_rhr="0" type="marker" name="0">
         <data_defined_properties>
           <Option type="Map">
-            <Option value="" name="name" type="QString"/>
+            <Option value="" type="QString" name="name"/>
             <Option name="properties"/>
-            <Option value="collection" name="type" type="QString"/>
+            <Option value="collection" type="QString" name="type"/>
           </Option>
         </data_defined_properties>
-        <layer class="SimpleMarker" locked="0" pass="0" enabled="1">
+        <layer enabled="1" pass="0" locked="0" class="SimpleMarker">
           <Option type="Map">
-            <Option value="0" name="angle" type="QString"/>
-            <Option value="square" name="cap_style" type="QString"/>
-            <Option value="0,0,0,0" name="color" type="QString"/>
-            <Option value="1" name="horizontal_anchor_point" type="QString"/>
-            <Option value="bevel" name="joinstyle" type="QString"/>
-            <Option value="circle" name="name" type="QString"/>
-            <Option value="0,0" name="offset" type="QString"/>
-            <Option value="3x:0,0,0,0,0,0" name="offset_map_unit_scale" type="QString"/>
-            <Option value="MM" name="offset_unit" type="QString"/>
-            <Option value="26,150,65,255" name="outline_color" type="QString"/>
-            <Option value="solid" name="outline_style" type="QString"/>
-            <Option value="0.6" name="outline_width" type="QString"/>
-            <Option value="3x:0,0,0,0,0,0" name="outline_width_map_unit_scale" type="QString"/>
-            <Option value="MM" name="outline_width_unit" type="QString"/>
-            <Option value="diameter" name="scale_method" type="QString"/>
-            <Option value="4" name="size" type="QString"/>
-            <Option value="3x:0,0,0,0,0,0" name="size_map_unit_scale" type="QString"/>
-            <Option value="MM" name="size_unit" type="QString"/>
-            <Option value="1" name="vertical_anchor_point" type="QString"/>
+            <Option value="0" type="QString" name="angle"/>
+            <Option value="square" type="QString" name="cap_style"/>
+            <Option value="0,0,0,0" type="QString" name="color"/>
+            <Option value="1" type="QString" name="horizontal_anchor_point"/>
+            <Option value="bevel" type="QString" name="joinstyle"/>
+            <Option value="circle" type="QString" name="name"/>
+            <Option value="0,0" type="QString" name="offset"/>
+            <Option value="3x:0,0,0,0,0,0" type="QString" name="offset_map_unit_scale"/>
+            <Option value="MM" type="QString" name="offset_unit"/>
+            <Option value="26,150,65,255" type="QString" name="outline_color"/>
+            <Option value="solid" type="QString" name="outline_style"/>
+            <Option value="0.6" type="QString" name="outline_width"/>
+            <Option value="3x:0,0,0,0,0,0" type="QString" name="outline_width_map_unit_scale"/>
+            <Option value="MM" type="QString" name="outline_width_unit"/>
+            <Option value="diameter" type="QString" name="scale_method"/>
+            <Option value="4" type="QString" name="size"/>
+            <Option value="3x:0,0,0,0,0,0" type="QString" name="size_map_unit_scale"/>
+            <Option value="MM" type="QString" name="size_unit"/>
+            <Option value="1" type="QString" name="vertical_anchor_point"/>
           </Option>
-          <prop k="angle" v="0"/>
-          <prop k="cap_style" v="square"/>
-          <prop k="color" v="0,0,0,0"/>
-          <prop k="horizontal_anchor_point" v="1"/>
-          <prop k="joinstyle" v="bevel"/>
-          <prop k="name" v="circle"/>
-          <prop k="offset" v="0,0"/>
-          <prop k="offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="offset_unit" v="MM"/>
-          <prop k="outline_color" v="26,150,65,255"/>
-          <prop k="outline_style" v="solid"/>
-          <prop k="outline_width" v="0.6"/>
-          <prop k="outline_width_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="outline_width_unit" v="MM"/>
-          <prop k="scale_method" v="diameter"/>
-          <prop k="size" v="4"/>
-          <prop k="size_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="size_unit" v="MM"/>
-          <prop k="vertical_anchor_point" v="1"/>
+          <prop v="0" k="angle"/>
+          <prop v="square" k="cap_style"/>
+          <prop v="0,0,0,0" k="color"/>
+          <prop v="1" k="horizontal_anchor_point"/>
+          <prop v="bevel" k="joinstyle"/>
+          <prop v="circle" k="name"/>
+          <prop v="0,0" k="offset"/>
+          <prop v="3x:0,0,0,0,0,0" k="offset_map_unit_scale"/>
+          <prop v="MM" k="offset_unit"/>
+          <prop v="26,150,65,255" k="outline_color"/>
+          <prop v="solid" k="outline_style"/>
+          <prop v="0.6" k="outline_width"/>
+          <prop v="3x:0,0,0,0,0,0" k="outline_width_map_unit_scale"/>
+          <prop v="MM" k="outline_width_unit"/>
+          <prop v="diameter" k="scale_method"/>
+          <prop v="4" k="size"/>
+          <prop v="3x:0,0,0,0,0,0" k="size_map_unit_scale"/>
+          <prop v="MM" k="size_unit"/>
+          <prop v="1" k="vertical_anchor_point"/>
           <data_defined_properties>
             <Option type="Map">
-              <Option value="" name="name" type="QString"/>
+              <Option value="" type="QString" name="name"/>
               <Option name="properties"/>
-              <Option value="collection" name="type" type="QString"/>
+              <Option value="collection" type="QString" name="type"/>
             </Option>
           </data_defined_properties>
         </layer>
-        <layer class="SimpleMarker" locked="0" pass="0" enabled="1">
+        <layer enabled="1" pass="0" locked="0" class="SimpleMarker">
           <Option type="Map">
-            <Option value="0" name="angle" type="QString"/>
-            <Option value="square" name="cap_style" type="QString"/>
-            <Option value="26,150,65,255" name="color" type="QString"/>
-            <Option value="1" name="horizontal_anchor_point" type="QString"/>
-            <Option value="bevel" name="joinstyle" type="QString"/>
-            <Option value="cross" name="name" type="QString"/>
-            <Option value="0,0" name="offset" type="QString"/>
-            <Option value="3x:0,0,0,0,0,0" name="offset_map_unit_scale" type="QString"/>
-            <Option value="MM" name="offset_unit" type="QString"/>
-            <Option value="26,150,65,255" name="outline_color" type="QString"/>
-            <Option value="solid" name="outline_style" type="QString"/>
-            <Option value="0.4" name="outline_width" type="QString"/>
-            <Option value="3x:0,0,0,0,0,0" name="outline_width_map_unit_scale" type="QString"/>
-            <Option value="MM" name="outline_width_unit" type="QString"/>
-            <Option value="diameter" name="scale_method" type="QString"/>
-            <Option value="6" name="size" type="QString"/>
-            <Option value="3x:0,0,0,0,0,0" name="size_map_unit_scale" type="QString"/>
-            <Option value="MM" name="size_unit" type="QString"/>
-            <Option value="1" name="vertical_anchor_point" type="QString"/>
+            <Option value="0" type="QString" name="angle"/>
+            <Option value="square" type="QString" name="cap_style"/>
+            <Option value="26,150,65,255" type="QString" name="color"/>
+            <Option value="1" type="QString" name="horizontal_anchor_point"/>
+            <Option value="bevel" type="QString" name="joinstyle"/>
+            <Option value="cross" type="QString" name="name"/>
+            <Option value="0,0" type="QString" name="offset"/>
+            <Option value="3x:0,0,0,0,0,0" type="QString" name="offset_map_unit_scale"/>
+            <Option value="MM" type="QString" name="offset_unit"/>
+            <Option value="26,150,65,255" type="QString" name="outline_color"/>
+            <Option value="solid" type="QString" name="outline_style"/>
+            <Option value="0.4" type="QString" name="outline_width"/>
+            <Option value="3x:0,0,0,0,0,0" type="QString" name="outline_width_map_unit_scale"/>
+            <Option value="MM" type="QString" name="outline_width_unit"/>
+            <Option value="diameter" type="QString" name="scale_method"/>
+            <Option value="6" type="QString" name="size"/>
+            <Option value="3x:0,0,0,0,0,0" type="QString" name="size_map_unit_scale"/>
+            <Option value="MM" type="QString" name="size_unit"/>
+            <Option value="1" type="QString" name="vertical_anchor_point"/>
           </Option>
-          <prop k="angle" v="0"/>
-          <prop k="cap_style" v="square"/>
-          <prop k="color" v="26,150,65,255"/>
-          <prop k="horizontal_anchor_point" v="1"/>
-          <prop k="joinstyle" v="bevel"/>
-          <prop k="name" v="cross"/>
-          <prop k="offset" v="0,0"/>
-          <prop k="offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="offset_unit" v="MM"/>
-          <prop k="outline_color" v="26,150,65,255"/>
-          <prop k="outline_style" v="solid"/>
-          <prop k="outline_width" v="0.4"/>
-          <prop k="outline_width_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="outline_width_unit" v="MM"/>
-          <prop k="scale_method" v="diameter"/>
-          <prop k="size" v="6"/>
-          <prop k="size_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-          <prop k="size_unit" v="MM"/>
-          <prop k="vertical_anchor_point" v="1"/>
+          <prop v="0" k="angle"/>
+          <prop v="square" k="cap_style"/>
+          <prop v="26,150,65,255" k="color"/>
+          <prop v="1" k="horizontal_anchor_point"/>
+          <prop v="bevel" k="joinstyle"/>
+          <prop v="cross" k="name"/>
+          <prop v="0,0" k="offset"/>
+          <prop v="3x:0,0,0,0,0,0" k="offset_map_unit_scale"/>
+          <prop v="MM" k="offset_unit"/>
+          <prop v="26,150,65,255" k="outline_color"/>
+          <prop v="solid" k="outline_style"/>
+          <prop v="0.4" k="outline_width"/>
+          <prop v="3x:0,0,0,0,0,0" k="outline_width_map_unit_scale"/>
+          <prop v="MM" k="outline_width_unit"/>
+          <prop v="diameter" k="scale_method"/>
+          <prop v="6" k="size"/>
+          <prop v="3x:0,0,0,0,0,0" k="size_map_unit_scale"/>
+          <prop v="MM" k="size_unit"/>
+          <prop v="1" k="vertical_anchor_point"/>
           <data_defined_properties>
             <Option type="Map">
-              <Option value="" name="name" type="QString"/>
+              <Option value="" type="QString" name="name"/>
               <Option name="properties"/>
-              <Option value="collection" name="type" type="QString"/>
+              <Option value="collection" type="QString" name="type"/>
             </Option>
           </data_defined_properties>
         </layer>
@@ -127,96 +127,96 @@
   </renderer-v2>
   <labeling type="simple">
     <settings calloutType="simple">
-      <text-style fontWeight="50" fontLetterSpacing="0" fontWordSpacing="0" allowHtml="0" useSubstitutions="0" fontSize="9" blendMode="0" legendString="Aa" fontStrikeout="0" textColor="26,150,65,255" fontSizeUnit="Point" fontFamily="DejaVu LGC Sans" textOrientation="horizontal" fontSizeMapUnitScale="3x:0,0,0,0,0,0" capitalization="0" fontUnderline="0" previewBkgrdColor="255,255,255,255" fontKerning="1" multilineHeight="1" isExpression="1" textOpacity="1" fontItalic="0" namedStyle="" fieldName="coalesce(&quot;gcp_name&quot;, format_number(&quot;score&quot;, 3))">
+      <text-style blendMode="0" fontWeight="50" allowHtml="0" textOrientation="horizontal" fontSizeMapUnitScale="3x:0,0,0,0,0,0" multilineHeight="1" fontLetterSpacing="0" fontKerning="1" fieldName="coalesce(&quot;gcp_name&quot;, format_number(&quot;score&quot;, 3))" legendString="Aa" fontSizeUnit="Point" fontItalic="0" fontSize="9" capitalization="0" fontWordSpacing="0" fontUnderline="0" textOpacity="1" isExpression="1" textColor="26,150,65,255" fontFamily="DejaVu LGC Sans" namedStyle="" previewBkgrdColor="255,255,255,255" fontStrikeout="0" useSubstitutions="0">
         <families/>
-        <text-buffer bufferColor="255,255,255,255" bufferSize="0.80000000000000004" bufferSizeUnits="MM" bufferBlendMode="0" bufferOpacity="1" bufferJoinStyle="128" bufferSizeMapUnitScale="3x:0,0,0,0,0,0" bufferDraw="1" bufferNoFill="1"/>
-        <text-mask maskType="0" maskEnabled="0" maskSizeUnits="MM" maskedSymbolLayers="" maskSizeMapUnitScale="3x:0,0,0,0,0,0" maskOpacity="1" maskSize="1.5" maskJoinStyle="128"/>
-        <background shapeRadiiUnit="MM" shapeRadiiY="0" shapeRotation="0" shapeFillColor="255,255,255,255" shapeOffsetX="0" shapeBorderWidthUnit="MM" shapeRadiiX="0" shapeRotationType="0" shapeDraw="0" shapeSizeType="0" shapeBlendMode="0" shapeOffsetY="0" shapeBorderWidthMapUnitScale="3x:0,0,0,0,0,0" shapeOffsetMapUnitScale="3x:0,0,0,0,0,0" shapeSVGFile="" shapeRadiiMapUnitScale="3x:0,0,0,0,0,0" shapeSizeX="0" shapeBorderWidth="0" shapeJoinStyle="64" shapeSizeMapUnitScale="3x:0,0,0,0,0,0" shapeType="0" shapeSizeY="0" shapeBorderColor="128,128,128,255" shapeSizeUnit="MM" shapeOffsetUnit="MM" shapeOpacity="1">
-          <symbol alpha="1" force_rhr="0" name="fillSymbol" clip_to_extent="1" type="fill">
+        <text-buffer bufferSizeUnits="MM" bufferNoFill="1" bufferDraw="1" bufferColor="255,255,255,255" bufferSize="0.80000000000000004" bufferOpacity="1" bufferJoinStyle="128" bufferSizeMapUnitScale="3x:0,0,0,0,0,0" bufferBlendMode="0"/>
+        <text-mask maskSizeUnits="MM" maskEnabled="0" maskOpacity="1" maskJoinStyle="128" maskSize="1.5" maskType="0" maskSizeMapUnitScale="3x:0,0,0,0,0,0" maskedSymbolLayers=""/>
+        <background shapeSizeUnit="MM" shapeOpacity="1" shapeSVGFile="" shapeJoinStyle="64" shapeDraw="0" shapeOffsetX="0" shapeBorderWidthUnit="MM" shapeType="0" shapeRotation="0" shapeOffsetY="0" shapeRotationType="0" shapeSizeMapUnitScale="3x:0,0,0,0,0,0" shapeBorderColor="128,128,128,255" shapeSizeX="0" shapeRadiiMapUnitScale="3x:0,0,0,0,0,0" shapeOffsetMapUnitScale="3x:0,0,0,0,0,0" shapeSizeY="0" shapeRadiiY="0" shapeFillColor="255,255,255,255" shapeSizeType="0" shapeBorderWidthMapUnitScale="3x:0,0,0,0,0,0" shapeRadiiX="0" shapeBlendMode="0" shapeOffsetUnit="MM" shapeRadiiUnit="MM" shapeBorderWidth="0">
+          <symbol alpha="1" clip_to_extent="1" force_rhr="0" type="fill" name="fillSymbol">
             <data_defined_properties>
               <Option type="Map">
-                <Option value="" name="name" type="QString"/>
+                <Option value="" type="QString" name="name"/>
                 <Option name="properties"/>
-                <Option value="collection" name="type" type="QString"/>
+                <Option value="collection" type="QString" name="type"/>
               </Option>
             </data_defined_properties>
-            <layer class="SimpleFill" locked="0" pass="0" enabled="1">
+            <layer enabled="1" pass="0" locked="0" class="SimpleFill">
               <Option type="Map">
-                <Option value="3x:0,0,0,0,0,0" name="border_width_map_unit_scale" type="QString"/>
-                <Option value="255,255,255,255" name="color" type="QString"/>
-                <Option value="bevel" name="joinstyle" type="QString"/>
-                <Option value="0,0" name="offset" type="QString"/>
-                <Option value="3x:0,0,0,0,0,0" name="offset_map_unit_scale" type="QString"/>
-                <Option value="MM" name="offset_unit" type="QString"/>
-                <Option value="128,128,128,255" name="outline_color" type="QString"/>
-                <Option value="no" name="outline_style" type="QString"/>
-                <Option value="0" name="outline_width" type="QString"/>
-                <Option value="MM" name="outline_width_unit" type="QString"/>
-                <Option value="solid" name="style" type="QString"/>
+                <Option value="3x:0,0,0,0,0,0" type="QString" name="border_width_map_unit_scale"/>
+                <Option value="255,255,255,255" type="QString" name="color"/>
+                <Option value="bevel" type="QString" name="joinstyle"/>
+                <Option value="0,0" type="QString" name="offset"/>
+                <Option value="3x:0,0,0,0,0,0" type="QString" name="offset_map_unit_scale"/>
+                <Option value="MM" type="QString" name="offset_unit"/>
+                <Option value="128,128,128,255" type="QString" name="outline_color"/>
+                <Option value="no" type="QString" name="outline_style"/>
+                <Option value="0" type="QString" name="outline_width"/>
+                <Option value="MM" type="QString" name="outline_width_unit"/>
+                <Option value="solid" type="QString" name="style"/>
               </Option>
-              <prop k="border_width_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-              <prop k="color" v="255,255,255,255"/>
-              <prop k="joinstyle" v="bevel"/>
-              <prop k="offset" v="0,0"/>
-              <prop k="offset_map_unit_scale" v="3x:0,0,0,0,0,0"/>
-              <prop k="offset_unit" v="MM"/>
-              <prop k="outline_color" v="128,128,128,255"/>
-              <prop k="outline_style" v="no"/>
-              <prop k="outline_width" v="0"/>
-              <prop k="outline_width_unit" v="MM"/>
-              <prop k="style" v="solid"/>
+              <prop v="3x:0,0,0,0,0,0" k="border_width_map_unit_scale"/>
+              <prop v="255,255,255,255" k="color"/>
+              <prop v="bevel" k="joinstyle"/>
+              <prop v="0,0" k="offset"/>
+              <prop v="3x:0,0,0,0,0,0" k="offset_map_unit_scale"/>
+              <prop v="MM" k="offset_unit"/>
+              <prop v="128,128,128,255" k="outline_color"/>
+              <prop v="no" k="outline_style"/>
+              <prop v="0" k="outline_width"/>
+              <prop v="MM" k="outline_width_unit"/>
+              <prop v="solid" k="style"/>
               <data_defined_properties>
                 <Option type="Map">
-                  <Option value="" name="name" type="QString"/>
+                  <Option value="" type="QString" name="name"/>
                   <Option name="properties"/>
-                  <Option value="collection" name="type" type="QString"/>
+                  <Option value="collection" type="QString" name="type"/>
                 </Option>
               </data_defined_properties>
             </layer>
           </symbol>
         </background>
-        <shadow shadowRadius="1.5" shadowOffsetGlobal="1" shadowOffsetUnit="MM" shadowRadiusUnit="MM" shadowOffsetAngle="135" shadowColor="0,0,0,255" shadowUnder="0" shadowRadiusMapUnitScale="3x:0,0,0,0,0,0" shadowOpacity="0.69999999999999996" shadowRadiusAlphaOnly="0" shadowScale="100" shadowBlendMode="6" shadowOffsetDist="1" shadowDraw="0" shadowOffsetMapUnitScale="3x:0,0,0,0,0,0"/>
+        <shadow shadowOffsetGlobal="1" shadowUnder="0" shadowColor="0,0,0,255" shadowBlendMode="6" shadowDraw="0" shadowRadius="1.5" shadowOffsetMapUnitScale="3x:0,0,0,0,0,0" shadowOpacity="0.69999999999999996" shadowOffsetAngle="135" shadowOffsetDist="1" shadowRadiusAlphaOnly="0" shadowScale="100" shadowRadiusUnit="MM" shadowRadiusMapUnitScale="3x:0,0,0,0,0,0" shadowOffsetUnit="MM"/>
         <dd_properties>
           <Option type="Map">
-            <Option value="" name="name" type="QString"/>
+            <Option value="" type="QString" name="name"/>
             <Option name="properties"/>
-            <Option value="collection" name="type" type="QString"/>
+            <Option value="collection" type="QString" name="type"/>
           </Option>
         </dd_properties>
         <substitutions/>
       </text-style>
-      <text-format autoWrapLength="0" reverseDirectionSymbol="0" multilineAlign="3" leftDirectionSymbol="&lt;" rightDirectionSymbol=">" decimals="3" wrapChar="" useMaxLineLengthForAutoWrap="1" addDirectionSymbol="0" formatNumbers="0" placeDirectionSymbol="0" plussign="0"/>
-      <placement dist="0" predefinedPositionOrder="TR,TL,BR,BL,R,L,TSR,BSR" centroidInside="0" overrunDistanceUnit="MM" geometryGeneratorEnabled="0" polygonPlacementFlags="2" fitInPolygonOnly="0" repeatDistanceUnits="MM" overrunDistance="0" layerType="UnknownGeometry" labelOffsetMapUnitScale="3x:0,0,0,0,0,0" priority="5" offsetType="0" maxCurvedCharAngleIn="25" preserveRotation="1" quadOffset="4" overrunDistanceMapUnitScale="3x:0,0,0,0,0,0" geometryGenerator="" distUnits="MM" geometryGeneratorType="PointGeometry" xOffset="0" lineAnchorPercent="0.5" yOffset="0" maxCurvedCharAngleOut="-25" centroidWhole="0" repeatDistanceMapUnitScale="3x:0,0,0,0,0,0" lineAnchorClipping="0" placement="0" rotationAngle="0" rotationUnit="AngleDegrees" lineAnchorType="0" placementFlags="10" distMapUnitScale="3x:0,0,0,0,0,0" offsetUnits="MM" repeatDistance="0"/>
-      <rendering displayAll="0" scaleVisibility="0" upsidedownLabels="0" fontMaxPixelSize="10000" mergeLines="0" scaleMin="0" minFeatureSize="0" obstacle="1" zIndex="0" unplacedVisibility="0" maxNumLabels="2000" obstacleType="1" fontMinPixelSize="0" drawLabels="1" labelPerPart="0" fontLimitPixelSize="0" obstacleFactor="1" scaleMax="0" limitNumLabels="0"/>
+      <text-format formatNumbers="0" wrapChar="" multilineAlign="3" leftDirectionSymbol="&lt;" useMaxLineLengthForAutoWrap="1" rightDirectionSymbol=">" placeDirectionSymbol="0" decimals="3" plussign="0" autoWrapLength="0" reverseDirectionSymbol="0" addDirectionSymbol="0"/>
+      <placement centroidInside="0" maxCurvedCharAngleIn="25" fitInPolygonOnly="0" lineAnchorClipping="0" dist="0" overrunDistance="0" geometryGeneratorType="PointGeometry" predefinedPositionOrder="TR,TL,BR,BL,R,L,TSR,BSR" distMapUnitScale="3x:0,0,0,0,0,0" placement="0" lineAnchorType="0" centroidWhole="0" distUnits="MM" rotationAngle="0" preserveRotation="1" offsetUnits="MM" yOffset="0" quadOffset="4" priority="5" repeatDistanceMapUnitScale="3x:0,0,0,0,0,0" geometryGeneratorEnabled="0" repeatDistance="0" layerType="UnknownGeometry" labelOffsetMapUnitScale="3x:0,0,0,0,0,0" overrunDistanceMapUnitScale="3x:0,0,0,0,0,0" repeatDistanceUnits="MM" rotationUnit="AngleDegrees" offsetType="0" xOffset="0" overrunDistanceUnit="MM" maxCurvedCharAngleOut="-25" lineAnchorPercent="0.5" placementFlags="10" polygonPlacementFlags="2" geometryGenerator=""/>
+      <rendering minFeatureSize="0" zIndex="0" scaleMin="0" obstacleFactor="1" unplacedVisibility="0" fontMaxPixelSize="10000" scaleVisibility="0" scaleMax="0" fontMinPixelSize="0" labelPerPart="0" mergeLines="0" drawLabels="1" maxNumLabels="2000" fontLimitPixelSize="0" displayAll="0" obstacle="1" obstacleType="1" upsidedownLabels="0" limitNumLabels="0"/>
       <dd_properties>
         <Option type="Map">
-          <Option value="" name="name" type="QString"/>
+          <Option value="" type="QString" name="name"/>
           <Option name="properties"/>
-          <Option value="collection" name="type" type="QString"/>
+          <Option value="collection" type="QString" name="type"/>
         </Option>
       </dd_properties>
       <callout type="simple">
         <Option type="Map">
-          <Option value="pole_of_inaccessibility" name="anchorPoint" type="QString"/>
-          <Option value="0" name="blendMode" type="int"/>
-          <Option name="ddProperties" type="Map">
-            <Option value="" name="name" type="QString"/>
+          <Option value="pole_of_inaccessibility" type="QString" name="anchorPoint"/>
+          <Option value="0" type="int" name="blendMode"/>
+          <Option type="Map" name="ddProperties">
+            <Option value="" type="QString" name="name"/>
             <Option name="properties"/>
-            <Option value="collection" name="type" type="QString"/>
+            <Option value="collection" type="QString" name="type"/>
           </Option>
-          <Option value="false" name="drawToAllParts" type="bool"/>
-          <Option value="0" name="enabled" type="QString"/>
-          <Option value="point_on_exterior" name="labelAnchorPoint" type="QString"/>
-          <Option value="&lt;symbol alpha=&quot;1&quot; force_rhr=&quot;0&quot; name=&quot;symbol&quot; clip_to_extent=&quot;1&quot; type=&quot;line&quot;>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; name=&quot;name&quot; type=&quot;QString&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; name=&quot;type&quot; type=&quot;QString&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;layer class=&quot;SimpleLine&quot; locked=&quot;0&quot; pass=&quot;0&quot; enabled=&quot;1&quot;>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;0&quot; name=&quot;align_dash_pattern&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;square&quot; name=&quot;capstyle&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;5;2&quot; name=&quot;customdash&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;customdash_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;customdash_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;dash_pattern_offset&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;dash_pattern_offset_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;dash_pattern_offset_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;draw_inside_polygon&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;bevel&quot; name=&quot;joinstyle&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;60,60,60,255&quot; name=&quot;line_color&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;solid&quot; name=&quot;line_style&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0.3&quot; name=&quot;line_width&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;line_width_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;offset&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;offset_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;offset_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;ring_filter&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;trim_distance_end&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;trim_distance_end_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;trim_distance_end_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;trim_distance_start&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;trim_distance_start_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;MM&quot; name=&quot;trim_distance_start_unit&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;tweak_dash_pattern_on_corners&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;0&quot; name=&quot;use_custom_dash&quot; type=&quot;QString&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; name=&quot;width_map_unit_scale&quot; type=&quot;QString&quot;/>&lt;/Option>&lt;prop k=&quot;align_dash_pattern&quot; v=&quot;0&quot;/>&lt;prop k=&quot;capstyle&quot; v=&quot;square&quot;/>&lt;prop k=&quot;customdash&quot; v=&quot;5;2&quot;/>&lt;prop k=&quot;customdash_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;customdash_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;dash_pattern_offset&quot; v=&quot;0&quot;/>&lt;prop k=&quot;dash_pattern_offset_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;dash_pattern_offset_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;draw_inside_polygon&quot; v=&quot;0&quot;/>&lt;prop k=&quot;joinstyle&quot; v=&quot;bevel&quot;/>&lt;prop k=&quot;line_color&quot; v=&quot;60,60,60,255&quot;/>&lt;prop k=&quot;line_style&quot; v=&quot;solid&quot;/>&lt;prop k=&quot;line_width&quot; v=&quot;0.3&quot;/>&lt;prop k=&quot;line_width_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;offset&quot; v=&quot;0&quot;/>&lt;prop k=&quot;offset_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;offset_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;ring_filter&quot; v=&quot;0&quot;/>&lt;prop k=&quot;trim_distance_end&quot; v=&quot;0&quot;/>&lt;prop k=&quot;trim_distance_end_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;trim_distance_end_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;trim_distance_start&quot; v=&quot;0&quot;/>&lt;prop k=&quot;trim_distance_start_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;prop k=&quot;trim_distance_start_unit&quot; v=&quot;MM&quot;/>&lt;prop k=&quot;tweak_dash_pattern_on_corners&quot; v=&quot;0&quot;/>&lt;prop k=&quot;use_custom_dash&quot; v=&quot;0&quot;/>&lt;prop k=&quot;width_map_unit_scale&quot; v=&quot;3x:0,0,0,0,0,0&quot;/>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; name=&quot;name&quot; type=&quot;QString&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; name=&quot;type&quot; type=&quot;QString&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;/layer>&lt;/symbol>" name="lineSymbol" type="QString"/>
-          <Option value="0" name="minLength" type="double"/>
-          <Option value="3x:0,0,0,0,0,0" name="minLengthMapUnitScale" type="QString"/>
-          <Option value="MM" name="minLengthUnit" type="QString"/>
-          <Option value="0" name="offsetFromAnchor" type="double"/>
-          <Option value="3x:0,0,0,0,0,0" name="offsetFromAnchorMapUnitScale" type="QString"/>
-          <Option value="MM" name="offsetFromAnchorUnit" type="QString"/>
-          <Option value="0" name="offsetFromLabel" type="double"/>
-          <Option value="3x:0,0,0,0,0,0" name="offsetFromLabelMapUnitScale" type="QString"/>
-          <Option value="MM" name="offsetFromLabelUnit" type="QString"/>
+          <Option value="false" type="bool" name="drawToAllParts"/>
+          <Option value="0" type="QString" name="enabled"/>
+          <Option value="point_on_exterior" type="QString" name="labelAnchorPoint"/>
+          <Option value="&lt;symbol alpha=&quot;1&quot; clip_to_extent=&quot;1&quot; force_rhr=&quot;0&quot; type=&quot;line&quot; name=&quot;symbol&quot;>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;layer enabled=&quot;1&quot; pass=&quot;0&quot; locked=&quot;0&quot; class=&quot;SimpleLine&quot;>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;align_dash_pattern&quot;/>&lt;Option value=&quot;square&quot; type=&quot;QString&quot; name=&quot;capstyle&quot;/>&lt;Option value=&quot;5;2&quot; type=&quot;QString&quot; name=&quot;customdash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;customdash_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;customdash_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;dash_pattern_offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;draw_inside_polygon&quot;/>&lt;Option value=&quot;bevel&quot; type=&quot;QString&quot; name=&quot;joinstyle&quot;/>&lt;Option value=&quot;60,60,60,255&quot; type=&quot;QString&quot; name=&quot;line_color&quot;/>&lt;Option value=&quot;solid&quot; type=&quot;QString&quot; name=&quot;line_style&quot;/>&lt;Option value=&quot;0.3&quot; type=&quot;QString&quot; name=&quot;line_width&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;line_width_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;offset&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;offset_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;offset_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;ring_filter&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_end_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;Option value=&quot;MM&quot; type=&quot;QString&quot; name=&quot;trim_distance_start_unit&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;Option value=&quot;0&quot; type=&quot;QString&quot; name=&quot;use_custom_dash&quot;/>&lt;Option value=&quot;3x:0,0,0,0,0,0&quot; type=&quot;QString&quot; name=&quot;width_map_unit_scale&quot;/>&lt;/Option>&lt;prop v=&quot;0&quot; k=&quot;align_dash_pattern&quot;/>&lt;prop v=&quot;square&quot; k=&quot;capstyle&quot;/>&lt;prop v=&quot;5;2&quot; k=&quot;customdash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;customdash_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;customdash_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;dash_pattern_offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;dash_pattern_offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;dash_pattern_offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;draw_inside_polygon&quot;/>&lt;prop v=&quot;bevel&quot; k=&quot;joinstyle&quot;/>&lt;prop v=&quot;60,60,60,255&quot; k=&quot;line_color&quot;/>&lt;prop v=&quot;solid&quot; k=&quot;line_style&quot;/>&lt;prop v=&quot;0.3&quot; k=&quot;line_width&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;line_width_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;offset&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;offset_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;offset_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;ring_filter&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_end&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_end_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_end_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;trim_distance_start&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;trim_distance_start_map_unit_scale&quot;/>&lt;prop v=&quot;MM&quot; k=&quot;trim_distance_start_unit&quot;/>&lt;prop v=&quot;0&quot; k=&quot;tweak_dash_pattern_on_corners&quot;/>&lt;prop v=&quot;0&quot; k=&quot;use_custom_dash&quot;/>&lt;prop v=&quot;3x:0,0,0,0,0,0&quot; k=&quot;width_map_unit_scale&quot;/>&lt;data_defined_properties>&lt;Option type=&quot;Map&quot;>&lt;Option value=&quot;&quot; type=&quot;QString&quot; name=&quot;name&quot;/>&lt;Option name=&quot;properties&quot;/>&lt;Option value=&quot;collection&quot; type=&quot;QString&quot; name=&quot;type&quot;/>&lt;/Option>&lt;/data_defined_properties>&lt;/layer>&lt;/symbol>" type="QString" name="lineSymbol"/>
+          <Option value="0" type="double" name="minLength"/>
+          <Option value="3x:0,0,0,0,0,0" type="QString" name="minLengthMapUnitScale"/>
+          <Option value="MM" type="QString" name="minLengthUnit"/>
+          <Option value="0" type="double" name="offsetFromAnchor"/>
+          <Option value="3x:0,0,0,0,0,0" type="QString" name="offsetFromAnchorMapUnitScale"/>
+          <Option value="MM" type="QString" name="offsetFromAnchorUnit"/>
+          <Option value="0" type="double" name="offsetFromLabel"/>
+          <Option value="3x:0,0,0,0,0,0" type="QString" name="offsetFromLabelMapUnitScale"/>
+          <Option value="MM" type="QString" name="offsetFromLabelUnit"/>
         </Option>
       </callout>
     </settings>
@@ -236,311 +236,317 @@
   <legend showLabelLegend="0" type="default-vector"/>
   <referencedLayers/>
   <fieldConfiguration>
-    <field name="file" configurationFlags="None">
+    <field configurationFlags="None" name="file">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="pixel_x" configurationFlags="None">
+    <field configurationFlags="None" name="pixel_x">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="2" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="2" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="pixel_y" configurationFlags="None">
+    <field configurationFlags="None" name="pixel_y">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="2" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="2" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="projected_x" configurationFlags="None">
+    <field configurationFlags="None" name="projected_x">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="3" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="projected_y" configurationFlags="None">
+    <field configurationFlags="None" name="projected_y">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="3" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="lon" configurationFlags="None">
+    <field configurationFlags="None" name="lon">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="7" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="7" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="lat" configurationFlags="None">
+    <field configurationFlags="None" name="lat">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="7" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="7" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="score" configurationFlags="None">
+    <field configurationFlags="None" name="score">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="3" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="scale" configurationFlags="None">
+    <field configurationFlags="None" name="scale">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="3" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="angle_deg" configurationFlags="None">
+    <field configurationFlags="None" name="angle_deg">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="1" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="1" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="sigma_px" configurationFlags="None">
+    <field configurationFlags="None" name="sigma_px">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="3" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="template" configurationFlags="None">
+    <field configurationFlags="None" name="template">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="source_crs" configurationFlags="None">
+    <field configurationFlags="None" name="source_crs">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="target_crs" configurationFlags="None">
+    <field configurationFlags="None" name="target_crs">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="gcp_name" configurationFlags="None">
+    <field configurationFlags="None" name="gcp_name">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="survey_x" configurationFlags="None">
+    <field configurationFlags="None" name="survey_x">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="3" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="survey_y" configurationFlags="None">
+    <field configurationFlags="None" name="survey_y">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="3" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="survey_z" configurationFlags="None">
+    <field configurationFlags="None" name="survey_z">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="3" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="residual_m" configurationFlags="None">
+    <field configurationFlags="None" name="residual_m">
       <editWidget type="Range">
         <config>
           <Option type="Map">
-            <Option value="true" name="AllowNull" type="bool"/>
-            <Option value="1e+15" name="Max" type="double"/>
-            <Option value="-1e+15" name="Min" type="double"/>
-            <Option value="3" name="Precision" type="int"/>
-            <Option value="1" name="Step" type="double"/>
-            <Option value="SpinBox" name="Style" type="QString"/>
+            <Option value="true" type="bool" name="AllowNull"/>
+            <Option value="1e+15" type="double" name="Max"/>
+            <Option value="-1e+15" type="double" name="Min"/>
+            <Option value="3" type="int" name="Precision"/>
+            <Option value="1" type="double" name="Step"/>
+            <Option value="SpinBox" type="QString" name="Style"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="status" configurationFlags="None">
+    <field configurationFlags="None" name="status">
       <editWidget type="">
         <config>
           <Option/>
         </config>
       </editWidget>
     </field>
-    <field name="reason" configurationFlags="None">
+    <field configurationFlags="None" name="reason">
       <editWidget type="ValueMap">
         <config>
           <Option type="Map">
-            <Option name="map" type="List">
+            <Option type="List" name="map">
               <Option type="Map">
-                <Option value="no_georeference" name="Raster without georeference" type="QString"/>
+                <Option value="no_georeference" type="QString" name="Raster without georeference"/>
               </Option>
               <Option type="Map">
-                <Option value="nodata" name="Target touches empty pixels" type="QString"/>
+                <Option value="nodata" type="QString" name="Target touches empty pixels"/>
               </Option>
               <Option type="Map">
-                <Option value="out_of_crs_area" name="Outside the CRS's area of use" type="QString"/>
+                <Option value="out_of_crs_area" type="QString" name="Outside the CRS's area of use"/>
               </Option>
               <Option type="Map">
-                <Option value="outside_aoi" name="Outside the area of interest" type="QString"/>
+                <Option value="outside_aoi" type="QString" name="Outside the area of interest"/>
               </Option>
               <Option type="Map">
-                <Option value="low_confidence" name="Weak or uncertain match" type="QString"/>
+                <Option value="low_confidence" type="QString" name="Weak or uncertain match"/>
               </Option>
               <Option type="Map">
-                <Option value="ambiguous" name="Could be another target type" type="QString"/>
+                <Option value="ambiguous" type="QString" name="Could be another target type"/>
               </Option>
               <Option type="Map">
-                <Option value="duplicate" name="Second hit on one target" type="QString"/>
+                <Option value="duplicate" type="QString" name="Second hit on one target"/>
               </Option>
               <Option type="Map">
-                <Option value="unmatched_detection" name="No surveyed point nearby" type="QString"/>
+                <Option value="unmatched_detection" type="QString" name="No surveyed point nearby"/>
               </Option>
               <Option type="Map">
-                <Option value="code_far_from_survey" name="Code names a distant GCP" type="QString"/>
+                <Option value="code_far_from_survey" type="QString" name="Code names a distant GCP"/>
               </Option>
               <Option type="Map">
-                <Option value="ambiguous_match" name="Identity uncertain" type="QString"/>
+                <Option value="ambiguous_match" type="QString" name="Identity uncertain"/>
               </Option>
               <Option type="Map">
-                <Option value="residual_exceeds_budget" name="Too far from its surveyed point" type="QString"/>
+                <Option value="residual_exceeds_budget" type="QString" name="Too far from its surveyed point"/>
               </Option>
               <Option type="Map">
-                <Option value="frame_fit_outlier" name="Disagrees with the frame's other GCPs" type="QString"/>
+                <Option value="frame_fit_outlier" type="QString" name="Disagrees with the frame's other GCPs"/>
               </Option>
               <Option type="Map">
-                <Option value="inconsistent_across_frames" name="Looks different in other frames" type="QString"/>
+                <Option value="inconsistent_across_frames" type="QString" name="Looks different in other frames"/>
               </Option>
               <Option type="Map">
-                <Option value="unassigned_detection" name="Target not predicted here" type="QString"/>
+                <Option value="unassigned_detection" type="QString" name="Target not predicted here"/>
               </Option>
               <Option type="Map">
-                <Option value="unconfirmed_observation" name="Seen once, nothing to check it" type="QString"/>
+                <Option value="unconfirmed_observation" type="QString" name="Seen once, nothing to check it"/>
+              </Option>
+              <Option type="Map">
+                <Option value="not_enough_geometry" type="QString" name="Too few targets to name it"/>
+              </Option>
+              <Option type="Map">
+                <Option value="frame_not_connected" type="QString" name="Frame overlaps no other frame"/>
               </Option>
             </Option>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="accept" configurationFlags="None">
+    <field configurationFlags="None" name="accept">
       <editWidget type="CheckBox">
         <config>
           <Option type="Map">
-            <Option value="" name="CheckedState" type="QString"/>
-            <Option value="0" name="TextDisplayMethod" type="int"/>
-            <Option value="" name="UncheckedState" type="QString"/>
+            <Option value="" type="QString" name="CheckedState"/>
+            <Option value="0" type="int" name="TextDisplayMethod"/>
+            <Option value="" type="QString" name="UncheckedState"/>
           </Option>
         </config>
       </editWidget>
     </field>
-    <field name="note" configurationFlags="None">
+    <field configurationFlags="None" name="note">
       <editWidget type="">
         <config>
           <Option/>
@@ -549,141 +555,141 @@
     </field>
   </fieldConfiguration>
   <aliases>
-    <alias name="Raster" index="0" field="file"/>
-    <alias name="Pixel x" index="1" field="pixel_x"/>
-    <alias name="Pixel y" index="2" field="pixel_y"/>
-    <alias name="Easting" index="3" field="projected_x"/>
-    <alias name="Northing" index="4" field="projected_y"/>
-    <alias name="Longitude" index="5" field="lon"/>
-    <alias name="Latitude" index="6" field="lat"/>
-    <alias name="Score" index="7" field="score"/>
-    <alias name="Scale" index="8" field="scale"/>
-    <alias name="Angle (°)" index="9" field="angle_deg"/>
-    <alias name="Sigma (px)" index="10" field="sigma_px"/>
-    <alias name="Template" index="11" field="template"/>
-    <alias name="Raster CRS" index="12" field="source_crs"/>
-    <alias name="Target CRS" index="13" field="target_crs"/>
-    <alias name="GCP" index="14" field="gcp_name"/>
-    <alias name="Surveyed x" index="15" field="survey_x"/>
-    <alias name="Surveyed y" index="16" field="survey_y"/>
-    <alias name="Surveyed height" index="17" field="survey_z"/>
-    <alias name="Residual (m)" index="18" field="residual_m"/>
-    <alias name="Status" index="19" field="status"/>
-    <alias name="Reason" index="20" field="reason"/>
-    <alias name="Accept as control" index="21" field="accept"/>
-    <alias name="Note" index="22" field="note"/>
+    <alias index="0" field="file" name="Raster"/>
+    <alias index="1" field="pixel_x" name="Pixel x"/>
+    <alias index="2" field="pixel_y" name="Pixel y"/>
+    <alias index="3" field="projected_x" name="Easting"/>
+    <alias index="4" field="projected_y" name="Northing"/>
+    <alias index="5" field="lon" name="Longitude"/>
+    <alias index="6" field="lat" name="Latitude"/>
+    <alias index="7" field="score" name="Score"/>
+    <alias index="8" field="scale" name="Scale"/>
+    <alias index="9" field="angle_deg" name="Angle (°)"/>
+    <alias index="10" field="sigma_px" name="Sigma (px)"/>
+    <alias index="11" field="template" name="Template"/>
+    <alias index="12" field="source_crs" name="Raster CRS"/>
+    <alias index="13" field="target_crs" name="Target CRS"/>
+    <alias index="14" field="gcp_name" name="GCP"/>
+    <alias index="15" field="survey_x" name="Surveyed x"/>
+    <alias index="16" field="survey_y" name="Surveyed y"/>
+    <alias index="17" field="survey_z" name="Surveyed height"/>
+    <alias index="18" field="residual_m" name="Residual (m)"/>
+    <alias index="19" field="status" name="Status"/>
+    <alias index="20" field="reason" name="Reason"/>
+    <alias index="21" field="accept" name="Accept as control"/>
+    <alias index="22" field="note" name="Note"/>
   </aliases>
   <defaults>
-    <default applyOnUpdate="0" expression="" field="file"/>
-    <default applyOnUpdate="0" expression="" field="pixel_x"/>
-    <default applyOnUpdate="0" expression="" field="pixel_y"/>
-    <default applyOnUpdate="0" expression="" field="projected_x"/>
-    <default applyOnUpdate="0" expression="" field="projected_y"/>
-    <default applyOnUpdate="0" expression="" field="lon"/>
-    <default applyOnUpdate="0" expression="" field="lat"/>
-    <default applyOnUpdate="0" expression="" field="score"/>
-    <default applyOnUpdate="0" expression="" field="scale"/>
-    <default applyOnUpdate="0" expression="" field="angle_deg"/>
-    <default applyOnUpdate="0" expression="" field="sigma_px"/>
-    <default applyOnUpdate="0" expression="" field="template"/>
-    <default applyOnUpdate="0" expression="" field="source_crs"/>
-    <default applyOnUpdate="0" expression="" field="target_crs"/>
-    <default applyOnUpdate="0" expression="" field="gcp_name"/>
-    <default applyOnUpdate="0" expression="" field="survey_x"/>
-    <default applyOnUpdate="0" expression="" field="survey_y"/>
-    <default applyOnUpdate="0" expression="" field="survey_z"/>
-    <default applyOnUpdate="0" expression="" field="residual_m"/>
-    <default applyOnUpdate="0" expression="" field="status"/>
-    <default applyOnUpdate="0" expression="" field="reason"/>
-    <default applyOnUpdate="0" expression="" field="accept"/>
-    <default applyOnUpdate="0" expression="" field="note"/>
+    <default applyOnUpdate="0" field="file" expression=""/>
+    <default applyOnUpdate="0" field="pixel_x" expression=""/>
+    <default applyOnUpdate="0" field="pixel_y" expression=""/>
+    <default applyOnUpdate="0" field="projected_x" expression=""/>
+    <default applyOnUpdate="0" field="projected_y" expression=""/>
+    <default applyOnUpdate="0" field="lon" expression=""/>
+    <default applyOnUpdate="0" field="lat" expression=""/>
+    <default applyOnUpdate="0" field="score" expression=""/>
+    <default applyOnUpdate="0" field="scale" expression=""/>
+    <default applyOnUpdate="0" field="angle_deg" expression=""/>
+    <default applyOnUpdate="0" field="sigma_px" expression=""/>
+    <default applyOnUpdate="0" field="template" expression=""/>
+    <default applyOnUpdate="0" field="source_crs" expression=""/>
+    <default applyOnUpdate="0" field="target_crs" expression=""/>
+    <default applyOnUpdate="0" field="gcp_name" expression=""/>
+    <default applyOnUpdate="0" field="survey_x" expression=""/>
+    <default applyOnUpdate="0" field="survey_y" expression=""/>
+    <default applyOnUpdate="0" field="survey_z" expression=""/>
+    <default applyOnUpdate="0" field="residual_m" expression=""/>
+    <default applyOnUpdate="0" field="status" expression=""/>
+    <default applyOnUpdate="0" field="reason" expression=""/>
+    <default applyOnUpdate="0" field="accept" expression=""/>
+    <default applyOnUpdate="0" field="note" expression=""/>
   </defaults>
   <constraints>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="file" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="pixel_x" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="pixel_y" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="projected_x" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="projected_y" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="lon" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="lat" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="score" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="scale" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="angle_deg" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="sigma_px" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="template" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="source_crs" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="target_crs" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="gcp_name" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="survey_x" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="survey_y" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="survey_z" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="residual_m" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="status" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="reason" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="accept" constraints="0"/>
-    <constraint notnull_strength="0" unique_strength="0" exp_strength="0" field="note" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="file" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="pixel_x" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="pixel_y" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="projected_x" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="projected_y" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="lon" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="lat" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="score" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="scale" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="angle_deg" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="sigma_px" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="template" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="source_crs" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="target_crs" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="gcp_name" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="survey_x" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="survey_y" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="survey_z" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="residual_m" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="status" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="reason" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="accept" notnull_strength="0" constraints="0"/>
+    <constraint unique_strength="0" exp_strength="0" field="note" notnull_strength="0" constraints="0"/>
   </constraints>
   <constraintExpressions>
-    <constraint exp="" desc="" field="file"/>
-    <constraint exp="" desc="" field="pixel_x"/>
-    <constraint exp="" desc="" field="pixel_y"/>
-    <constraint exp="" desc="" field="projected_x"/>
-    <constraint exp="" desc="" field="projected_y"/>
-    <constraint exp="" desc="" field="lon"/>
-    <constraint exp="" desc="" field="lat"/>
-    <constraint exp="" desc="" field="score"/>
-    <constraint exp="" desc="" field="scale"/>
-    <constraint exp="" desc="" field="angle_deg"/>
-    <constraint exp="" desc="" field="sigma_px"/>
-    <constraint exp="" desc="" field="template"/>
-    <constraint exp="" desc="" field="source_crs"/>
-    <constraint exp="" desc="" field="target_crs"/>
-    <constraint exp="" desc="" field="gcp_name"/>
-    <constraint exp="" desc="" field="survey_x"/>
-    <constraint exp="" desc="" field="survey_y"/>
-    <constraint exp="" desc="" field="survey_z"/>
-    <constraint exp="" desc="" field="residual_m"/>
-    <constraint exp="" desc="" field="status"/>
-    <constraint exp="" desc="" field="reason"/>
-    <constraint exp="" desc="" field="accept"/>
-    <constraint exp="" desc="" field="note"/>
+    <constraint desc="" field="file" exp=""/>
+    <constraint desc="" field="pixel_x" exp=""/>
+    <constraint desc="" field="pixel_y" exp=""/>
+    <constraint desc="" field="projected_x" exp=""/>
+    <constraint desc="" field="projected_y" exp=""/>
+    <constraint desc="" field="lon" exp=""/>
+    <constraint desc="" field="lat" exp=""/>
+    <constraint desc="" field="score" exp=""/>
+    <constraint desc="" field="scale" exp=""/>
+    <constraint desc="" field="angle_deg" exp=""/>
+    <constraint desc="" field="sigma_px" exp=""/>
+    <constraint desc="" field="template" exp=""/>
+    <constraint desc="" field="source_crs" exp=""/>
+    <constraint desc="" field="target_crs" exp=""/>
+    <constraint desc="" field="gcp_name" exp=""/>
+    <constraint desc="" field="survey_x" exp=""/>
+    <constraint desc="" field="survey_y" exp=""/>
+    <constraint desc="" field="survey_z" exp=""/>
+    <constraint desc="" field="residual_m" exp=""/>
+    <constraint desc="" field="status" exp=""/>
+    <constraint desc="" field="reason" exp=""/>
+    <constraint desc="" field="accept" exp=""/>
+    <constraint desc="" field="note" exp=""/>
   </constraintExpressions>
   <expressionfields/>
   <attributeactions>
-    <actionsetting isEnabledOnlyWhenEditable="0" capture="0" name="Review this marker in the GCP review panel" notificationMessage="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e01}" shortTitle="Review marker" icon="" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;, [% $id %])&#xa;" type="1">
-      <actionScope id="Feature"/>
+    <actionsetting icon="" isEnabledOnlyWhenEditable="0" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e01}" shortTitle="Review marker" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;, [% $id %])&#xa;" capture="0" type="1" notificationMessage="" name="Review this marker in the GCP review panel">
       <actionScope id="Canvas"/>
+      <actionScope id="Feature"/>
     </actionsetting>
-    <actionsetting isEnabledOnlyWhenEditable="0" capture="0" name="Open the GCP review panel on this layer" notificationMessage="" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e02}" shortTitle="Review panel" icon="" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;)&#xa;" type="1">
+    <actionsetting icon="" isEnabledOnlyWhenEditable="0" id="{6c0f8d0e-3b1a-4c52-9d55-0a1b2c3d4e02}" shortTitle="Review panel" action="from qgis.utils import iface, plugins&#xa;plugin = plugins.get(&quot;gcp_detect&quot;)&#xa;if plugin is None:&#xa;    iface.messageBar().pushWarning(&quot;GCP Detect&quot;, &quot;Enable the GCP Detect plugin to use its review panel&quot;)&#xa;else:&#xa;    plugin.open_review(&quot;[% @layer_id %]&quot;)&#xa;" capture="0" type="1" notificationMessage="" name="Open the GCP review panel on this layer">
       <actionScope id="Layer"/>
     </actionsetting>
   </attributeactions>
-  <attributetableconfig actionWidgetStyle="dropDown" sortExpression="" sortOrder="0">
+  <attributetableconfig sortOrder="0" sortExpression="" actionWidgetStyle="dropDown">
     <columns>
-      <column name="accept" width="-1" hidden="0" type="field"/>
-      <column name="note" width="200" hidden="0" type="field"/>
-      <column name="gcp_name" width="-1" hidden="0" type="field"/>
-      <column name="status" width="-1" hidden="0" type="field"/>
-      <column name="reason" width="240" hidden="0" type="field"/>
-      <column name="score" width="-1" hidden="0" type="field"/>
-      <column name="sigma_px" width="-1" hidden="0" type="field"/>
-      <column name="residual_m" width="-1" hidden="0" type="field"/>
-      <column name="file" width="200" hidden="0" type="field"/>
-      <column name="pixel_x" width="-1" hidden="0" type="field"/>
-      <column name="pixel_y" width="-1" hidden="0" type="field"/>
-      <column name="projected_x" width="-1" hidden="0" type="field"/>
-      <column name="projected_y" width="-1" hidden="0" type="field"/>
-      <column name="lon" width="-1" hidden="0" type="field"/>
-      <column name="lat" width="-1" hidden="0" type="field"/>
-      <column name="scale" width="-1" hidden="0" type="field"/>
-      <column name="angle_deg" width="-1" hidden="0" type="field"/>
-      <column name="template" width="-1" hidden="0" type="field"/>
-      <column name="source_crs" width="-1" hidden="0" type="field"/>
-      <column name="target_crs" width="-1" hidden="0" type="field"/>
-      <column name="survey_x" width="-1" hidden="0" type="field"/>
-      <column name="survey_y" width="-1" hidden="0" type="field"/>
-      <column name="survey_z" width="-1" hidden="0" type="field"/>
-      <column width="-1" hidden="1" type="actions"/>
+      <column hidden="0" type="field" width="-1" name="accept"/>
+      <column hidden="0" type="field" width="200" name="note"/>
+      <column hidden="0" type="field" width="-1" name="gcp_name"/>
+      <column hidden="0" type="field" width="-1" name="status"/>
+      <column hidden="0" type="field" width="240" name="reason"/>
+      <column hidden="0" type="field" width="-1" name="score"/>
+      <column hidden="0" type="field" width="-1" name="sigma_px"/>
+      <column hidden="0" type="field" width="-1" name="residual_m"/>
+      <column hidden="0" type="field" width="200" name="file"/>
+      <column hidden="0" type="field" width="-1" name="pixel_x"/>
+      <column hidden="0" type="field" width="-1" name="pixel_y"/>
+      <column hidden="0" type="field" width="-1" name="projected_x"/>
+      <column hidden="0" type="field" width="-1" name="projected_y"/>
+      <column hidden="0" type="field" width="-1" name="lon"/>
+      <column hidden="0" type="field" width="-1" name="lat"/>
+      <column hidden="0" type="field" width="-1" name="scale"/>
+      <column hidden="0" type="field" width="-1" name="angle_deg"/>
+      <column hidden="0" type="field" width="-1" name="template"/>
+      <column hidden="0" type="field" width="-1" name="source_crs"/>
+      <column hidden="0" type="field" width="-1" name="target_crs"/>
+      <column hidden="0" type="field" width="-1" name="survey_x"/>
+      <column hidden="0" type="field" width="-1" name="survey_y"/>
+      <column hidden="0" type="field" width="-1" name="survey_z"/>
+      <column hidden="1" type="actions" width="-1"/>
     </columns>
   </attributetableconfig>
   <conditionalstyles>
@@ -699,62 +705,62 @@
   <featformsuppress>0</featformsuppress>
   <editorlayout>tablayout</editorlayout>
   <attributeEditorForm>
-    <attributeEditorContainer groupBox="1" columnCount="1" visibilityExpressionEnabled="0" name="Your decision" showLabel="1" visibilityExpression="">
-      <attributeEditorField name="accept" index="21" showLabel="1"/>
-      <attributeEditorField name="note" index="22" showLabel="1"/>
+    <attributeEditorContainer visibilityExpressionEnabled="0" groupBox="1" columnCount="1" showLabel="1" visibilityExpression="" name="Your decision">
+      <attributeEditorField index="21" showLabel="1" name="accept"/>
+      <attributeEditorField index="22" showLabel="1" name="note"/>
     </attributeEditorContainer>
-    <attributeEditorContainer groupBox="1" columnCount="1" visibilityExpressionEnabled="0" name="Why it is here" showLabel="1" visibilityExpression="">
-      <attributeEditorField name="status" index="19" showLabel="1"/>
-      <attributeEditorField name="reason" index="20" showLabel="1"/>
-      <attributeEditorField name="gcp_name" index="14" showLabel="1"/>
+    <attributeEditorContainer visibilityExpressionEnabled="0" groupBox="1" columnCount="1" showLabel="1" visibilityExpression="" name="Why it is here">
+      <attributeEditorField index="19" showLabel="1" name="status"/>
+      <attributeEditorField index="20" showLabel="1" name="reason"/>
+      <attributeEditorField index="14" showLabel="1" name="gcp_name"/>
     </attributeEditorContainer>
-    <attributeEditorContainer groupBox="1" columnCount="1" visibilityExpressionEnabled="0" name="Measurement" showLabel="1" visibilityExpression="">
-      <attributeEditorField name="score" index="7" showLabel="1"/>
-      <attributeEditorField name="sigma_px" index="10" showLabel="1"/>
-      <attributeEditorField name="residual_m" index="18" showLabel="1"/>
-      <attributeEditorField name="scale" index="8" showLabel="1"/>
-      <attributeEditorField name="angle_deg" index="9" showLabel="1"/>
-      <attributeEditorField name="template" index="11" showLabel="1"/>
+    <attributeEditorContainer visibilityExpressionEnabled="0" groupBox="1" columnCount="1" showLabel="1" visibilityExpression="" name="Measurement">
+      <attributeEditorField index="7" showLabel="1" name="score"/>
+      <attributeEditorField index="10" showLabel="1" name="sigma_px"/>
+      <attributeEditorField index="18" showLabel="1" name="residual_m"/>
+      <attributeEditorField index="8" showLabel="1" name="scale"/>
+      <attributeEditorField index="9" showLabel="1" name="angle_deg"/>
+      <attributeEditorField index="11" showLabel="1" name="template"/>
     </attributeEditorContainer>
-    <attributeEditorContainer groupBox="1" columnCount="1" visibilityExpressionEnabled="0" name="Position" showLabel="1" visibilityExpression="">
-      <attributeEditorField name="file" index="0" showLabel="1"/>
-      <attributeEditorField name="pixel_x" index="1" showLabel="1"/>
-      <attributeEditorField name="pixel_y" index="2" showLabel="1"/>
-      <attributeEditorField name="projected_x" index="3" showLabel="1"/>
-      <attributeEditorField name="projected_y" index="4" showLabel="1"/>
-      <attributeEditorField name="lon" index="5" showLabel="1"/>
-      <attributeEditorField name="lat" index="6" showLabel="1"/>
-      <attributeEditorField name="survey_x" index="15" showLabel="1"/>
-      <attributeEditorField name="survey_y" index="16" showLabel="1"/>
-      <attributeEditorField name="survey_z" index="17" showLabel="1"/>
-      <attributeEditorField name="source_crs" index="12" showLabel="1"/>
-      <attributeEditorField name="target_crs" index="13" showLabel="1"/>
+    <attributeEditorContainer visibilityExpressionEnabled="0" groupBox="1" columnCount="1" showLabel="1" visibilityExpression="" name="Position">
+      <attributeEditorField index="0" showLabel="1" name="file"/>
+      <attributeEditorField index="1" showLabel="1" name="pixel_x"/>
+      <attributeEditorField index="2" showLabel="1" name="pixel_y"/>
+      <attributeEditorField index="3" showLabel="1" name="projected_x"/>
+      <attributeEditorField index="4" showLabel="1" name="projected_y"/>
+      <attributeEditorField index="5" showLabel="1" name="lon"/>
+      <attributeEditorField index="6" showLabel="1" name="lat"/>
+      <attributeEditorField index="15" showLabel="1" name="survey_x"/>
+      <attributeEditorField index="16" showLabel="1" name="survey_y"/>
+      <attributeEditorField index="17" showLabel="1" name="survey_z"/>
+      <attributeEditorField index="12" showLabel="1" name="source_crs"/>
+      <attributeEditorField index="13" showLabel="1" name="target_crs"/>
     </attributeEditorContainer>
   </attributeEditorForm>
   <editable>
-    <field name="accept" editable="1"/>
-    <field name="angle_deg" editable="0"/>
-    <field name="file" editable="0"/>
-    <field name="gcp_name" editable="0"/>
-    <field name="lat" editable="0"/>
-    <field name="lon" editable="0"/>
-    <field name="note" editable="1"/>
-    <field name="pixel_x" editable="0"/>
-    <field name="pixel_y" editable="0"/>
-    <field name="projected_x" editable="0"/>
-    <field name="projected_y" editable="0"/>
-    <field name="reason" editable="0"/>
-    <field name="residual_m" editable="0"/>
-    <field name="scale" editable="0"/>
-    <field name="score" editable="0"/>
-    <field name="sigma_px" editable="0"/>
-    <field name="source_crs" editable="0"/>
-    <field name="status" editable="0"/>
-    <field name="survey_x" editable="0"/>
-    <field name="survey_y" editable="0"/>
-    <field name="survey_z" editable="0"/>
-    <field name="target_crs" editable="0"/>
-    <field name="template" editable="0"/>
+    <field editable="1" name="accept"/>
+    <field editable="0" name="angle_deg"/>
+    <field editable="0" name="file"/>
+    <field editable="0" name="gcp_name"/>
+    <field editable="0" name="lat"/>
+    <field editable="0" name="lon"/>
+    <field editable="1" name="note"/>
+    <field editable="0" name="pixel_x"/>
+    <field editable="0" name="pixel_y"/>
+    <field editable="0" name="projected_x"/>
+    <field editable="0" name="projected_y"/>
+    <field editable="0" name="reason"/>
+    <field editable="0" name="residual_m"/>
+    <field editable="0" name="scale"/>
+    <field editable="0" name="score"/>
+    <field editable="0" name="sigma_px"/>
+    <field editable="0" name="source_crs"/>
+    <field editable="0" name="status"/>
+    <field editable="0" name="survey_x"/>
+    <field editable="0" name="survey_y"/>
+    <field editable="0" name="survey_z"/>
+    <field editable="0" name="target_crs"/>
+    <field editable="0" name="template"/>
   </editable>
   <labelOnTop/>
   <reuseLastValue/>
