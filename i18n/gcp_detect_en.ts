@@ -49,27 +49,27 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="389" />
+            <location filename="../processing/params.py" line="450" />
             <source>The VALIDATED layer of Detect GCP targets (run with surveyed GCPs); required. A layer holding review rows nobody accepted (such as REVIEW) is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="393" />
+            <location filename="../processing/params.py" line="454" />
             <source>The edited REVIEW layer: markers ticked 'accept' are included.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="397" />
+            <location filename="../processing/params.py" line="458" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="399" />
+            <location filename="../processing/params.py" line="460" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="408" />
+            <location filename="../processing/params.py" line="469" />
             <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>
@@ -82,451 +82,511 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="70" />
+            <location filename="../processing/detect_frames.py" line="71" />
             <source>Detect GCPs in raw frames</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="96" />
-            <source>Finds every surveyed GCP in every raw drone frame (JPEG, TIFF) that sees it, without an orthophoto: each frame's camera pose is read from its EXIF GPS and DJI XMP tags, every GCP is projected into it and searched only in the window the pose uncertainties allow; a robust fit per frame ties detections to GCPs.&lt;br&gt;&lt;br&gt;&lt;b&gt;OBSERVATIONS&lt;/b&gt;: validated observations, one row per GCP per frame. &lt;b&gt;REVIEW&lt;/b&gt;: doubtful ones, with the predicted position, the reason and a chip image. &lt;b&gt;MISSING&lt;/b&gt;: surveyed GCPs with no validated observation in any frame. Pixel positions refer to the stored pixel grid, (0, 0) the top-left corner of the top-left pixel (the EXIF orientation is reported, never applied). The point geometry is where the raw pose puts the observation on the ground: for display only, off by the frame's GNSS error; the pixel attributes are the measurement.&lt;br&gt;&lt;br&gt;The audit JSON, the CSVs, the chips and the exports (OpenDroneMap gcp_list.txt with several observations per GCP, Metashape, Pix4D) are written together into the output folder, named after the project id. A frame that cannot be used (no GPS, no focal length, damaged) is reported and listed in the audit; the other frames go on. In REVIEW, correct pixel_x / pixel_y where needed and tick accept, then run Export markers with OBSERVATIONS and REVIEW.</source>
+            <location filename="../processing/detect_frames.py" line="99" />
+            <source>Finds every surveyed GCP in every raw drone frame (JPEG, TIFF) that sees it, without an orthophoto: each frame's camera pose is read from its EXIF GPS and DJI XMP tags, every GCP is projected into it and searched only in the window the pose uncertainties allow; a robust fit per frame ties detections to GCPs.&lt;br&gt;&lt;br&gt;&lt;b&gt;OBSERVATIONS&lt;/b&gt;: validated observations, one row per GCP per frame. &lt;b&gt;REVIEW&lt;/b&gt;: doubtful ones, with the predicted position, the reason and a chip image. &lt;b&gt;MISSING&lt;/b&gt;: surveyed GCPs with no validated observation in any frame. Pixel positions refer to the stored pixel grid, (0, 0) the top-left corner of the top-left pixel (the EXIF orientation is reported, never applied). The point geometry is where the raw pose puts the observation on the ground: for display only, off by the frame's GNSS error; the pixel attributes are the measurement.&lt;br&gt;&lt;br&gt;The audit JSON, the CSVs, the chips and the exports (OpenDroneMap gcp_list.txt with several observations per GCP, Metashape, Pix4D) are written together into the output folder, named after the project id. A frame that cannot be used (no GPS, no focal length, damaged) is reported and listed in the audit; the other frames go on. In REVIEW, correct pixel_x / pixel_y where needed and tick accept, then run Export markers with OBSERVATIONS and REVIEW.&lt;br&gt;&lt;br&gt;&lt;b&gt;Frames without poses&lt;/b&gt; (no GPS tags: older cameras, kites, poles; POSES auto or no): each frame is searched whole, and its targets are named by the layout of the survey alone, a frame with three or more targets on its own, the others through the frames they overlap (features matched between frames). A name is given only when the fit that gives it is unique and its residuals are small; the others go to REVIEW with the reason (ambiguous_match, not_enough_geometry, frame_not_connected, ...) and the candidate names. Give the target size in metres with a rough GSD (or the flight height and camera), or a size in pixels with SCALES. The point geometry is then where the frame's fit puts the detection on the ground.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="114" />
+            <location filename="../processing/detect_frames.py" line="124" />
             <source>CSV of surveyed points: name, easting/northing (or lon/lat), height. Needed (or the point layer below): the GCPs are what is searched for.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="118" />
+            <location filename="../processing/detect_frames.py" line="128" />
             <source>Surveyed points as a point layer, instead of the CSV (give one of the two); its own CRS is the survey's.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="121" />
+            <location filename="../processing/detect_frames.py" line="131" />
             <source>Field of the GCP layer holding the point names. Default 'name'; else a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="125" />
+            <location filename="../processing/detect_frames.py" line="135" />
             <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="126" />
+            <location filename="../processing/detect_frames.py" line="136" />
             <source>An image of one target, centred; or a folder of such images. Wins over the built-in target type; the target size below is still needed.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="130" />
+            <location filename="../processing/detect_frames.py" line="140" />
             <source>The built-in target searched when no template is given: checkerboard, checkerboard_border, cross_square, cross, ring; the coded types (aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, aruco_original, apriltag_36h11) read each marker's ID as the GCP name. Give the name (TARGET_TYPE=cross).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="135" />
-            <source>Target size (m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="136" />
-            <source>Side of the target on the ground, in metres: the camera height and focal length turn it into pixels per frame. Needed except for coded targets.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="140" />
-            <source>Find targets at any heading in the image; off searches axis-aligned targets only.</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="141" />
-            <source>Parallel frames</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/detect_frames.py" line="142" />
-            <source>Frames processed at once (each is decoded once, in full: memory grows with it). Results do not depend on it.</source>
+            <location filename="../processing/detect_frames.py" line="145" />
+            <source>Target size</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_frames.py" line="146" />
-            <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only. The frames run on its workers, which need the engine and the frames under the same paths. Empty: run here.</source>
+            <source>Side of the target on the ground, in metres: the camera height and focal length turn it into pixels per frame. Needed except for coded targets. Frames without poses also take pixels (with SCALES).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="150" />
+            <source>m (metres on the ground: needed for frames with poses) or px (frames without poses only).</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_frames.py" line="151" />
-            <source>Observations for review</source>
+            <source>Find targets at any heading in the image; off searches axis-aligned targets only.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_frames.py" line="152" />
-            <source>Doubtful observations and unassigned detections: predicted_x/predicted_y, reason, chip (a PNG around the detection). Correct pixel_x/pixel_y where needed and tick accept, then run Export markers.</source>
+            <source>Parallel frames</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="156" />
-            <source>Surveyed GCPs not observed</source>
+            <location filename="../processing/detect_frames.py" line="153" />
+            <source>Frames processed at once (each is decoded once, in full: memory grows with it). Results do not depend on it.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/detect_frames.py" line="157" />
+            <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only. The frames run on its workers, which need the engine and the frames under the same paths. Empty: run here.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="162" />
+            <source>Observations for review</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="163" />
+            <source>Doubtful observations and unassigned detections: predicted_x/predicted_y, reason, chip (a PNG around the detection). Correct pixel_x/pixel_y where needed and tick accept, then run Export markers.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="167" />
+            <source>Surveyed GCPs not observed</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/detect_frames.py" line="168" />
             <source>Surveyed GCPs without a validated observation in any frame, at their surveyed position.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="158" />
+            <location filename="../processing/detect_frames.py" line="169" />
             <source>Prefix of every file written into the output folder, and written into the audit log.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="159" />
+            <location filename="../processing/detect_frames.py" line="170" />
             <source>How far the camera position in the tags may be off horizontally; it widens every search window.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="160" />
+            <location filename="../processing/detect_frames.py" line="171" />
             <source>How far the camera height may be off; it widens the windows and the range of target sizes.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="161" />
+            <location filename="../processing/detect_frames.py" line="172" />
             <source>How far the heading may be off (gimbal yaw). Frames with a heading only (no gimbal angles) use at least 15 deg.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="164" />
+            <location filename="../processing/detect_frames.py" line="175" />
             <source>How far the gimbal pitch and roll may be off. Frames without gimbal angles use at least 10 deg.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="169" />
+            <location filename="../processing/detect_frames.py" line="180" />
             <source>Raw frames (JPEG, TIFF)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="171" />
+            <location filename="../processing/detect_frames.py" line="182" />
             <source>The frame files. Give these, a folder below, or both (a frame listed twice is searched once). A frame that cannot be used is reported and the others go on.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="175" />
+            <location filename="../processing/detect_frames.py" line="186" />
             <source>Folder of raw frames</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="177" />
+            <location filename="../processing/detect_frames.py" line="188" />
             <source>A folder whose JPEG and TIFF files (one level, not sub-folders) are all searched, with the files above.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="182" />
+            <location filename="../processing/detect_frames.py" line="193" />
             <source>Camera height from</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="183" />
+            <location filename="../processing/detect_frames.py" line="194" />
             <source>auto prefers DJI's RelativeAltitude plus the take-off height (absolute altitudes are often in another vertical datum than the survey); relative uses XMP RelativeAltitude plus the take-off height; absolute uses XMP AbsoluteAltitude, else EXIF GPSAltitude.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="188" />
+            <location filename="../processing/detect_frames.py" line="199" />
             <source>Take-off height (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="190" />
+            <location filename="../processing/detect_frames.py" line="201" />
             <source>Ground height of the take-off point, in the survey's heights, for relative altitudes. Empty: the survey's median height.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="194" />
+            <location filename="../processing/detect_frames.py" line="205" />
             <source>Local CRS</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="195" />
+            <location filename="../processing/detect_frames.py" line="206" />
             <source>Projected CRS to work in and of the output layers. Default: the survey's CRS when projected, else its UTM zone.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="199" />
+            <location filename="../processing/detect_frames.py" line="210" />
             <source>GNSS horizontal uncertainty (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="201" />
+            <location filename="../processing/detect_frames.py" line="212" />
             <source>Altitude uncertainty (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="202" />
+            <location filename="../processing/detect_frames.py" line="213" />
             <source>Yaw uncertainty (deg)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="203" />
+            <location filename="../processing/detect_frames.py" line="214" />
             <source>Pitch/roll uncertainty (deg)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="211" />
+            <location filename="../processing/detect_frames.py" line="223" />
             <source>Exports</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="212" />
+            <location filename="../processing/detect_frames.py" line="224" />
             <source>Control files written with the run, from the validated observations: odm (OpenDroneMap gcp_list.txt, one line per observation), metashape (reference + marker projections), pix4d (GCPs + image marks); several allowed (EXPORTS=odm,pix4d). Skipped, with a warning, when no observation is validated (review the run and use Export markers).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="218" />
-            <location filename="../processing/detect_frames.py" line="356" />
+            <location filename="../processing/detect_frames.py" line="230" />
+            <location filename="../processing/detect_frames.py" line="377" />
             <source>Observations</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="219" />
+            <location filename="../processing/detect_frames.py" line="231" />
             <source>Validated observations, one row per GCP per frame: pixel_x/pixel_y in the frame, the tied GCP, score, sigma_px. The point is the raw pose's ground position: display only.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="224" />
+            <location filename="../processing/detect_frames.py" line="236" />
             <source>Output folder</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="225" />
+            <location filename="../processing/detect_frames.py" line="237" />
             <source>Receives PROJECT_ID_frames_audit.json, the observation, review and missing CSVs, the chips folder and the exports; a failed or cancelled run leaves earlier files as they were.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="228" />
+            <location filename="../processing/detect_frames.py" line="240" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="229" />
+            <location filename="../processing/detect_frames.py" line="241" />
             <source>OpenDroneMap gcp_list.txt</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="230" />
+            <location filename="../processing/detect_frames.py" line="242" />
             <source>Metashape reference</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="231" />
+            <location filename="../processing/detect_frames.py" line="243" />
             <source>Metashape marker projections</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="232" />
+            <location filename="../processing/detect_frames.py" line="244" />
             <source>Pix4D GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="233" />
+            <location filename="../processing/detect_frames.py" line="245" />
             <source>Pix4D image marks</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="234" />
+            <location filename="../processing/detect_frames.py" line="246" />
             <source>Validated observations</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="237" />
+            <location filename="../processing/detect_frames.py" line="249" />
             <source>Frames that could not be used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="238" />
+            <location filename="../processing/detect_frames.py" line="250" />
             <source>Local CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="243" />
-            <location filename="../processing/detect_frames.py" line="259" />
+            <location filename="../processing/detect_frames.py" line="255" />
+            <location filename="../processing/detect_frames.py" line="271" />
             <source>no frame given: give FRAMES (files) or FRAMES_FOLDER</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="256" />
+            <location filename="../processing/detect_frames.py" line="268" />
             <source>{folder}: frames folder not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="264" />
+            <location filename="../processing/detect_frames.py" line="276" />
             <source>raw frames need the target side in metres (TARGET_SIZE): the camera height and focal length turn it into pixels per frame</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="293" />
+            <location filename="../processing/detect_frames.py" line="314" />
             <source>raw frames need the surveyed GCPs: give GCPS (a CSV) or GCPS_LAYER (a point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="314" />
+            <location filename="../processing/detect_frames.py" line="335" />
             <source>none of the {n} frames could be used; first reason: {reason}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="318" />
+            <location filename="../processing/detect_frames.py" line="339" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="320" />
+            <location filename="../processing/detect_frames.py" line="341" />
             <source>no observation is validated: exports not written; review the run, then use Export markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="332" />
+            <location filename="../processing/detect_frames.py" line="353" />
             <source>{folder}: output folder cannot be created ({error})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="340" />
+            <location filename="../processing/detect_frames.py" line="361" />
             <source>{v} observations of {g} GCPs validated, {r} for review, {m} GCPs not observed, in {ok} of {n} frames; local CRS {crs}; audit {audit}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_frames.py" line="366" />
-            <location filename="../processing/detect_frames.py" line="382" />
+            <location filename="../processing/detect_frames.py" line="387" />
+            <location filename="../processing/detect_frames.py" line="403" />
             <source>could not write a row to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="124" />
-            <source>Unit of the built-in target size: px (pixels) or m (metres on the ground).</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/params.py" line="125" />
+            <location filename="../processing/params.py" line="126" />
             <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="126" />
+            <location filename="../processing/params.py" line="127" />
             <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="130" />
+            <location filename="../processing/params.py" line="131" />
             <source>Target template (image or folder)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="132" />
+            <location filename="../processing/params.py" line="133" />
             <source>Built-in target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="137" />
+            <location filename="../processing/params.py" line="138" />
             <source>Target size unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="139" />
+            <location filename="../processing/params.py" line="140" />
             <source>GCP name of a coded marker</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="141" />
+            <location filename="../processing/params.py" line="142" />
             <source>Coded marker id to GCP name (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="143" />
+            <location filename="../processing/params.py" line="144" />
             <source>Search any yaw</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="192" />
+            <location filename="../processing/params.py" line="193" />
             <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="193" />
+            <location filename="../processing/params.py" line="194" />
             <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="209" />
+            <location filename="../processing/params.py" line="210" />
             <source>Minimum correlation</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="212" />
+            <location filename="../processing/params.py" line="213" />
             <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="220" />
+            <location filename="../processing/params.py" line="221" />
             <source>Dask scheduler</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="252" />
+            <location filename="../processing/params.py" line="253" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="253" />
+            <location filename="../processing/params.py" line="254" />
             <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="254" />
+            <location filename="../processing/params.py" line="255" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="255" />
+            <location filename="../processing/params.py" line="256" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="272" />
+            <location filename="../processing/params.py" line="273" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="274" />
+            <location filename="../processing/params.py" line="275" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="276" />
+            <location filename="../processing/params.py" line="277" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="279" />
+            <location filename="../processing/params.py" line="280" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="282" />
+            <location filename="../processing/params.py" line="283" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="285" />
+            <location filename="../processing/params.py" line="286" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="287" />
+            <location filename="../processing/params.py" line="288" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="289" />
+            <location filename="../processing/params.py" line="290" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="350" />
+            <location filename="../processing/params.py" line="351" />
             <source>Project id</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="388" />
+            <source>auto: a frame without a usable pose (no GPS position, heading or focal length in its tags) is searched whole and its targets are named by the layout of the survey (alone with three or more targets, else through the frames it overlaps); yes: such frames are skipped; no: every frame is named so, its tags ignored.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="394" />
+            <source>Frames without poses: the rough ground sampling distance in m per pixel (right within a factor 1.5). With the target size in metres it gives the target size in pixels, and it prunes the naming. Empty: from the flight height below, else the template scales.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="399" />
+            <source>Frames without poses, instead of the GSD: the flight height above the ground, m.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="400" />
+            <source>With the flight height: the focal length of the camera, mm.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="401" />
+            <source>With the flight height: the pixel pitch of the sensor, micrometres.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="402" />
+            <source>Frames without poses and without a GSD: scale factors of the template (its size in pixels), comma separated, or a range MIN:MAX (0.6:1.7) searched in steps of about 1.3x.</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="409" />
+            <source>Frames without poses</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="410" />
+            <source>Rough GSD (m/px)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="413" />
+            <source>Flight height above ground (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="415" />
+            <source>Focal length (mm)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="416" />
+            <source>Pixel pitch (µm)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="419" />
+            <source>Template scales</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -696,222 +756,222 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="111" />
+            <location filename="../processing/params.py" line="112" />
             <source>An image of one target, cut so that the target centre is the image centre; or a folder of such images (each is matched). When given it wins over the built-in target type.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="115" />
+            <location filename="../processing/params.py" line="116" />
             <source>A built-in target searched when no template is given (no crop needed): checkerboard (2x2, dark top-left), checkerboard_border (inside a light border), cross_square (black square, white cross), cross (white cross on dark ground), ring (bull's-eye); or a coded type that reads each marker's ID and names the GCP after it: aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, aruco_original, apriltag_36h11. On the command line and in models give the name (TARGET_TYPE=cross).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="122" />
+            <location filename="../processing/params.py" line="123" />
             <source>Built-in target size</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="123" />
+            <location filename="../processing/params.py" line="124" />
             <source>Side of the built-in target, in the unit below: metres use each raster's ground sample distance.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="124" />
+            <location filename="../processing/params.py" line="125" />
             <source>Unit of the built-in target size: px (pixels) or m (metres on the ground).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="125" />
+            <location filename="../processing/params.py" line="126" />
             <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="126" />
+            <location filename="../processing/params.py" line="127" />
             <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="127" />
+            <location filename="../processing/params.py" line="128" />
             <source>Find targets at any heading (the matched angle is reported); off searches axis-aligned targets only.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="130" />
+            <location filename="../processing/params.py" line="131" />
             <source>Target template (image or folder)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="132" />
+            <location filename="../processing/params.py" line="133" />
             <source>Built-in target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="137" />
+            <location filename="../processing/params.py" line="138" />
             <source>Target size unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="139" />
+            <location filename="../processing/params.py" line="140" />
             <source>GCP name of a coded marker</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="141" />
+            <location filename="../processing/params.py" line="142" />
             <source>Coded marker id to GCP name (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="143" />
+            <location filename="../processing/params.py" line="144" />
             <source>Search any yaw</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="192" />
+            <location filename="../processing/params.py" line="193" />
             <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="193" />
+            <location filename="../processing/params.py" line="194" />
             <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="198" />
+            <location filename="../processing/params.py" line="199" />
             <source>Parallel tiles</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="199" />
+            <location filename="../processing/params.py" line="200" />
             <source>Tiles read and matched at once; each has its own dataset handle. Results do not depend on it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="200" />
+            <location filename="../processing/params.py" line="201" />
             <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only (a plain scheduler runs code from anyone who reaches its port). The tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="209" />
+            <location filename="../processing/params.py" line="210" />
             <source>Minimum correlation</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="212" />
+            <location filename="../processing/params.py" line="213" />
             <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="220" />
+            <location filename="../processing/params.py" line="221" />
             <source>Dask scheduler</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="248" />
+            <location filename="../processing/params.py" line="249" />
             <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="252" />
+            <location filename="../processing/params.py" line="253" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="253" />
+            <location filename="../processing/params.py" line="254" />
             <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="254" />
+            <location filename="../processing/params.py" line="255" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="255" />
+            <location filename="../processing/params.py" line="256" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="256" />
+            <location filename="../processing/params.py" line="257" />
             <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="260" />
+            <location filename="../processing/params.py" line="261" />
             <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="264" />
+            <location filename="../processing/params.py" line="265" />
             <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="272" />
+            <location filename="../processing/params.py" line="273" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="274" />
+            <location filename="../processing/params.py" line="275" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="276" />
+            <location filename="../processing/params.py" line="277" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="279" />
+            <location filename="../processing/params.py" line="280" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="282" />
+            <location filename="../processing/params.py" line="283" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="285" />
+            <location filename="../processing/params.py" line="286" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="287" />
+            <location filename="../processing/params.py" line="288" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="289" />
+            <location filename="../processing/params.py" line="290" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="347" />
+            <location filename="../processing/params.py" line="348" />
             <source>Project identifier written into the audit log.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="350" />
+            <location filename="../processing/params.py" line="351" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="364" />
+            <location filename="../processing/params.py" line="365" />
             <source>Markers for review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="365" />
+            <location filename="../processing/params.py" line="366" />
             <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="366" />
+            <location filename="../processing/params.py" line="367" />
             <source>Surveyed GCPs not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="367" />
+            <location filename="../processing/params.py" line="368" />
             <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
             <translation type="unfinished" />
         </message>
@@ -999,22 +1059,22 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="350" />
+            <location filename="../processing/params.py" line="351" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="397" />
+            <location filename="../processing/params.py" line="458" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="399" />
+            <location filename="../processing/params.py" line="460" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="408" />
+            <location filename="../processing/params.py" line="469" />
             <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>
@@ -1103,22 +1163,22 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="315" />
+            <location filename="../processing/params.py" line="316" />
             <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="329" />
+            <location filename="../processing/params.py" line="330" />
             <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="334" />
+            <location filename="../processing/params.py" line="335" />
             <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="338" />
+            <location filename="../processing/params.py" line="339" />
             <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>

@@ -26,6 +26,7 @@ from qgis.core import (
 from ..gcp_plugin.camera import ALTITUDE_MODES, PoseUncertainty
 from ..gcp_plugin.frames import (
     FRAME_EXPORTS,
+    POSE_MODES,
     FramesParams,
     chip_name,
     frame_output_paths,
@@ -49,7 +50,7 @@ from .base import (
     require_opencv,
 )
 from .features import frame_feature, frame_fields, missing_frame_feature, missing_frame_fields
-from .params import DetectionParameters, crs_parameter, raw_values
+from .params import DetectionParameters, PoseFreeParameters, crs_parameter, raw_values
 from .styles import StylePostProcessor, layer_name
 
 # Output name -> (export format, the engine's kind of file)
@@ -62,7 +63,7 @@ EXPORT_OUTPUTS = {
 }
 
 
-class DetectFramesAlgorithm(DetectionParameters, GcpAlgorithm):
+class DetectFramesAlgorithm(DetectionParameters, PoseFreeParameters, GcpAlgorithm):
     ALG_ID = "detectframes"
     ICON = "detectframes.svg"
     LISTS_REASONS = True
@@ -89,7 +90,9 @@ class DetectFramesAlgorithm(DetectionParameters, GcpAlgorithm):
     LOCAL_CRS_USED = "LOCAL_CRS_USED"
     RAW_INPUTS = (FRAMES,)
     ENGINE_DEFAULTS = FramesParams()
-    TARGET_SIZE_UNITS = ()  # metres only: the camera height and focal length turn it into pixels per frame
+    # metres for frames with poses (the camera height and focal length turn it into pixels per frame); pixels
+    # (with SCALES) only for frames without poses
+    TARGET_SIZE_UNITS = ("m", "px")
     # the index order released in 0.1.0 (an old script's or model's index still means the same option)
     LEGACY_ENUMS = {**DetectionParameters.LEGACY_ENUMS, ALTITUDE: ("auto", "relative", "absolute"),
                     EXPORTS: ("odm", "metashape", "pix4d")}
@@ -108,7 +111,14 @@ class DetectFramesAlgorithm(DetectionParameters, GcpAlgorithm):
         "observations per GCP, Metashape, Pix4D) are written together into the output folder, named after the "
         "project id. A frame that cannot be used (no GPS, no focal length, damaged) is reported and listed in the "
         "audit; the other frames go on. In REVIEW, correct pixel_x / pixel_y where needed and tick "
-        "accept, then run Export markers with OBSERVATIONS and REVIEW."
+        "accept, then run Export markers with OBSERVATIONS and REVIEW.<br><br>"
+        "<b>Frames without poses</b> (no GPS tags: older cameras, kites, poles; POSES auto or no): each frame is "
+        "searched whole, and its targets are named by the layout of the survey alone, a frame with three or more "
+        "targets on its own, the others through the frames they overlap (features matched between frames). A "
+        "name is given only when the fit that gives it is unique and its residuals are small; the others go to "
+        "REVIEW with the reason (ambiguous_match, not_enough_geometry, frame_not_connected, ...) and the candidate "
+        "names. Give the target size in metres with a rough GSD (or the flight height and camera), or a size in "
+        "pixels with SCALES. The point geometry is then where the frame's fit puts the detection on the ground."
     )
     # The help of the shared parameters where it reads differently for raw frames (processing/params.py).
     GCPS_HELP = (
@@ -132,11 +142,12 @@ class DetectFramesAlgorithm(DetectionParameters, GcpAlgorithm):
         "cross_square, cross, ring; the coded types (aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, "
         "aruco_original, apriltag_36h11) read each marker's ID as the GCP name. Give the name (TARGET_TYPE=cross)."
     )
-    TARGET_SIZE_LABEL = "Target size (m)"
+    TARGET_SIZE_LABEL = "Target size"
     TARGET_SIZE_HELP = (
         "Side of the target on the ground, in metres: the camera height and focal length turn it into pixels "
-        "per frame. Needed except for coded targets."
+        "per frame. Needed except for coded targets. Frames without poses also take pixels (with SCALES)."
     )
+    TARGET_SIZE_UNIT_HELP = "m (metres on the ground: needed for frames with poses) or px (frames without poses only)."
     ROTATION_HELP = "Find targets at any heading in the image; off searches axis-aligned targets only."
     MAX_WORKERS_LABEL = "Parallel frames"
     MAX_WORKERS_HELP = (
@@ -204,6 +215,7 @@ class DetectFramesAlgorithm(DetectionParameters, GcpAlgorithm):
         ):
             self.add(QgsProcessingParameterNumber(name, label, NUMBER_DOUBLE, default, minValue=0.0, maxValue=maximum),
                      help_text, True)
+        self.add_posefree_parameters(POSE_MODES)
         self.add_matching_parameters()
         self.add_worker_parameters()
         self.add_project_id()
@@ -260,7 +272,7 @@ class DetectFramesAlgorithm(DetectionParameters, GcpAlgorithm):
         return sources
 
     def check_target_size(self, size_text):
-        if size_text is None:
+        if size_text is None and getattr(self, "_poses", None) != "no":
             raise QgsProcessingException(self.tr(
                 "raw frames need the target side in metres (TARGET_SIZE): the camera height and focal length "
                 "turn it into pixels per frame"))
@@ -268,6 +280,8 @@ class DetectFramesAlgorithm(DetectionParameters, GcpAlgorithm):
     def _params(self, parameters, context):
         """FramesParams and the templates from the parameters (engine errors propagate)."""
         takeoff = None
+        posefree = self.posefree_values(parameters, context)
+        self._poses = posefree["poses"]  # a template in pixels needs no size (check_target_size)
         if parameters.get(self.TAKEOFF_HEIGHT) not in (None, ""):
             takeoff = self.parameterAsDouble(parameters, self.TAKEOFF_HEIGHT, context)
         params = FramesParams(
@@ -277,13 +291,20 @@ class DetectFramesAlgorithm(DetectionParameters, GcpAlgorithm):
                 yaw_deg=self.parameterAsDouble(parameters, self.YAW_DEG, context),
                 tilt_deg=self.parameterAsDouble(parameters, self.TILT_DEG, context)),
             altitude=self.enum_value(parameters, self.ALTITUDE, context),
-            takeoff_z=takeoff, target_size_m=self.target_size(parameters, context),
+            takeoff_z=takeoff, target_size_m=self._size_m(parameters, context),
             local_crs=crs_parameter(self, parameters, self.LOCAL_CRS, context),
-            **self.matching_values(parameters, context),
+            **posefree, **self.matching_values(parameters, context),
         )
         templates = self.read_targets(parameters, context, params)
         params.check()
         return params, templates
+
+    def _size_m(self, parameters, context):
+        """TARGET_SIZE in metres (None when not given or in pixels: the template then says the size)."""
+        size = self.target_size(parameters, context)
+        if size is None or self.enum_value(parameters, self.TARGET_SIZE_UNIT, context) != "m":
+            return None
+        return size
 
     def _survey(self, parameters, context, feedback):
         control = self.read_control(parameters, context, feedback)

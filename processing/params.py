@@ -7,6 +7,7 @@ it adds its parameters (``add_*``) and reads them back, into the engine's parame
   cut-off and where the search runs), :class:`SurveyParameters` (the surveyed GCPs, as a CSV or a point
   layer, and the association gates), :class:`ProjectParameter` and :class:`ReviewLayers` (the REVIEW
   and MISSING outputs): together :class:`DetectionParameters`, of gcp:detecttargets and gcp:detectframes;
+- :class:`PoseFreeParameters` (frames without poses: the mode and the naming hints) of gcp:detectframes;
 - :class:`ControlLayers` (the VALIDATED and REVIEW inputs) of gcp:exportmarkers and gcp:accuracyreport.
 
 Parameter names are class constants, as in QGIS's own algorithms. Their values are frozen: users'
@@ -38,7 +39,7 @@ from qgis.core import (
 )
 
 from ..gcp_plugin.coded import CODED_TYPES, read_id_mapping
-from ..gcp_plugin.params import ControlParams, DetectParams
+from ..gcp_plugin.params import ControlParams, DetectParams, parse_scales
 from ..gcp_plugin.targets import BUILTIN_TARGETS, resolve_templates
 from .base import (
     FILE_BEHAVIOR_FILE,
@@ -371,6 +372,66 @@ class ReviewLayers:
                  self.REVIEW_HELP)
         self.add(QgsProcessingParameterFeatureSink(self.MISSING, self.tr(self.MISSING_LABEL), SOURCE_POINT,
                                                    optional=True, createByDefault=True), self.MISSING_HELP)
+
+
+class PoseFreeParameters:
+    """POSES, GSD, FLIGHT_HEIGHT, FOCAL_MM, PIXEL_UM and SCALES: frames without poses (gcp:detectframes),
+    searched whole and named by the survey's geometry; defaults from :class:`frames.FramesParams`."""
+
+    POSES = "POSES"
+    GSD = "GSD"
+    FLIGHT_HEIGHT = "FLIGHT_HEIGHT"
+    FOCAL_MM = "FOCAL_MM"
+    PIXEL_UM = "PIXEL_UM"
+    SCALES = "SCALES"
+
+    POSES_HELP = (
+        "auto: a frame without a usable pose (no GPS position, heading or focal length in its tags) is searched "
+        "whole and its targets are named by the layout of the survey (alone with three or more targets, else "
+        "through the frames it overlaps); yes: such frames are skipped; no: every frame is named so, its tags "
+        "ignored."
+    )
+    GSD_HELP = (
+        "Frames without poses: the rough ground sampling distance in m per pixel (right within a factor 1.5). With "
+        "the target size in metres it gives the target size in pixels, and it prunes the naming. Empty: "
+        "from the flight height below, else the template scales."
+    )
+    FLIGHT_HEIGHT_HELP = "Frames without poses, instead of the GSD: the flight height above the ground, m."
+    FOCAL_MM_HELP = "With the flight height: the focal length of the camera, mm."
+    PIXEL_UM_HELP = "With the flight height: the pixel pitch of the sensor, micrometres."
+    SCALES_HELP = (
+        "Frames without poses and without a GSD: scale factors of the template (its size in pixels), comma "
+        "separated, or a range MIN:MAX (0.6:1.7) searched in steps of about 1.3x."
+    )
+
+    def add_posefree_parameters(self, modes):
+        defaults = self.ENGINE_DEFAULTS
+        self.add(enum_parameter(self.POSES, self.tr("Frames without poses"), modes, defaults.poses), self.POSES_HELP)
+        self.add(QgsProcessingParameterNumber(self.GSD, self.tr("Rough GSD (m/px)"), NUMBER_DOUBLE, defaults.gsd_m,
+                                              optional=True, minValue=0.0, maxValue=10.0), self.GSD_HELP)
+        for name, label, default, help_text in (
+                (self.FLIGHT_HEIGHT, self.tr("Flight height above ground (m)"), defaults.flight_height_m,
+                 self.FLIGHT_HEIGHT_HELP),
+                (self.FOCAL_MM, self.tr("Focal length (mm)"), defaults.focal_mm, self.FOCAL_MM_HELP),
+                (self.PIXEL_UM, self.tr("Pixel pitch (µm)"), defaults.pixel_um, self.PIXEL_UM_HELP)):
+            self.add(QgsProcessingParameterNumber(name, label, NUMBER_DOUBLE, default, optional=True, minValue=0.0),
+                     help_text, True)
+        self.add(QgsProcessingParameterString(self.SCALES, self.tr("Template scales"),
+                                              ",".join(str(s) for s in defaults.scales)), self.SCALES_HELP, True)
+
+    def posefree_values(self, parameters, context) -> dict:
+        """The engine's keyword arguments of the group: poses, gsd_m, flight_height_m, focal_mm, pixel_um, scales."""
+        def number(name):
+            if parameters.get(name) in (None, ""):
+                return None
+            return self.parameterAsDouble(parameters, name, context)
+
+        with engine_errors():
+            scales = parse_scales(self.parameterAsString(parameters, self.SCALES, context) or
+                                  ",".join(str(s) for s in self.ENGINE_DEFAULTS.scales))
+        return {"poses": self.enum_value(parameters, self.POSES, context), "gsd_m": number(self.GSD),
+                "flight_height_m": number(self.FLIGHT_HEIGHT), "focal_mm": number(self.FOCAL_MM),
+                "pixel_um": number(self.PIXEL_UM), "scales": scales}
 
 
 class DetectionParameters(TargetParameters, MatchingParameters, SurveyParameters, ProjectParameter, ReviewLayers):

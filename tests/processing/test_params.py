@@ -25,8 +25,9 @@ FROZEN_PARAMETERS = {
         "GCPS_NAME_FIELD", "GCPS_HEIGHT_FIELD", "VALIDATED", "REVIEW", "MISSING", "AUDIT_JSON", "CSV"],
     "gcp:detectframes": [
         "FRAMES", "FRAMES_FOLDER", "GCPS", "GCPS_CRS", "HEIGHTS", "GCPS_LAYER", "GCPS_NAME_FIELD", "GCPS_HEIGHT_FIELD",
-        "TEMPLATE", "TARGET_TYPE", "TARGET_SIZE", "GCP_PATTERN", "ID_MAPPING", "ROTATION", "ALTITUDE", "TAKEOFF_HEIGHT",
-        "LOCAL_CRS", "HORIZONTAL_M", "VERTICAL_M", "YAW_DEG", "TILT_DEG", "MIN_THRESHOLD", "K_SIGMA", "MAX_WORKERS",
+        "TEMPLATE", "TARGET_TYPE", "TARGET_SIZE", "TARGET_SIZE_UNIT", "GCP_PATTERN", "ID_MAPPING", "ROTATION",
+        "ALTITUDE", "TAKEOFF_HEIGHT", "LOCAL_CRS", "HORIZONTAL_M", "VERTICAL_M", "YAW_DEG", "TILT_DEG",
+        "POSES", "GSD", "FLIGHT_HEIGHT", "FOCAL_MM", "PIXEL_UM", "SCALES", "MIN_THRESHOLD", "K_SIGMA", "MAX_WORKERS",
         "SCHEDULER", "PROJECT_ID", "EXPORTS", "OBSERVATIONS", "REVIEW", "MISSING", "OUTPUT_FOLDER"],
     "gcp:verifyrun": ["AUDIT_JSON", "MAX_RESIDUAL_M"],
     "gcp:exportmarkers": ["VALIDATED", "REVIEW", "FORMAT", "PROJECT_ID", "OUTPUT", "AUDIT_JSON"],
@@ -72,6 +73,9 @@ def _engine_defaults(defaults):
             "ALTITUDE": frames["altitude"], "TAKEOFF_HEIGHT": frames["takeoff_z"],
             "HORIZONTAL_M": uncertainty["horizontal_m"], "VERTICAL_M": uncertainty["vertical_m"],
             "YAW_DEG": uncertainty["yaw_deg"], "TILT_DEG": uncertainty["tilt_deg"],
+            "POSES": frames["poses"], "GSD": frames["gsd_m"], "FLIGHT_HEIGHT": frames["flight_height_m"],
+            "FOCAL_MM": frames["focal_mm"], "PIXEL_UM": frames["pixel_um"],
+            "SCALES": ",".join(str(s) for s in frames["scales"]),
         },
         "gcp:verifyrun": {
             "MAX_RESIDUAL_M": inspect.signature(verify_run).parameters["max_residual_m"].default,
@@ -115,7 +119,7 @@ def test_shared_parameters_are_defined_alike(gcp_provider):
         a, b = targets.parameterDefinition(name).toVariantMap(), frames.parameterDefinition(name).toVariantMap()
         for key in ("description", "help"):
             a.pop(key), b.pop(key)
-        if name == "TARGET_SIZE":  # metres only for frames: no TARGET_SIZE_UNIT beside it
+        if name in ("TARGET_SIZE", "TARGET_SIZE_UNIT"):  # frames: metres first (pixels without poses only)
             continue
         if name in ("MAX_WORKERS", "REVIEW", "MISSING", "AUDIT_JSON"):  # the runs' own outputs and jobs
             continue
@@ -126,7 +130,7 @@ def test_group_constants_are_the_parameter_names():
     from gcp_detect.processing import params
 
     for group in (params.TargetParameters, params.MatchingParameters, params.SurveyParameters,
-                  params.ProjectParameter, params.ReviewLayers, params.ControlLayers):
+                  params.ProjectParameter, params.ReviewLayers, params.ControlLayers, params.PoseFreeParameters):
         names = [k for k, v in vars(group).items() if k.isupper() and isinstance(v, str)
                  and not k.endswith(("_HELP", "_LABEL"))]
         assert names, group
