@@ -90,6 +90,8 @@ class NamingParams:
     max_detections: int = 16
     max_hypotheses: int = 120_000  # widest detection pairs first; give a GSD hint for large surveys
     refine_top: int = 48  # distinct coarse assignments refined
+    refine_slack: float = 2.0  # a similarity gathers matches within this many tolerances (tilted views)
+    affine_min: int = 4  # matches for an affine map (a tilted view's foreshortening; one more than it needs)
     homography_min: int = 5  # matches for a homography (one more than it needs: a residual to check)
     min_named: int = 3
     min_lead: int = 1  # a conflicting fit must explain this many fewer detections ...
@@ -98,7 +100,7 @@ class NamingParams:
     rival_factor: float = 2.0  # a left-out detection this many final tolerances from a named point contests it
     loo_factor: float = 4.0  # a name the others' fit misses by this many times their RMS is frame_fit_outlier
     nfa_floor_px: float = 3.0  # chance fits counted within the best fit's largest residual, at least this
-    density_frac: float = 0.1  # chance_ps looks at the mapped survey within this fraction of the diagonal
+    density_frac: float = 0.2  # chance_ps looks at the mapped survey within this fraction of the diagonal
 
 
 @dataclass
@@ -205,28 +207,63 @@ def _scale(h: np.ndarray) -> float:
     return float(np.hypot(h[0, 0], h[1, 0]))
 
 
+def _lsq_affine(g: np.ndarray, z: np.ndarray) -> Optional[np.ndarray]:
+    """Least-squares affine map of ground ``g`` onto pixels ``z`` (3 x 3), None when degenerate."""
+    src = np.column_stack([_pixels(g), np.ones(len(g))])
+    sol, _, rank, _ = np.linalg.lstsq(src, _pixels(z), rcond=None)
+    if rank < 3:
+        return None
+    return np.vstack([sol.T, [0.0, 0.0, 1.0]])
+
+
+def _model(kind: str, pairs: Dict[int, int], g: np.ndarray, z: np.ndarray) -> Optional[np.ndarray]:
+    idx = sorted(pairs)
+    src, dst = g[[pairs[i] for i in idx]], z[idx]
+    if kind == "similarity":
+        return _lsq_similarity(src, dst)
+    if kind == "affine":
+        h = _lsq_affine(src, dst)
+    else:
+        h, _ = cv2.findHomography(_pixels(src).astype(np.float64), _pixels(dst).astype(np.float64), 0)
+    return h if h is not None and _orientation_ok(h, src) else None
+
+
 def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fixed: Dict[int, int], p: NamingParams) -> Optional[_Fit]:
-    h = None
-    for _ in range(4):
-        idx = sorted(pairs)
-        if len(idx) < 2:
+    """Iterate fit and assignment from a coarse assignment: a similarity first, then, as matches
+    allow, an affine map (``affine_min``: a tilted view's foreshortening) and a homography
+    (``homography_min``: its perspective). A richer model is kept only when it explains as many."""
+    if len(pairs) < 2:
+        return None
+    sim = _lsq_similarity(g[[pairs[i] for i in sorted(pairs)]], z[sorted(pairs)])
+    tol = base + p.ground_tol_m * _scale(sim)
+    kind, h = "similarity", sim
+    # a similarity misses a tilted view's far points: it gathers within refine_slack tolerances,
+    # the affine map or homography it leads to is then held to the tolerance
+    new, res, amb = _assign(h, g, z, p.refine_slack * tol, fixed)
+    for _ in range(6):
+        if len(new) < 2:
             return None
-        h = _lsq_similarity(g[[pairs[i] for i in idx]], z[idx])
-        tol = base + p.ground_tol_m * _scale(h)
-        new, res, amb = _assign(h, g, z, tol, fixed)
-        if new == pairs:
+        want = "homography" if len(new) >= p.homography_min else "affine" if len(new) >= p.affine_min else "similarity"
+        cand = None
+        for k in dict.fromkeys((want, "affine" if want == "homography" else want, "similarity")):
+            if k == "affine" and len(new) < p.affine_min:
+                continue
+            cand = _model(k, new, g, z)
+            if cand is not None:
+                break
+        if cand is None:
             break
-        pairs = new
-    new, res, amb = _assign(h, g, z, tol, fixed)
-    kind, sim = "similarity", h
-    if len(new) >= p.homography_min:
-        idx = sorted(new)
-        src = _pixels(g[[new[i] for i in idx]]).astype(np.float64)
-        hh, _ = cv2.findHomography(src, _pixels(z[idx]).astype(np.float64), 0)
-        if hh is not None and _orientation_ok(hh, g[[new[i] for i in idx]]):
-            hpairs, hres, hamb = _assign(hh, g, z, tol, fixed)
-            if len(hpairs) >= len(new) and all(hpairs.get(i) == k for i, k in new.items()):
-                h, new, res, amb, kind = hh, hpairs, hres, hamb, "homography"
+        if k == "similarity":
+            sim = cand
+        pairs2, res2, amb2 = _assign(cand, g, z, p.refine_slack * tol if k == "similarity" else tol, fixed)
+        if len(pairs2) < len(new) and k == kind:
+            break
+        done = pairs2 == new and k == kind
+        kind, h, new, res, amb = k, cand, pairs2, res2, amb2
+        if done:
+            break
+    if kind != "similarity":
+        sim = _lsq_similarity(g[[new[i] for i in sorted(new)]], z[sorted(new)])
     if not new:
         return None
     rms = float(np.sqrt(np.mean([r * r for r in res.values()])))
@@ -376,28 +413,34 @@ def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, p: NamingParams) -> 
     """Matched detections that the fit of the others misses by more than ``loo_factor`` times the
     others' RMS (floored at ``nfa_floor_px`` and at half the survey tolerance ``ground_tol_m``): a
     point that fell near a survey point by chance, or a target moved since the survey. The worst is
-    taken out and the test repeated while 4 remain; the model is a similarity, or an affine map when a
-    similarity leaves more than twice the floor."""
+    taken out and the test repeated while 4 remain. The others' model is a similarity; when a
+    similarity leaves more than twice the floor (a tilted view), an affine map (which extrapolates
+    stably) of 4 or more others and, for a homography fit, a homography of 5 or more: a point is an
+    outlier only when every one of those misses it."""
     out: set = set()
-    similar = best.kind == "similarity" or best.sim_rms <= 2.0 * p.nfa_floor_px
+    tilted = best.kind != "similarity" and best.sim_rms > 2.0 * p.nfa_floor_px
     while True:
         idx = [li for li in sorted(best.pairs) if li not in out]
         if len(idx) < 4:
             return out
         worst, worst_ratio = None, p.loo_factor
         for li in idx:
-            rest = [j for j in idx if j != li]
-            src, dst = _pixels(g[[best.pairs[j] for j in rest]]), _pixels(z[rest])
-            if not similar:  # affine: extrapolates stably where a homography of few points does not
-                sol, *_ = np.linalg.lstsq(np.column_stack([src, np.ones(len(src))]), dst, rcond=None)
-                h = np.vstack([sol.T, [0.0, 0.0, 1.0]])
-            else:
-                h = _lsq_similarity(g[[best.pairs[j] for j in rest]], z[rest])
-            rms = max(float(np.sqrt(np.mean(((_apply_h(h, src) - dst) ** 2).sum(axis=1)))), p.nfa_floor_px,
-                      0.5 * p.ground_tol_m * best.scale)
-            miss = float(np.hypot(*(_apply_h(h, _pixels(g[[best.pairs[li]]]))[0] - _pixels(z[[li]])[0])))
-            if miss / rms > worst_ratio:
-                worst, worst_ratio = li, miss / rms
+            rest = {j: best.pairs[j] for j in idx if j != li}
+            kinds = ["similarity"]
+            if tilted and len(rest) >= 4:
+                kinds = ["affine"] + (["homography"] if best.kind == "homography" and len(rest) >= 5 else [])
+            ratio = math.inf
+            for kind in kinds:
+                h = _model(kind, rest, g, z)
+                if h is None:
+                    continue
+                src, dst = _pixels(g[list(rest.values())]), _pixels(z[list(rest)])
+                rms = max(float(np.sqrt(np.mean(((_apply_h(h, src) - dst) ** 2).sum(axis=1)))), p.nfa_floor_px,
+                          0.5 * p.ground_tol_m * best.scale)
+                miss = float(np.hypot(*(_apply_h(h, _pixels(g[[best.pairs[li]]]))[0] - _pixels(z[[li]])[0])))
+                ratio = min(ratio, miss / rms)
+            if math.isfinite(ratio) and ratio > worst_ratio:
+                worst, worst_ratio = li, ratio
         if worst is None:
             return out
         out.add(worst)
@@ -417,10 +460,11 @@ def _nfa(best: _Fit, g: np.ndarray, z: np.ndarray, use: List[int], diag: float, 
     res = np.hypot(*(_apply_h(sim, _pixels(g[ks])) - _pixels(z[idx])).T) if idx else np.zeros(0)
     radii = np.clip(res, p.nfa_floor_px, cap)
     out = chance_fits(hypotheses, n, chance_ps(_apply_h(sim, _pixels(g)), ks, radii, reach))
-    if best.kind == "homography":
+    if best.kind != "similarity":  # as the richer model: fixed by 3 (affine) or 4 (homography) matches
+        free = 3 if best.kind == "affine" else 4
         radii = np.clip([best.res[i] for i in idx], p.nfa_floor_px, cap)
-        fours = math.comb(n, 4) * math.perm(m, 4)
-        out = 2.0 * min(out, chance_fits(fours, n, chance_ps(_apply_h(best.h, _pixels(g)), ks, radii, reach), free=4))
+        tries = math.comb(n, free) * math.perm(m, free)
+        out = 2.0 * min(out, chance_fits(tries, n, chance_ps(_apply_h(best.h, _pixels(g)), ks, radii, reach), free=free))
     return out
 
 

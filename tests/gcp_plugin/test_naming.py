@@ -115,7 +115,7 @@ def test_nadir_frame_named_with_noise_missing_and_false_detections():
 def test_few_points_named_only_when_chance_cannot_explain_them():
     """A survey of 8, a frame seeing 7 of them: three detections are never enough (some survey triangle
     is expected by chance as close, even at 1 px noise and with hints): no name, the best fit's names
-    as candidates. Four are named at 1 px noise; at 8 px only with a GSD and heading hint, which leaves
+    as candidates. Four are named at 1 px noise; at 16 px only with a GSD and heading hint, which leaves
     so few hypotheses that chance no longer explains them."""
     names, xy = survey(n=8, seed=5)
     pix = similarity(xy, 0.02, 200.0, (E0 + 35, N0 + 25))
@@ -134,9 +134,9 @@ def test_few_points_named_only_when_chance_cannot_explain_them():
         assert res.nfa > 1e-4 and [o.candidates for o in res.observations] == [(n,) for n in want]
     res, want = run(4, 1.0)
     assert [o.name for o in res.observations] == want and res.nfa < 1e-4
-    free, want = run(4, 8.0)
+    free, want = run(4, 16.0)
     assert all(o.name is None and o.reason == NOT_ENOUGH for o in free.observations)
-    hinted, _ = run(4, 8.0, hint)
+    hinted, _ = run(4, 16.0, hint)
     assert [o.name for o in hinted.observations] == want
     assert hinted.hypotheses < free.hypotheses / 10 and hinted.nfa < 1e-4 < free.nfa
 
@@ -492,3 +492,24 @@ def test_links_closing_a_loop_share_out_the_chain_drift():
         alone = tree_to_root("F0", keys, chain)
         assert all(np.allclose(adjust_to_root("F0", alone, chain, sizes)[k], alone[k]) for k in keys)
     assert adjusted_err < 0.9 * tree_err, (tree_err, adjusted_err)
+
+
+def test_tilted_frames_of_four_to_six_targets_are_named():
+    """Frames tilted 15-30 deg from nadir (focal 900 px on 1200 x 900) seeing 4-6 of 9 points: a
+    similarity misses the far points of such a view; the refinement gathers them within a slack and
+    moves on to an affine map or a homography, so about half are named (a quarter before), none wrong."""
+    tot = right = wrong = frames = 0
+    size = (1200, 900)
+    for seed in range(30):
+        rng = np.random.default_rng(seed)
+        names, xy = survey(n=9, seed=seed, extent=(30.0, 24.0))
+        centre = (E0 + rng.uniform(5, 25), N0 + rng.uniform(5, 19))
+        pix = camera(xy, 20.0, -90 + rng.uniform(15, 30), rng.uniform(0, 360), centre, focal=900.0, size=size)
+        dets, truth = frame(names, xy, pix, rng, noise=1.0, size=size)
+        if not 4 <= len(dets) <= 6:
+            continue
+        res = name_points(dets, names, xy, size, hints=NamingHints(gsd_m=20.0 / 900))
+        r, w, _ = check(res, truth)
+        frames, right, wrong, tot = frames + 1, right + r, wrong + w, tot + len(truth)
+    assert frames >= 10 and wrong == 0
+    assert right >= 0.45 * tot, (right, tot)
