@@ -49,27 +49,27 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="450" />
+            <location filename="../processing/params.py" line="462" />
             <source>The VALIDATED layer of Detect GCP targets (run with surveyed GCPs); required. A layer holding review rows nobody accepted (such as REVIEW) is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="454" />
+            <location filename="../processing/params.py" line="466" />
             <source>The edited REVIEW layer: markers ticked 'accept' are included.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="458" />
+            <location filename="../processing/params.py" line="470" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="460" />
+            <location filename="../processing/params.py" line="472" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="469" />
+            <location filename="../processing/params.py" line="481" />
             <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>
@@ -530,63 +530,73 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="388" />
+            <location filename="../processing/params.py" line="389" />
             <source>auto: a frame without a usable pose (no GPS position, heading or focal length in its tags) is searched whole and its targets are named by the layout of the survey (alone with three or more targets, else through the frames it overlaps); yes: such frames are skipped; no: every frame is named so, its tags ignored.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="394" />
+            <location filename="../processing/params.py" line="395" />
             <source>Frames without poses: the rough ground sampling distance in m per pixel (right within a factor 1.5). With the target size in metres it gives the target size in pixels, and it prunes the naming. Empty: from the flight height below, else the template scales.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="399" />
+            <location filename="../processing/params.py" line="400" />
             <source>Frames without poses, instead of the GSD: the flight height above the ground, m.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="400" />
+            <location filename="../processing/params.py" line="401" />
             <source>With the flight height: the focal length of the camera, mm.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="401" />
+            <location filename="../processing/params.py" line="402" />
             <source>With the flight height: the pixel pitch of the sensor, micrometres.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="402" />
+            <location filename="../processing/params.py" line="403" />
             <source>Frames without poses and without a GSD: scale factors of the template (its size in pixels), comma separated, or a range MIN:MAX (0.6:1.7) searched in steps of about 1.3x.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="409" />
-            <source>Frames without poses</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/params.py" line="410" />
-            <source>Rough GSD (m/px)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/params.py" line="413" />
-            <source>Flight height above ground (m)</source>
-            <translation type="unfinished" />
-        </message>
-        <message>
-            <location filename="../processing/params.py" line="415" />
-            <source>Focal length (mm)</source>
+            <location filename="../processing/params.py" line="408" />
+            <source>Frames without poses: how far a surveyed point may lie from its target, in metres, added to the naming's tolerances. A few centimetres for an RTK survey (0: the image tolerances only); 1 to 3 m for an averaged handheld GNSS position, at the cost of fewer names where targets are that close together.</source>
             <translation type="unfinished" />
         </message>
         <message>
             <location filename="../processing/params.py" line="416" />
+            <source>Frames without poses</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="417" />
+            <source>Rough GSD (m/px)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="420" />
+            <source>Flight height above ground (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="422" />
+            <source>Focal length (mm)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="423" />
             <source>Pixel pitch (µm)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="419" />
+            <location filename="../processing/params.py" line="426" />
             <source>Template scales</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="428" />
+            <source>Survey tolerance (m)</source>
             <translation type="unfinished" />
         </message>
     </context>
@@ -1064,17 +1074,17 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="458" />
+            <location filename="../processing/params.py" line="470" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="460" />
+            <location filename="../processing/params.py" line="472" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="469" />
+            <location filename="../processing/params.py" line="481" />
             <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>

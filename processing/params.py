@@ -375,7 +375,7 @@ class ReviewLayers:
 
 
 class PoseFreeParameters:
-    """POSES, GSD, FLIGHT_HEIGHT, FOCAL_MM, PIXEL_UM and SCALES: frames without poses (gcp:detectframes),
+    """POSES, GSD, FLIGHT_HEIGHT, FOCAL_MM, PIXEL_UM, SCALES and SURVEY_TOLERANCE: frames without poses (gcp:detectframes),
     searched whole and named by the survey's geometry; defaults from :class:`frames.FramesParams`."""
 
     POSES = "POSES"
@@ -384,6 +384,7 @@ class PoseFreeParameters:
     FOCAL_MM = "FOCAL_MM"
     PIXEL_UM = "PIXEL_UM"
     SCALES = "SCALES"
+    SURVEY_TOLERANCE = "SURVEY_TOLERANCE"
 
     POSES_HELP = (
         "auto: a frame without a usable pose (no GPS position, heading or focal length in its tags) is searched "
@@ -404,6 +405,12 @@ class PoseFreeParameters:
         "separated, or a range MIN:MAX (0.6:1.7) searched in steps of about 1.3x."
     )
 
+    SURVEY_TOLERANCE_HELP = (
+        "Frames without poses: how far a surveyed point may lie from its target, in metres, added to the naming's "
+        "tolerances. A few centimetres for an RTK survey (0: the image tolerances only); 1 to 3 m for an averaged "
+        "handheld GNSS position, at the cost of fewer names where targets are that close together."
+    )
+
     def add_posefree_parameters(self, modes):
         defaults = self.ENGINE_DEFAULTS
         self.add(enum_parameter(self.POSES, self.tr("Frames without poses"), modes, defaults.poses), self.POSES_HELP)
@@ -418,9 +425,13 @@ class PoseFreeParameters:
                      help_text, True)
         self.add(QgsProcessingParameterString(self.SCALES, self.tr("Template scales"),
                                               ",".join(str(s) for s in defaults.scales)), self.SCALES_HELP, True)
+        self.add(QgsProcessingParameterNumber(self.SURVEY_TOLERANCE, self.tr("Survey tolerance (m)"), NUMBER_DOUBLE,
+                                              defaults.survey_tolerance_m, minValue=0.0, maxValue=20.0),
+                 self.SURVEY_TOLERANCE_HELP, True)
 
     def posefree_values(self, parameters, context) -> dict:
-        """The engine's keyword arguments of the group: poses, gsd_m, flight_height_m, focal_mm, pixel_um, scales."""
+        """The engine's keyword arguments of the group: poses, gsd_m, flight_height_m, focal_mm, pixel_um, scales,
+        survey_tolerance_m."""
         def number(name):
             if parameters.get(name) in (None, ""):
                 return None
@@ -431,7 +442,8 @@ class PoseFreeParameters:
                                   ",".join(str(s) for s in self.ENGINE_DEFAULTS.scales))
         return {"poses": self.enum_value(parameters, self.POSES, context), "gsd_m": number(self.GSD),
                 "flight_height_m": number(self.FLIGHT_HEIGHT), "focal_mm": number(self.FOCAL_MM),
-                "pixel_um": number(self.PIXEL_UM), "scales": scales}
+                "pixel_um": number(self.PIXEL_UM), "scales": scales,
+                "survey_tolerance_m": self.parameterAsDouble(parameters, self.SURVEY_TOLERANCE, context)}
 
 
 class DetectionParameters(TargetParameters, MatchingParameters, SurveyParameters, ProjectParameter, ReviewLayers):

@@ -3,13 +3,14 @@ result, and how a detection's review reasons and chip are filed. Everything else
 builds on these; they import nothing of it."""
 
 import os
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from typing import Dict, List, Optional, Sequence, Tuple
 
 from ..associate import Association, Match
 from ..camera import ALTITUDE_MODES, PoseUncertainty
 from ..errors import InputError
-from ..naming import NamingHints, gsd_from_camera
+from ..naming import NamingHints, NamingParams, gsd_from_camera
+from ..naming_block import BLOCK_NAMING, BlockParams
 from ..params import DetectParams
 from ..records import REASONS, REVIEW, VALIDATED, Detection
 
@@ -47,6 +48,8 @@ class FramesParams:
     focal_mm: Optional[float] = None
     pixel_um: Optional[float] = None
     scales: Tuple[float, ...] = DetectParams().scales
+    # how far a surveyed point may lie from its target, m: a few cm for RTK, 1-3 m for a handheld GNSS average
+    survey_tolerance_m: float = 0.0
 
     def check(self) -> None:
         self.uncertainty.check()
@@ -64,6 +67,8 @@ class FramesParams:
                 gsd_from_camera(*camera)
             except ValueError as exc:
                 raise InputError(str(exc)) from None
+        if not 0.0 <= self.survey_tolerance_m <= 20.0:
+            raise InputError(f"the survey tolerance must be between 0 and 20 m, got {self.survey_tolerance_m}")
         if self.altitude not in ALTITUDE_MODES:
             raise InputError(f"altitude must be one of {', '.join(ALTITUDE_MODES)}, got '{self.altitude}'")
         if self.target_size_m is not None and not 0 < self.target_size_m < 50:
@@ -95,6 +100,11 @@ class FramesParams:
 
     def naming_hints(self) -> NamingHints:
         return NamingHints(gsd_m=self.naming_gsd())
+
+    def naming_params(self) -> BlockParams:
+        """The block naming's parameters: the survey tolerance added to every tolerance of the fits."""
+        t = float(self.survey_tolerance_m)
+        return BlockParams(naming=replace(BLOCK_NAMING, ground_tol_m=t), frame_naming=replace(NamingParams(), ground_tol_m=t))
 
     def to_dict(self) -> dict:
         d = asdict(self)

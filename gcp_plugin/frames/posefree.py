@@ -198,6 +198,15 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled)
     return out
 
 
+def measured_gsd(dets: Sequence[Detection], target_size_m: Optional[float]) -> Optional[float]:
+    """The frame's GSD (m/px) from its targets' size in px and the target size in metres: the median
+    footprint of the gate-passing detections; None without a size in metres or a detection."""
+    sides = [d.footprint_px for d in dets if d.footprint_px]
+    if not target_size_m or not sides:
+        return None
+    return float(target_size_m) / float(np.median(sides))
+
+
 def _ground_to_frame(fit, how: str, to_root) -> Optional[np.ndarray]:
     """The 3 x 3 map from the naming's ground frame into the frame's own px (None when it has none)."""
     if fit.matrix is None:
@@ -245,8 +254,9 @@ def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional
         ids = [gcp_name(d.marker_id, params.gcp_pattern, params.id_mapping) if d.marker_id is not None else None
                for d in dets]
         blocks.append(BlockFrame(key_of[o.index], [d.pixel for d in dets], o.size, o.features_grey,
-                                 [d.score for d in dets], ids if params.coded else None))
-    result = name_block(blocks, names, ground, params.naming_hints(), BlockParams())
+                                 [d.score for d in dets], ids if params.coded else None,
+                                 measured_gsd(dets, params.target_size_m)))
+    result = name_block(blocks, names, ground, params.naming_hints(), params.naming_params())
     for o in todo:
         key = key_of[o.index]
         fr = result.frames[key]

@@ -21,6 +21,7 @@ from gcp_detect.gcp_plugin.frames import (
     set_reasons,
     write_frame_outputs,
 )
+from gcp_detect.gcp_plugin.frames.posefree import measured_gsd
 from gcp_detect.gcp_plugin.georef import parse_crs
 from gcp_detect.gcp_plugin.records import REASONS, VALIDATED, Detection
 from gcp_detect.gcp_plugin.survey import read_survey
@@ -263,3 +264,18 @@ def test_cli_pixels_need_no_poses(block, tmp_path, capsys):
     by_path = {f.path: f for f in frames}
     assert len(rows) >= 12 and all(_truth_name(by_path[r["image_path"]], (float(r["pixel_x"]), float(r["pixel_y"])))
                                    == r["gcp_name"] for r in rows)
+
+
+def test_survey_tolerance_reaches_both_namings_and_is_checked():
+    p = FramesParams(survey_tolerance_m=1.5).naming_params()
+    assert p.naming.ground_tol_m == 1.5 and p.frame_naming.ground_tol_m == 1.5
+    assert FramesParams().naming_params().naming.ground_tol_m == 0.0
+    with pytest.raises(InputError, match="survey tolerance"):
+        FramesParams(survey_tolerance_m=-1.0).check()
+
+
+def test_measured_gsd_is_the_target_size_over_its_median_footprint():
+    dets = [Detection(file="f.jpg", pixel=(1.0, 1.0), score=0.9, scale=1.0, template="cross", footprint_px=fp)
+            for fp in (100.0, 110.0, 130.0)]
+    assert measured_gsd(dets, 0.6) == pytest.approx(0.6 / 110.0)
+    assert measured_gsd(dets, None) is None and measured_gsd([], 0.6) is None
