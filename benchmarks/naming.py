@@ -257,6 +257,58 @@ def random_frames(count: int, seed0: int = 0) -> Tuple[int, int, int, int]:
     return frames, dets_true, right, wrong
 
 
+def pipeline(args) -> int:
+    """The wired path: ``run_frames`` with poses off on the copr frames (built-in cross, the survey of
+    the labels as a CSV), scored per labelled target: named right validated, named right as a
+    suggestion in review (a weak detection), wrong (validated / suggested), unnamed by reason."""
+    import tempfile
+
+    from gcp_detect.gcp_plugin.frames import FramesParams, run_frames
+    from gcp_detect.gcp_plugin.params import parse_scales
+    from gcp_detect.gcp_plugin.survey import read_survey
+    from gcp_detect.gcp_plugin.targets import builtin_template
+
+    folder = real_frames.copr_dir()
+    truth = real_frames.load_truth(folder)
+    names, ground = read_survey_labels(folder)
+    with tempfile.TemporaryDirectory() as tmp:
+        csv = os.path.join(tmp, "gcps.csv")
+        with open(csv, "w", encoding="utf-8") as fh:
+            fh.write("name,easting,northing\n")
+            for n, (x, y) in zip(names, ground):
+                fh.write(f"{n},{x},{y}\n")
+        survey = read_survey(csv, "EPSG:32611")
+        params = FramesParams(poses="no", scales=parse_scales(real_frames.CROSS_SCALES), max_workers=2,
+                              survey_tolerance_m=args.ground_tol or 0.0, gsd_m=args.gsd)
+        t = time.perf_counter()
+        res = run_frames(real_frames.frame_paths(folder), [builtin_template("cross", real_frames.CROSS_SIZE)], survey, params)
+        seconds = time.perf_counter() - t
+    counts = {"labelled": 0, "validated right": 0, "suggested right": 0, "validated wrong": 0, "suggested wrong": 0}
+    unnamed: Dict[str, int] = {}
+    for frame in sorted(truth.labels):
+        recs = [r for r in res.records if os.path.basename(r.file) == frame]
+        for lab in truth.labels[frame]:
+            counts["labelled"] += 1
+            near = sorted(recs, key=lambda r: math.hypot(r.pixel[0] - lab.x, r.pixel[1] - lab.y))
+            r = near[0] if near and math.hypot(near[0].pixel[0] - lab.x, near[0].pixel[1] - lab.y) <= FOUND_PX else None
+            if r is None:
+                unnamed["missed"] = unnamed.get("missed", 0) + 1
+            elif r.gcp_name is None or r.reason in ("ambiguous_match", "not_enough_geometry", "frame_not_connected"):
+                unnamed[r.reason or "?"] = unnamed.get(r.reason or "?", 0) + 1
+            else:
+                kind = "validated" if r.status == "validated" else "suggested"
+                counts[f"{kind} {'right' if r.gcp_name in lab.names else 'wrong'}"] += 1
+    print(f"pipeline (run_frames, poses off, survey tolerance {params.survey_tolerance_m} m): " +
+          ", ".join(f"{k} {v}" for k, v in counts.items()) + "; unnamed: " +
+          ", ".join(f"{k} {v}" for k, v in sorted(unnamed.items())) +
+          f"; {seconds:.1f} s for {len(res.frames)} frames ({len(res.frames) / seconds:.2f} frames/s)")
+    return 0
+
+
+def read_survey_labels(folder: str):
+    return read_survey(folder)
+
+
 def _px(v) -> str:
     return "-" if v is None else f"{v:.1f} px"
 
@@ -269,7 +321,10 @@ def main(argv=None) -> int:
                     help="mosaic: a survey that agrees with the imagery by construction (a check of links and naming)")
     ap.add_argument("--ground-tol", type=float, default=None, help="survey error allowed, m (BlockParams default otherwise)")
     ap.add_argument("--random", type=int, default=0, help="name this many random synthetic frames instead")
+    ap.add_argument("--pipeline", action="store_true", help="the wired path: run_frames without poses, scored")
     args = ap.parse_args(argv)
+    if args.pipeline:
+        return pipeline(args)
     if args.random:
         t = time.perf_counter()
         frames, n, right, wrong = random_frames(args.random)

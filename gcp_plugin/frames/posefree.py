@@ -10,12 +10,14 @@ audit). Per frame (one job each, :func:`posefree_job`, in the frames run's pool)
    flight height with the focal length and pixel pitch) and the target size in metres, the size the
    GSD gives within the hint's tolerance (:class:`naming.NamingHints`); otherwise the run's
    ``scales`` of the templates' pixel sizes, as for orthophotos.
-2. **Gate.** A detection the gate refuses (``low_confidence``, ``ambiguous``, ``nodata``) keeps its
-   reasons and is never named.
+2. **Gate.** A detection the gate refuses keeps its reasons. One refused as ``ambiguous`` or
+   ``nodata`` is never named; a weak one (``low_confidence`` alone) takes part in the naming after the
+   strong ones, and a name it gets is a suggestion in review (real frames' targets are often weak:
+   the marks drawn on them break their symmetry), never validated.
 3. **Features.** The frame decoded reduced (JPEG DCT scaling: :func:`feature_grey`), for the links
    between frames; a chip (PNG) around every detection read from the file.
 
-Then :func:`name_frames` names the gate-passing detections of all pose-free frames together with
+Then :func:`name_frames` names those detections of all pose-free frames together with
 :func:`naming_block.name_block` (frames that see three or more targets alone, the others through the
 frames they overlap). A named detection is validated with its GCP name; every other one goes to review
 with the naming's reason (``ambiguous_match``, ``not_enough_geometry``, ``frame_not_connected``,
@@ -236,7 +238,7 @@ def _fit_entry(fit) -> dict:
 
 
 def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional[dict]:
-    """Name the gate-passing detections of the pose-free ``outcomes`` (status 'ok') together, in place:
+    """Name the gate-passing and weak detections of the pose-free ``outcomes`` (status 'ok') together, in place:
     each outcome gets its ``observations`` (tied to a GCP, validated or review), ``unassigned`` (no GCP)
     and its naming in ``fit``. Returns the run's naming summary (links, components, block fits)."""
     todo = [o for o in outcomes if o.status == "ok" and o.pose_free is not None]
@@ -247,15 +249,19 @@ def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional
     xyz = {n: p for n, p in zip(ctx.names, ctx.xyz)}
     ground = [(p[0], p[1]) for p in ctx.xyz]
     key_of = {o.index: os.path.basename(o.path) for o in todo}
-    passing = {o.index: [i for i, d in enumerate(o.detections) if not d.reasons] for o in todo}
+    # the gate's weak hits (low_confidence alone) take part too: on real frames most true targets are
+    # among them; one named so carries the name as a suggestion and stays in review
+    passing = {o.index: [i for i, d in enumerate(o.detections) if set(d.reasons) <= {"low_confidence"}] for o in todo}
     blocks = []
     for o in todo:
         dets = [o.detections[i] for i in passing[o.index]]
+        weak = [bool(d.reasons) for d in dets]
         ids = [gcp_name(d.marker_id, params.gcp_pattern, params.id_mapping) if d.marker_id is not None else None
                for d in dets]
         blocks.append(BlockFrame(key_of[o.index], [d.pixel for d in dets], o.size, o.features_grey,
-                                 [d.score for d in dets], ids if params.coded else None,
-                                 measured_gsd(dets, params.target_size_m)))
+                                 [d.score - 1.0 if w else d.score for d, w in zip(dets, weak)],  # strong ones first
+                                 ids if params.coded else None,
+                                 measured_gsd([d for d, w in zip(dets, weak) if not w], params.target_size_m)))
     result = name_block(blocks, names, ground, params.naming_hints(), params.naming_params())
     for o in todo:
         key = key_of[o.index]
@@ -267,7 +273,7 @@ def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional
         named_at = {passing[o.index][k]: ob for k, ob in enumerate(fr.observations)}
         for i, det in enumerate(o.detections):
             ob = named_at.get(i)
-            if ob is None:  # refused by the gate: never named (a coded target keeps the name its ID gives)
+            if ob is None:  # refused by the gate (ambiguous, nodata): never named (a coded target keeps its ID's name)
                 if det.marker_id is not None:
                     det.gcp_name = gcp_name(det.marker_id, params.gcp_pattern, params.id_mapping)
                 if det.gcp_name in xyz:
@@ -286,10 +292,10 @@ def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional
             elif name is not None:
                 det.gcp_name = name
                 det.surveyed = tuple(xyz[name])
-                set_reasons(det, [])
+                set_reasons(det, list(det.reasons))  # validated unless the gate found it weak: then a suggestion
             else:
                 det.candidates = tuple(ob.candidates)
-                set_reasons(det, [ob.reason or "not_enough_geometry"])
+                set_reasons(det, [ob.reason or "not_enough_geometry"] + list(det.reasons))
                 if len(ob.candidates) == 1 and ob.candidates[0] in xyz:  # the GCP it may be
                     det.gcp_name = ob.candidates[0]
                     det.surveyed = tuple(xyz[det.gcp_name])

@@ -210,23 +210,27 @@ def test_a_bad_frame_is_one_message_and_the_others_go_on(block, tmp_path):
     assert [s for s, _ in status.values()].count("ok") == 4 and len(res.exported) >= 12
 
 
-def test_a_gate_refused_detection_keeps_its_reason_and_is_never_named():
-    """name_frames names only what the gate passed: a low_confidence detection on a GCP's very place
-    keeps its reason and no name; the others of the frame are named from the survey's layout."""
-    names = ("A", "B", "C", "D", "E")
-    xyz = ((100.0, 200.0, 0.0), (112.0, 203.0, 0.0), (104.0, 190.0, 0.0), (118.0, 193.0, 0.0), (109.0, 197.0, 0.0))
+def test_a_weak_detection_gets_a_suggested_name_in_review_an_ambiguous_one_none():
+    """name_frames validates only what the gate passed: a low_confidence detection on a GCP's very place
+    takes part in the naming and carries that GCP's name as a suggestion, in review with its reason;
+    one the gate found ambiguous keeps its reason and no name; the others are named from the layout."""
+    names = ("A", "B", "C", "D", "E", "F")
+    xyz = ((100.0, 200.0, 0.0), (112.0, 203.0, 0.0), (104.0, 190.0, 0.0), (118.0, 193.0, 0.0), (109.0, 197.0, 0.0),
+           (101.0, 195.0, 0.0))
     ctx = FrameContext(sf_crs_wkt(), names, xyz, 0.0, (), FramesParams(poses="no", gsd_m=0.03))
     dets = []
     for k, (x, y, _) in enumerate(xyz):
         det = Detection("a.jpg", ((x - 109.0) / 0.03 + 500.0, -(y - 196.0) / 0.03 + 350.0), 0.9, 1.0, "cross")
-        set_reasons(det, ["low_confidence"] if k == 4 else [])
+        set_reasons(det, ["low_confidence"] if k == 4 else ["ambiguous"] if k == 5 else [])
         dets.append(det)
     out = FrameOutcome(0, "a.jpg", "ok", pose_free="test", detections=dets, size=(1000, 700))
     summary = name_frames([out], ctx)
     assert summary["how"] == {"a.jpg": "alone"}
     assert {d.gcp_name for d in out.observations if d.status == VALIDATED} == {"A", "B", "C", "D"}
-    assert dets[4] in out.unassigned and dets[4].gcp_name is None and dets[4].reasons == ["low_confidence"]
-    assert out.fit["observations"][4]["gate"] is True
+    assert dets[4] in out.observations and dets[4].gcp_name == "E"
+    assert dets[4].status != VALIDATED and dets[4].reasons == ["low_confidence"]
+    assert dets[5] in out.unassigned and dets[5].gcp_name is None and dets[5].reasons == ["ambiguous"]
+    assert out.fit["observations"][4]["gate"] is False and out.fit["observations"][5]["gate"] is True
 
 
 def test_cancel_between_frames(block):
