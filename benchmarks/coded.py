@@ -93,15 +93,15 @@ def ortho(side_px: float, blur: float = 1.0, noise: float = 2.0, jpeg=None, shad
     if ground == "plain":
         block = synthetic.plain_ground(np.arange(height), np.arange(width), seed)
     else:
-        from gcp_detect.gcp_plugin import synthetic_ground as sg
+        from gcp_detect.gcp_plugin import synthetic_textures as st
 
-        block = sg.ground_rows(sg.make_ground(ground, width, height, seed), 0, height, width).astype(np.float64)
+        block = st.ground_rows(st.make_ground(ground, width, height, seed), 0, height, width).astype(np.float64)
     synthetic.draw_shapes(block, 0, shapes, ss)
     if pole:
-        from gcp_detect.gcp_plugin import synthetic_ground as sg
+        from gcp_detect.gcp_plugin import synthetic_shadows as ss
 
-        poles = [sg.pole_shadow((sx, sy), angle, side_px / 3.0, 3.0 * side_px) for sx, sy, angle, _ in shadows]
-        block *= sg.shade_rows(0, height, width, poles)
+        poles = [ss.pole_shadow((sx, sy), angle, side_px / 3.0, 3.0 * side_px) for sx, sy, angle, _ in shadows]
+        block *= ss.shade_rows(0, height, width, poles)
     if shadow:  # synthetic._shade's soft half-plane, confined to the marker's own cell
         yy, xx = np.mgrid[0:height, 0:width] + 0.5
         for sx, sy, angle, k in shadows:

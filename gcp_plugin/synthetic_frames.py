@@ -19,7 +19,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .synthetic import Shape, shape_value
+from .synthetic_shapes import Shape, shape_value
 
 XMP_HEADER = b"http://ns.adobe.com/xap/1.0/\x00"
 DISTRACTORS = ("white_square", "dark_square", "disc", "l_corner", "stripes", "edge")

@@ -11,6 +11,8 @@ import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic
 from gcp_detect.gcp_plugin import synthetic_ground as sg
+from gcp_detect.gcp_plugin import synthetic_shadows as ss
+from gcp_detect.gcp_plugin import synthetic_textures as st
 from gcp_detect.gcp_plugin.synthetic import Shape
 
 TEXTURED = ("grass", "gravel", "sand", "asphalt")
@@ -25,19 +27,19 @@ def _read(path):
 
 @pytest.mark.parametrize("kind", TEXTURED)
 def test_ground_rows_do_not_depend_on_the_block(kind):
-    g = sg.make_ground(kind, 4096, 4096, seed=3, roads=True)
-    whole = sg.ground_rows(g, 0, 160, 300)
-    assert np.array_equal(whole[37:121], sg.ground_rows(g, 37, 121, 300))
-    assert np.array_equal(whole[:, :200], sg.ground_rows(g, 0, 160, 200))
+    g = st.make_ground(kind, 4096, 4096, seed=3, roads=True)
+    whole = st.ground_rows(g, 0, 160, 300)
+    assert np.array_equal(whole[37:121], st.ground_rows(g, 37, 121, 300))
+    assert np.array_equal(whole[:, :200], st.ground_rows(g, 0, 160, 200))
     # far from the origin too (a 32768 px raster)
-    far = sg.ground_rows(g, 30000, 30064, 256)
-    assert np.array_equal(far[10:30], sg.ground_rows(g, 30010, 30030, 256))
+    far = st.ground_rows(g, 30000, 30064, 256)
+    assert np.array_equal(far[10:30], st.ground_rows(g, 30010, 30030, 256))
 
 
 @pytest.mark.parametrize("kind", TEXTURED)
 def test_orthophoto_is_the_same_in_any_strip_layout(tmp_path, kind):
     scene = sg.scene_preset(f"{kind}-any", size=640, seed=2, n_targets=3, n_distractors=4)
-    shadows = list(scene.shadows) + [sg.pole_shadow((100.0, 63.5), 30.0, 8.0, 300.0), (320.0, 0.0, 70.0)]
+    shadows = list(scene.shadows) + [ss.pole_shadow((100.0, 63.5), 30.0, 8.0, 300.0), (320.0, 0.0, 70.0)]
     a, b = tmp_path / "a.tif", tmp_path / "b.tif"
     common = dict(seed=5, ground=scene.ground, shadows=shadows)
     synthetic.render_orthophoto(str(a), 640, 640, scene.shapes, strip=64, **common)
@@ -51,9 +53,9 @@ def test_same_seed_same_scene_other_seed_other_scene():
     c = sg.scene_preset("gravel-north", size=1024, seed=5, n_targets=4)
     assert a == b
     assert [t.x for t in a.targets] != [t.x for t in c.targets]
-    ga = sg.ground_rows(a.ground, 0, 64, 256)
-    assert np.array_equal(ga, sg.ground_rows(b.ground, 0, 64, 256))
-    assert not np.allclose(ga, sg.ground_rows(c.ground, 0, 64, 256))
+    ga = st.ground_rows(a.ground, 0, 64, 256)
+    assert np.array_equal(ga, st.ground_rows(b.ground, 0, 64, 256))
+    assert not np.allclose(ga, st.ground_rows(c.ground, 0, 64, 256))
     ra = a.render_array()[:256, :256]
     assert np.array_equal(ra, b.render_array()[:256, :256])
 
@@ -67,11 +69,11 @@ def test_texture_has_energy_at_the_targets_scale(kind):
     import cv2
 
     for seed in range(3):
-        img = sg.ground_rows(sg.make_ground(kind, 4096, 4096, seed=seed, roads=False), 1000, 1400, 400)
+        img = st.ground_rows(st.make_ground(kind, 4096, 4096, seed=seed, roads=False), 1000, 1400, 400)
         assert sg.band_std(img, 4, 30) > ENERGY[kind], (kind, seed)
         fine = img - cv2.GaussianBlur(img, (0, 0), 1.0)
         assert fine[8:-8, 8:-8].std() > 4.0, (kind, seed)
-    plain = sg.ground_rows(sg.Ground("plain", 1), 0, 400, 400)
+    plain = st.ground_rows(st.Ground("plain", 1), 0, 400, 400)
     assert sg.band_std(plain, 4, 30) < 4.0  # the old plain ground has none: the measure tells them apart
 
 
@@ -177,20 +179,20 @@ def test_clean_template_is_centred_on_a_flat_margin():
 
 def test_paint_covers_its_area_whatever_the_winding():
     xx, yy = np.meshgrid(np.arange(120) + 0.5, np.arange(120) + 0.5)
-    rect = sg._rect(60.2, 55.7, 40.0, 12.0, 0.7)
+    rect = st._rect(60.2, 55.7, 40.0, 12.0, 0.7)
     for pts, area in ((rect, 480.0), (tuple(reversed(rect)), 480.0), (((30, 30), (90, 30), (60, 90)), 1800.0)):
-        cov = sg.Paint("polygon", pts, 200.0).coverage(xx, yy)
+        cov = st.Paint("polygon", pts, 200.0).coverage(xx, yy)
         assert cov.sum() == pytest.approx(area, rel=0.01)
-    line = sg.Paint("line", ((10.0, 20.0), (100.0, 80.0)), 200.0, width=6.0).coverage(xx, yy)
+    line = st.Paint("line", ((10.0, 20.0), (100.0, 80.0)), 200.0, width=6.0).coverage(xx, yy)
     assert line.sum() == pytest.approx(6.0 * math.hypot(90, 60) + math.pi * 9, rel=0.03)
     # the markings of a paved area are there in the rendered ground
-    g = sg.make_ground("asphalt", 2048, 2048, seed=1)
+    g = st.make_ground("asphalt", 2048, 2048, seed=1)
     labels = {p.label for p in g.paint}
     assert {"lane line", "dash", "zebra", "arrow", "crack", "patch"} <= labels
     zebra = [p for p in g.paint if p.label == "zebra"][0]
     x0, y0, x1, y1 = (int(v) for v in zebra.bbox())
-    bare = sg.ground_rows(replace_paint(g), y0, y1, 2048)[:, x0:x1]
-    painted = sg.ground_rows(g, y0, y1, 2048)[:, x0:x1]
+    bare = st.ground_rows(replace_paint(g), y0, y1, 2048)[:, x0:x1]
+    painted = st.ground_rows(g, y0, y1, 2048)[:, x0:x1]
     assert painted.mean() > bare.mean() + 20
 
 
