@@ -344,8 +344,10 @@ def diagnose(source: Source, path: str, target: Target, records, min_threshold: 
     from gcp_detect.gcp_plugin import pipeline as pl
     from gcp_detect.gcp_plugin.gate import LOW_CONFIDENCE_MARGIN, MAX_SIGMA_PX, MIN_SYMMETRY
     from gcp_detect.gcp_plugin.io import overview_factor, plan_tiles, raster_info, read_tile
-    from gcp_detect.gcp_plugin.match import build_plan, coarse_candidates
-    from gcp_detect.gcp_plugin.refine import refine, verify
+    from gcp_detect.gcp_plugin.match import coarse_candidates
+    from gcp_detect.gcp_plugin.refine import refine
+    from gcp_detect.gcp_plugin.search_plan import build_plan
+    from gcp_detect.gcp_plugin.verify import verify
 
     params = pl.DetectParams(scales=pl.parse_scales(source.scales), max_workers=1)
     plan = build_plan(source.templates, params.scales, params.rotation)

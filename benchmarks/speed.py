@@ -63,8 +63,8 @@ def _variant(kind: str, raster: str, template: str, workers: int) -> dict:
     from concurrent.futures import ThreadPoolExecutor
 
     from gcp_detect.gcp_plugin.io import plan_tiles, raster_info, read_tile
-    from gcp_detect.gcp_plugin.match import build_plan
     from gcp_detect.gcp_plugin.pipeline import run_detection, tiling
+    from gcp_detect.gcp_plugin.search_plan import build_plan
     from gcp_detect.gcp_plugin.support import prepare_templates
     from gcp_detect.gcp_plugin.targets import load_templates
 

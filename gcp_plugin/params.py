@@ -7,7 +7,7 @@ from dataclasses import asdict, dataclass
 from typing import Dict, Optional, Tuple
 
 from .errors import InputError
-from .match import SCALE_RATIO
+from .kernels import SCALE_RATIO
 
 
 @dataclass

@@ -24,7 +24,7 @@ from .executor import pool_kind, task_pool
 from .gate import Aoi, apply_gate
 from .georef import Georef, TransformerCache, build_georef, crs_label, mixed_crs_warning, parse_crs
 from .io import RasterInfo, Tile, file_sha256, first_line, overview_factor, plan_tiles, raster_info
-from .match import Candidate, SearchPlan, build_plan, suppress
+from .match import Candidate, suppress
 from .outputs import (  # noqa: F401 (the outputs are also read from here, as before the stages were split)
     EXPORT_FORMATS,
     check_project_id,
@@ -38,6 +38,7 @@ from .params import ControlParams, DetectParams, parse_scales  # noqa: F401 (rea
 from .projdata import ensure_proj_data
 from .records import VALIDATED, Detection
 from .search import DEFAULT_OVERLAP, needed_overlap, search_margin, tile_job, tiling  # noqa: F401 (read from here too)
+from .search_plan import SearchPlan, build_plan
 from .support import prepare_templates
 from .survey import read_survey, survey_to_crs
 from .targets import Template

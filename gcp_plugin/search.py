@@ -14,28 +14,17 @@ import numpy as np
 from .coded import detect_markers, fit_score
 from .errors import Cancelled, GcpError, InputError
 from .gate import MAX_CONTINUATION_SCORE, weak
+from .gauss_newton import Refined
 from .io import Tile, first_line, read_tile, read_windows
-from .match import COARSE_KERNEL, SCALE_TIE, Candidate, SearchPlan, coarse_candidates, suppress
+from .kernels import COARSE_KERNEL
+from .match import SCALE_TIE, Candidate, coarse_candidates, suppress
 from .opencv import cv2
 from .params import DetectParams
-from .refine import (
-    EDGE_REJECT,
-    SHADOW_ALONG_INFLATION,
-    SHADOW_ALONG_PX,
-    SHADOW_RADII,
-    Refined,
-    continuation_score,
-    deshadowed,
-    disc_score,
-    edge_score,
-    extent_score,
-    refine,
-    self_similar,
-    shadow_along_pattern,
-    stable_sigma,
-    verify,
-    verify_reach,
-)
+from .refine import refine
+from .scores import EDGE_REJECT, continuation_score, edge_score, extent_score, self_similar
+from .search_plan import SearchPlan
+from .shadow_fit import SHADOW_ALONG_INFLATION, SHADOW_ALONG_PX, SHADOW_RADII, deshadowed, shadow_along_pattern, stable_sigma
+from .verify import disc_score, verify, verify_reach
 
 
 def search_margin(footprint: float) -> float:

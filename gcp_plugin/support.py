@@ -25,7 +25,7 @@ from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .match import disc_kernel
+from .kernels import disc_kernel, symmetry_order
 from .refine import symmetric_centre
 from .targets import BUILTIN_TARGETS, Template, render_target
 
@@ -238,8 +238,6 @@ def _model_cut(kind: str, side: float, size: int) -> np.ndarray:
 
 @cache
 def _kind_order(kind: str) -> int:
-    from .match import symmetry_order
-
     return symmetry_order(render_target(kind, 64))
 
 

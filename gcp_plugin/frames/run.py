@@ -15,7 +15,8 @@ from ..decode import frame_grey
 from ..errors import Cancelled, InputError, TemplateError, warning_sink
 from ..executor import task_pool
 from ..georef import TransformerCache, crs_label, parse_crs
-from ..match import suppress, symmetry_order
+from ..kernels import symmetry_order
+from ..match import suppress
 from ..projdata import ensure_proj_data
 from ..records import VALIDATED, Detection
 from ..support import prepare_templates

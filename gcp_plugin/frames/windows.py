@@ -9,9 +9,9 @@ from typing import Dict, List, Optional, Tuple
 import numpy as np
 
 from ..camera import pose_posterior
-from ..match import build_plan
 from ..params import parse_scales
 from ..search import search_tile
+from ..search_plan import build_plan
 from .model import FrameContext
 from .observations import gate_reasons
 

@@ -30,7 +30,7 @@ from test_ordinary_ground import _templates, check_ground_run  # noqa: E402  (th
 @pytest.mark.parametrize("kind, expected", [("checkerboard", True), ("cross_square", False), ("cross", False),
                                              ("ring", False), ("checkerboard_border", False)])
 def test_only_a_checker_is_self_similar(kind, expected):
-    from gcp_detect.gcp_plugin.refine import self_similar
+    from gcp_detect.gcp_plugin.scores import self_similar
     from gcp_detect.gcp_plugin.targets import render_target
 
     assert all(self_similar(render_target(kind, n)) == expected for n in (12, 16, 31, 64, 150))

@@ -6,25 +6,21 @@ import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic
 from gcp_detect.gcp_plugin.errors import Cancelled, TemplateError
+from gcp_detect.gcp_plugin.kernels import COARSE_KERNEL, angle_grid, disc_kernel, make_bank, symmetry_order
 from gcp_detect.gcp_plugin.match import (
-    COARSE_KERNEL,
     NMS_FRACTION,
     SCALE_TIE,
     Candidate,
     adaptive_threshold,
-    angle_grid,
     bank_response,
     best_angles,
-    build_plan,
     coarse_candidates,
     correlate,
-    disc_kernel,
     local_norm,
-    make_bank,
     opencv_corner_to_centre,
     suppress,
-    symmetry_order,
 )
+from gcp_detect.gcp_plugin.search_plan import build_plan
 from gcp_detect.gcp_plugin.synthetic import Shape
 from gcp_detect.gcp_plugin.targets import make_template, render_target
 

@@ -3,10 +3,12 @@
 import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic
-from gcp_detect.gcp_plugin.match import Candidate, build_plan
-from gcp_detect.gcp_plugin.refine import aligned_centre, is_point_symmetric, refine, symmetric_centre, verify
+from gcp_detect.gcp_plugin.match import Candidate
+from gcp_detect.gcp_plugin.refine import aligned_centre, is_point_symmetric, refine, symmetric_centre
+from gcp_detect.gcp_plugin.search_plan import build_plan
 from gcp_detect.gcp_plugin.synthetic import Shape
 from gcp_detect.gcp_plugin.targets import make_template, render_target
+from gcp_detect.gcp_plugin.verify import verify
 
 
 def _asymmetric(size):
@@ -70,7 +72,7 @@ def test_verify_measures_the_full_resolution_score_and_refine_the_centre():
 # --- the edge check ---------------------------------------------------------------------------
 
 def test_edge_score_tells_a_target_from_a_smooth_saddle_of_the_same_shape():
-    from gcp_detect.gcp_plugin.refine import edge_score
+    from gcp_detect.gcp_plugin.scores import edge_score
 
     template = render_target("checkerboard", 32)
     target = synthetic.render_array(96, 96, [Shape("checkerboard", 48.0, 48.0, 32)], seed=2)
@@ -91,7 +93,7 @@ def test_edge_score_tells_a_target_from_a_smooth_saddle_of_the_same_shape():
     ("checkerboard_border", 0.0, 300.0, 5.0),
 ])
 def test_a_shadow_edge_biases_the_plain_centre_but_not_the_shadow_model(kind, angle, shadow_angle, offset):
-    from gcp_detect.gcp_plugin.refine import shadowed_centre
+    from gcp_detect.gcp_plugin.shadow_fit import shadowed_centre
 
     x, y, size = 64.3, 63.8, 32.0
     img = synthetic._render_rows(0, 128, 128, [Shape(kind, x, y, size, angle)], seed=5, blur_sigma=0.8)
@@ -109,7 +111,7 @@ def test_a_shadow_edge_biases_the_plain_centre_but_not_the_shadow_model(kind, an
 
 def test_a_shadow_the_model_does_not_explain_goes_to_review():
     from gcp_detect.gcp_plugin.gate import weak
-    from gcp_detect.gcp_plugin.refine import shadowed_centre
+    from gcp_detect.gcp_plugin.shadow_fit import shadowed_centre
 
     # the corner of two shadows: two full edges meeting by the centre (a half-depth corner is a bent
     # edge the model fits, 0.02 px off)
@@ -143,7 +145,7 @@ def test_refine_takes_the_shadow_model_only_when_it_explains_the_target():
 # --- the extent check -----------------------------------------------------------------------------
 
 def test_extent_score_tells_a_checker_from_a_bowtie_of_the_same_disc():
-    from gcp_detect.gcp_plugin.refine import extent_score
+    from gcp_detect.gcp_plugin.scores import extent_score
 
     template = render_target("checkerboard", 32)
     img = synthetic.render_array(96, 96, [Shape("checker", 48.0, 48.0, 36, 0.0, border=5.0)], seed=2)
@@ -170,7 +172,8 @@ def test_extent_score_weighs_the_corners_contrast_against_the_disc(side, footpri
     """Ground a few grey levels darker by a bowtie's dark triangles than by its light ones correlates
     with a checker's corners as well as paint does; its contrast is a tenth of the disc's."""
     from gcp_detect.gcp_plugin.gate import MIN_EXTENT_SCORE
-    from gcp_detect.gcp_plugin.refine import disc_score, extent_score
+    from gcp_detect.gcp_plugin.scores import extent_score
+    from gcp_detect.gcp_plugin.verify import disc_score
 
     template = render_target("checkerboard", 32)
     yy, xx = np.mgrid[0:96, 0:96] + 0.5
@@ -186,9 +189,9 @@ def test_extent_score_weighs_the_corners_contrast_against_the_disc(side, footpri
     score = extent_score(bowtie, template, None, 48.0, 48.0, footprint, angle)
     assert score is not None and score < MIN_EXTENT_SCORE
     # NCC alone is fooled: the corners' shape agrees (the contrast taken as the disc's)
-    from gcp_detect.gcp_plugin import refine as refine_module
+    from gcp_detect.gcp_plugin import scores
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(refine_module, "_gain", lambda a, b: 1.0)
+        mp.setattr(scores, "_gain", lambda a, b: 1.0)
         assert extent_score(bowtie, template, None, 48.0, 48.0, footprint, angle) > MIN_EXTENT_SCORE
     # a real checker of that size on a plate passes
     img = synthetic.render_array(96, 96, [Shape("checker", 48.0, 48.0, footprint, 0.0, border=4.0)], seed=2)
@@ -197,7 +200,7 @@ def test_extent_score_weighs_the_corners_contrast_against_the_disc(side, footpri
 
 def test_a_pattern_going_on_past_the_outline_is_a_larger_look_alike():
     from gcp_detect.gcp_plugin.gate import MAX_CONTINUATION_SCORE
-    from gcp_detect.gcp_plugin.refine import continuation_score, extent_score
+    from gcp_detect.gcp_plugin.scores import continuation_score, extent_score
 
     template = render_target("cross_square", 30)  # a black square with a white cross, bars 20 %
     target = synthetic.render_array(128, 128, [Shape("cross_square", 64.0, 64.0, 30, 10.0)], seed=4)
@@ -214,8 +217,9 @@ def test_a_pattern_going_on_past_the_outline_is_a_larger_look_alike():
 def test_a_shadow_centre_that_moves_with_its_disc_is_as_uncertain_as_it_moves(monkeypatch):
     """A shadow model can trade its edge against the centre: fitted on a smaller and a larger disc, the
     centre moves. The sigma is at least that move (and unknown when a refit fails)."""
-    from gcp_detect.gcp_plugin import refine as refine_module
-    from gcp_detect.gcp_plugin.refine import Refined, stable_sigma
+    from gcp_detect.gcp_plugin import shadow_fit
+    from gcp_detect.gcp_plugin.gauss_newton import Refined
+    from gcp_detect.gcp_plugin.shadow_fit import stable_sigma
 
     shaded = Refined(10.0, 10.0, 0.02, True, 0.999, np.array([7.0, 7.0, 0.4, 1.0, 2.0, 1.5, 0.0]))
 
@@ -225,7 +229,7 @@ def test_a_shadow_centre_that_moves_with_its_disc_is_as_uncertain_as_it_moves(mo
         return Refined(x + dx, y + dy, 0.01, converged)
 
     moves = {0.28: (0.15, 0.0, True), 0.42: (0.0, -0.05, True)}
-    monkeypatch.setattr(refine_module, "shadowed_centre", refit)
+    monkeypatch.setattr(shadow_fit, "shadowed_centre", refit)
     assert stable_sigma(None, shaded, 40.0, 0.99) == pytest.approx(0.15)
     moves[0.28] = (0.001, 0.0, True)
     moves[0.42] = (0.0, 0.001, True)
