@@ -2,7 +2,7 @@
 
 Renders coded markers with known centres and runs ``coded.detect_markers`` on each image twice:
 ``edges=False`` is the centre as it was (the diagonals of cv2's sub-pixel corners, 7 px window)
-and the default is the border-line refinement (``coded.refine_edges``). Two kinds of render:
+and the default is the border-line refinement (``coded_edges.refine_edges``). Two kinds of render:
 
 - ``ortho``: orthophoto-like scenes drawn by ``synthetic`` (its textured ground, markers as
   ``Shape("aruco_4x4_50:7", ...)``), one marker per cell, any rotation; blur, noise, JPEG,
@@ -39,7 +39,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "build", "pkgroot"))
 
-from gcp_detect.gcp_plugin import coded, synthetic  # noqa: E402
+from gcp_detect.gcp_plugin import coded, coded_edges, synthetic  # noqa: E402
 from gcp_detect.gcp_plugin import synthetic_frames as sf  # noqa: E402
 from gcp_detect.gcp_plugin.gate import MAX_CODED_SIGMA_PX  # noqa: E402
 from gcp_detect.gcp_plugin.synthetic import Shape  # noqa: E402
@@ -171,8 +171,8 @@ class Tally:
         for marker_id, quad in coded._detect(coded._to_uint8(img), kind, 7):  # the refinement's own CPU time
             t0 = time.process_time()
             try:
-                coded.refine_edges(img, quad, coded.marker_bits(kind, marker_id))
-            except coded.EdgeFitFailed:
+                coded_edges.refine_edges(img, quad, coded.marker_bits(kind, marker_id))
+            except coded_edges.EdgeFitFailed:
                 pass
             self.cpu += time.process_time() - t0
             self.timed += 1

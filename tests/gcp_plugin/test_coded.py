@@ -2,7 +2,8 @@
 
 import numpy as np
 import pytest
-from gcp_detect.gcp_plugin.coded import CODED_TYPES, diagonal_centre, gcp_name, read_id_mapping
+from gcp_detect.gcp_plugin.coded import CODED_TYPES, gcp_name, read_id_mapping
+from gcp_detect.gcp_plugin.coded_edges import diagonal_centre
 from gcp_detect.gcp_plugin.errors import InputError, TemplateError
 from gcp_detect.gcp_plugin.pipeline import run_detection
 from gcp_detect.gcp_plugin.synthetic import Shape
@@ -231,7 +232,8 @@ def test_a_side_without_its_quiet_zone_stays_near_cv2s_and_sigma_says_so():
 
 def test_marker_bits_follow_cv2_corner_order():
     """Side k of the fit runs from cv2's corner k: the first data row of bits is next to side 0."""
-    from gcp_detect.gcp_plugin.coded import _inner_runs, marker_bits, render_marker
+    from gcp_detect.gcp_plugin.coded import marker_bits, render_marker
+    from gcp_detect.gcp_plugin.coded_edges import _inner_runs
 
     bits = marker_bits("aruco_4x4_50", 3)
     img = render_marker("aruco_4x4_50", 3, 60, border_modules=0)
