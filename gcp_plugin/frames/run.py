@@ -9,11 +9,12 @@ from typing import Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
-from ..camera import list_frames, perturbation_shifts, place_pose, read_pose, window_radii
+from ..camera import perturbation_shifts, place_pose, window_radii
 from ..coded import dictionary
 from ..decode import frame_grey
 from ..errors import Cancelled, InputError, TemplateError, warning_sink
 from ..executor import task_pool
+from ..frame_tags import list_frames, read_pose
 from ..georef import TransformerCache, crs_label, parse_crs
 from ..kernels import symmetry_order
 from ..match import suppress

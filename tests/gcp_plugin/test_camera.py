@@ -6,18 +6,16 @@ import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic_frames as sf
 from gcp_detect.gcp_plugin.camera import (
-    DIAGONAL_35MM,
     PoseUncertainty,
     camera_rotation,
     make_camera,
-    parse_xmp,
     perturbation_shifts,
     place_pose,
-    read_pose,
     relative_radii,
     window_radii,
 )
 from gcp_detect.gcp_plugin.errors import InputError
+from gcp_detect.gcp_plugin.frame_tags import DIAGONAL_35MM, parse_xmp, read_pose
 from gcp_detect.gcp_plugin.projdata import ensure_proj_data
 
 E, N, U = np.eye(3)

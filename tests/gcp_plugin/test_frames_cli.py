@@ -13,7 +13,8 @@ import gcp_detect.gcp_plugin as engine
 import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic_frames as sf
-from gcp_detect.gcp_plugin.camera import place_pose, read_pose
+from gcp_detect.gcp_plugin.camera import place_pose
+from gcp_detect.gcp_plugin.frame_tags import read_pose
 from gcp_detect.gcp_plugin.projdata import ensure_proj_data
 
 PLUGIN_DIR = Path(engine.__file__).parent.parent

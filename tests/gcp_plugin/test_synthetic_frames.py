@@ -6,7 +6,8 @@ import math
 import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic_frames as sf
-from gcp_detect.gcp_plugin.camera import XMP_HEADER, place_pose, read_pose
+from gcp_detect.gcp_plugin.camera import place_pose
+from gcp_detect.gcp_plugin.frame_tags import XMP_HEADER, read_pose
 from gcp_detect.gcp_plugin.projdata import ensure_proj_data
 
 

@@ -32,7 +32,7 @@ class Block:
 
 def _shadow(path, cx, cy, half=20, offset=3.0, gain=0.55):
     """Darken one side of a line 3 px off the target centre (a shadow edge), keeping EXIF and XMP."""
-    from gcp_detect.gcp_plugin.camera import _xmp_packet
+    from gcp_detect.gcp_plugin.frame_tags import _xmp_packet
     from PIL import Image
 
     with Image.open(path) as img:
