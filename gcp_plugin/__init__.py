@@ -1,8 +1,12 @@
 """GCP Detect engine: finds ground control point targets in georeferenced rasters.
 
-QGIS-free: it needs rasterio, pyproj, OpenCV and numpy only. The QGIS plugin around it lives
+QGIS-free: it needs rasterio, pyproj, OpenCV, numpy, scipy and Pillow only. The QGIS plugin around it lives
 in the ``processing`` package of the plugin folder.
 """
+
+# First of all: projdata imports pyproj under a filter for its "no PROJ data" warning (the engine
+# says that itself, once, when it finds none), before any other module imports pyproj.
+from . import projdata  # noqa: F401, I001
 
 __version__ = "0.1.0"
 

@@ -38,9 +38,11 @@ from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence
 
 import numpy as np
+from scipy.optimize import linear_sum_assignment
 
 from .control import is_control
 from .errors import CrsError, InputError
+from .georef import parse_crs
 from .records import REASONS, REVIEW, VALIDATED, Detection
 from .survey import Survey, SurveyPoint
 
@@ -146,8 +148,6 @@ def _check(match_radius_m, residual_budget_m, ambiguity_ratio, duplicate_radius_
 
 
 def _check_crs(detections: Sequence[Detection], survey: Survey) -> None:
-    from .georef import parse_crs
-
     wanted = parse_crs(survey.crs, "survey CRS")
     seen = {}
     for d in detections:
@@ -219,8 +219,6 @@ def _image(dets: List[Detection], points: Sequence[SurveyPoint], by_name: Dict[s
     pool = [p for p in points if p.name not in claimed]
     assigned: Dict[int, int] = {}
     if placed and pool:
-        from scipy.optimize import linear_sum_assignment
-
         dxy = np.array([d.projected for d in placed])
         pxy = np.array([(p.x, p.y) for p in pool])
         dist = np.hypot(dxy[:, None, 0] - pxy[None, :, 0], dxy[:, None, 1] - pxy[None, :, 1])

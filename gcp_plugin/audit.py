@@ -9,41 +9,31 @@ import os
 from datetime import datetime, timezone
 from typing import Dict, List, Optional
 
+import numpy as np
+import pyproj
+import rasterio
+
+from . import __version__
 from .atomic import atomic_open
 from .errors import VerifyError
 from .io import file_sha256
+from .opencv import cv2
 from .records import VALIDATED
 
 AUDIT_FORMAT = 1
 
 
 def library_versions(extra: Optional[Dict[str, str]] = None) -> Dict[str, Optional[str]]:
-    from . import __version__
-
     versions: Dict[str, Optional[str]] = {"engine": __version__}
+    versions["rasterio"] = rasterio.__version__
+    versions["gdal"] = rasterio.__gdal_version__
+    versions["pyproj"] = pyproj.__version__
+    versions["proj"] = pyproj.proj_version_str
     try:
-        import rasterio
-
-        versions["rasterio"] = rasterio.__version__
-        versions["gdal"] = rasterio.__gdal_version__
-    except ImportError:
-        versions["rasterio"] = versions["gdal"] = None
-    try:
-        import pyproj
-
-        versions["pyproj"] = pyproj.__version__
-        versions["proj"] = pyproj.proj_version_str
-    except ImportError:
-        versions["pyproj"] = versions["proj"] = None
-    try:
-        import cv2
-
         versions["opencv"] = cv2.__version__
-    except ImportError:
+    except ImportError:  # OpenCV is deferred (gcp_plugin.opencv): a Processing run without it still writes its audit
         versions["opencv"] = None
-    import numpy
-
-    versions["numpy"] = numpy.__version__
+    versions["numpy"] = np.__version__
     versions.update(extra or {})
     return versions
 

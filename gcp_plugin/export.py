@@ -7,13 +7,18 @@ top-left corner of the top-left pixel, x to the right, y down.
 import csv
 import os
 import threading
+import warnings
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Callable, Dict, Iterable, Iterator, List, Optional, Sequence
 
+from rasterio.transform import Affine
+
 from .atomic import atomic_open
 from .control import is_control
 from .errors import InputError, OutputError
+from .georef import crs_label, parse_crs
+from .io import raster_info
 from .records import Detection
 
 CSV_FIELDS = (
@@ -187,8 +192,6 @@ def _commit(path: str, text: str) -> None:
 
 
 def _crs(crs):
-    from .georef import parse_crs
-
     return crs if hasattr(crs, "to_wkt") else parse_crs(crs, "export CRS")
 
 
@@ -231,8 +234,6 @@ def odm_crs_header(crs) -> str:
     east_first = bool(c.axis_info) and c.axis_info[0].direction.lower() in ("east", "west")
     if epsg and east_first:
         return f"EPSG:{epsg}"
-    import warnings
-
     with warnings.catch_warnings():  # pyproj warns that a PROJ string may lose information; the writer says so
         warnings.simplefilter("ignore", UserWarning)
         proj = c.to_proj4()
@@ -332,8 +333,6 @@ def write_metashape_reference(path: str, matches: Sequence, crs, accuracy_xy_m: 
     c = _crs(crs)
     geographic = bool(c.is_geographic)
     axy, az = _accuracy(accuracy_xy_m, "accuracy_xy_m"), _accuracy(accuracy_z_m, "accuracy_z_m")
-    from .georef import crs_label
-
     lines = [f"#CRS: {crs_label(c)}" + (f"; heights {height_kind}" if height_kind else ""),
              "#Label,X,Y,Z,X_accuracy,Y_accuracy,Z_accuracy"]
     points = _points(rows)
@@ -471,15 +470,11 @@ def write_qgis_points(path: str, matches: Sequence, crs, source_affine=AUTO) -> 
     if source_affine == AUTO:
         source_affine = None
         if files:
-            from .io import raster_info
-
             info = raster_info(files[0])
             source_affine = info.transform if info.georeferenced else None
     c = _crs(crs)
     geographic = bool(c.is_geographic)
     if source_affine is not None:
-        from rasterio.transform import Affine
-
         to_layer = Affine(*source_affine)
     lines = [f"#CRS: {c.to_wkt()}", QGIS_POINTS_HEADER]
     for m in rows:

@@ -12,8 +12,10 @@ from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
+from pyproj import CRS
 
 from .errors import InputError
+from .georef import parse_crs
 from .records import REASONS, REVIEW, VALIDATED, Detection
 
 # A footprint must be entirely valid data; any masked pixel under the target sends it to review.
@@ -112,8 +114,6 @@ class Aoi:
         return result
 
     def to_crs(self, target_crs, cache) -> "Aoi":
-        from pyproj import CRS
-
         if self.crs_wkt is None:
             return self
         src = CRS.from_wkt(self.crs_wkt)
@@ -160,16 +160,12 @@ def read_aoi(path: str) -> Aoi:
         feats = doc.get("features") if doc.get("type") == "FeatureCollection" else [doc]
         for f in feats or []:
             polygons.extend(_geojson_polygons(f.get("geometry") if f.get("type") == "Feature" else f))
-        from pyproj import CRS
-
         crs_wkt = CRS.from_epsg(4326).to_wkt()
         name = ((doc.get("crs") or {}).get("properties") or {}).get("name")
         if name:
-            from .georef import parse_crs
-
             crs_wkt = parse_crs(name, f"{path}: AOI CRS").to_wkt()
     else:
-        try:
+        try:  # GDAL's Python bindings are optional outside QGIS (not an engine dependency): only non-GeoJSON AOIs need them
             from osgeo import ogr
         except ImportError:
             raise InputError(f"{path}: only GeoJSON AOIs can be read without GDAL's Python bindings") from None

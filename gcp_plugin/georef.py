@@ -5,6 +5,10 @@ from dataclasses import dataclass
 from typing import Dict, Optional, Tuple
 
 import numpy as np
+from pyproj import CRS, Proj, Transformer
+from pyproj.aoi import AreaOfInterest
+from pyproj.database import query_utm_crs_info
+from pyproj.exceptions import CRSError, ProjError
 
 from .errors import CrsError
 from .io import RasterInfo
@@ -14,9 +18,6 @@ from .projdata import ensure_proj_data
 def parse_crs(text: str, what: str = "CRS"):
     """A pyproj CRS from user input ('EPSG:32633', '32633', WKT, PROJ string)."""
     ensure_proj_data()
-    from pyproj import CRS
-    from pyproj.exceptions import CRSError
-
     value = str(text).strip()
     if value.isdigit():
         value = f"EPSG:{value}"
@@ -40,16 +41,11 @@ def _short_label(crs) -> str:
 
 def utm_crs_for(lon: float, lat: float, datum_crs=None):
     """The UTM zone CRS at (lon, lat), in the datum of ``datum_crs`` when PROJ knows one, else WGS 84."""
-    from pyproj import CRS
-
     lon = ((lon + 180.0) % 360.0) - 180.0
     zone = min(60, int(math.floor((lon + 180.0) / 6.0)) + 1)
     north = lat >= 0
     if datum_crs is not None:
         try:
-            from pyproj.aoi import AreaOfInterest
-            from pyproj.database import query_utm_crs_info
-
             # UTM CRS names start with the short name of their geodetic CRS ("ETRS89 / UTM zone 33N"),
             # and pyproj matches datum_name against those names; the datum's long name matches none.
             datum = datum_crs.name
@@ -70,9 +66,6 @@ def _from_database(crs):
 
     A raster's CRS arrives as WKT without an area of use; the gate needs that area.
     """
-    from pyproj import CRS
-    from pyproj.exceptions import CRSError
-
     if crs.area_of_use is not None:
         return crs
     try:
@@ -101,8 +94,6 @@ class TransformerCache:
         self._cache: Dict[Tuple[str, str], object] = {}
 
     def get(self, src, dst):
-        from pyproj import Transformer
-
         key = (src.to_wkt(), dst.to_wkt())
         if key not in self._cache:
             self._cache[key] = Transformer.from_crs(src, dst, always_xy=True)
@@ -117,8 +108,6 @@ SCALE_TOLERANCE = 0.005
 def scale_factor(crs, x: float, y: float) -> Optional[float]:
     """The point scale (projected units per ground metre: the larger of the meridional and the
     parallel scale) of the projected ``crs`` at its coordinates (x, y); None when PROJ cannot say."""
-    from pyproj import Proj
-
     try:
         proj = Proj(crs)
         lon, lat = proj(x, y, inverse=True)
@@ -217,9 +206,6 @@ def build_georef(info: RasterInfo, target_crs: Optional[str], cache: Transformer
     geographic target is refused: markers need metres.
     """
     ensure_proj_data()
-    from pyproj import CRS
-    from pyproj.exceptions import ProjError  # CRSError derives from it
-
     try:
         source = _from_database(CRS.from_wkt(info.crs_wkt))
     except ProjError:

@@ -4,14 +4,20 @@ No function here holds a whole raster: a tile is at most ``chunk_size`` square, 
 that reads pixels opens its own dataset handle, so tiles can be read from several threads.
 """
 
+import hashlib
 import os
 import warnings
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
+import rasterio
+from rasterio.enums import ColorInterp, MaskFlags
+from rasterio.errors import CRSError, NotGeoreferencedWarning, RasterioIOError
+from rasterio.windows import Window
 
 from .errors import InputError
+from .opencv import cv2
 
 
 @dataclass(frozen=True)
@@ -87,15 +93,10 @@ def _gdal_env():
     default handler, straight to the process's stderr, and from worker threads too (GDAL's error
     handlers are per thread). The engine reports such a failure itself, once, naming the file.
     """
-    import rasterio
-
     return rasterio.Env(GDAL_CACHEMAX=GDAL_CACHE_MB)
 
 
 def _open(path: str):
-    import rasterio
-    from rasterio.errors import NotGeoreferencedWarning, RasterioIOError
-
     if not os.path.exists(path):
         raise InputError(f"{path}: file not found")
     if os.path.isdir(path):
@@ -118,8 +119,6 @@ def raster_info(path: str) -> RasterInfo:
 
 
 def _raster_info(path: str) -> RasterInfo:
-    from rasterio.errors import CRSError
-
     with _open(path) as src:
         if src.width < 1 or src.height < 1 or src.count < 1:
             raise InputError(f"{path}: raster has no pixels or no bands")
@@ -157,8 +156,6 @@ def _raster_info(path: str) -> RasterInfo:
 
 def _band_roles(src) -> Tuple[List[int], Optional[int]]:
     """1-based band indexes to turn into grey (R, G, B or one band), and the alpha band if any."""
-    from rasterio.enums import ColorInterp
-
     interp = list(src.colorinterp)
     alpha = next((i + 1 for i, c in enumerate(interp) if c == ColorInterp.alpha), None)
     rgb = [interp.index(c) + 1 for c in (ColorInterp.red, ColorInterp.green, ColorInterp.blue) if c in interp]
@@ -216,8 +213,6 @@ def _to_grey(data: np.ndarray, valid: np.ndarray) -> Tuple[np.ndarray, np.ndarra
 
 def _grey(data: np.ndarray) -> np.ndarray:
     """One float32 grey band from (bands, rows, cols): Rec. 601 luma of the first three, or band 1."""
-    import cv2
-
     if data.shape[0] < 3:
         return np.ascontiguousarray(data[0], dtype=np.float32)
     if data.dtype in (np.uint8, np.uint16, np.float32):  # OpenCV weights them without a float copy
@@ -229,9 +224,6 @@ def _grey(data: np.ndarray) -> np.ndarray:
 def _read_bands(src, tile: Tile, factor: int = 1) -> Tuple[np.ndarray, np.ndarray]:
     """The tile's colour bands (palette expanded) and the mask of pixels valid in every band and
     alpha, decimated by ``factor`` (nearest: an overview of that factor is read as it is)."""
-    from rasterio.enums import ColorInterp, MaskFlags
-    from rasterio.windows import Window
-
     window = Window(tile.col, tile.row, tile.width, tile.height)
     shape = None
     if factor > 1:
@@ -261,8 +253,6 @@ def _read_bands(src, tile: Tile, factor: int = 1) -> Tuple[np.ndarray, np.ndarra
 
 
 def file_sha256(path: str, block: int = 1 << 20) -> str:
-    import hashlib
-
     h = hashlib.sha256()
     with open(path, "rb") as fh:
         for chunk in iter(lambda: fh.read(block), b""):

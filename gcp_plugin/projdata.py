@@ -7,10 +7,15 @@ pyproj which one it uses, and records that choice in the audit.
 
 import os
 import sys
+import warnings
 from pathlib import Path
 from typing import Iterable, Optional
 
 from .errors import CrsError
+
+with warnings.catch_warnings():  # the engine says itself, once, when it finds no PROJ data (ensure_proj_data)
+    warnings.filterwarnings("ignore", message="Valid PROJ data directory not found")
+    import pyproj.datadir
 
 _chosen: Optional[str] = None
 
@@ -22,8 +27,6 @@ def _candidates() -> Iterable[Path]:
             for part in value.split(os.pathsep):
                 yield Path(part)
     try:
-        import pyproj.datadir
-
         current = pyproj.datadir.get_data_dir()
         for part in current.split(os.pathsep):
             yield Path(part)
@@ -47,12 +50,6 @@ def ensure_proj_data() -> str:
     global _chosen
     if _chosen is not None:
         return _chosen
-    import warnings
-
-    with warnings.catch_warnings():  # the engine says itself, once, when it finds no PROJ data
-        warnings.filterwarnings("ignore", message="Valid PROJ data directory not found")
-        import pyproj.datadir
-
     searched = []
     for path in _candidates():
         searched.append(str(path))

@@ -27,9 +27,14 @@ import re
 from typing import Dict, List, Optional, Sequence
 
 import numpy as np
+from pyproj import CRS
+from rasterio.transform import Affine
 
 from .atomic import atomic_open
 from .errors import GcpError, OutputError
+from .georef import TransformerCache, parse_crs
+from .io import Tile, raster_info, read_tile
+from .opencv import cv2
 
 NSSDA_HORIZONTAL_95 = 1.7308
 NSSDA_MIN_RATIO = 0.6
@@ -133,10 +138,6 @@ def render_chip(match, size_px: int = 48, zoom: int = 4, cache=None) -> Optional
     Circle (green) on the surveyed point when the raster is georeferenced, and on top a
     crosshair (red) on the detected centre. Only that window is read. None when the raster cannot be read.
     """
-    import cv2
-
-    from .io import Tile, raster_info, read_tile
-
     d = match.detection
     try:
         info = raster_info(d.file)
@@ -171,15 +172,9 @@ def _survey_pixel(match, info, cache):
     """The surveyed point in the raster's pixel coordinates, or None without georeference."""
     if not info.georeferenced or match.detection.projected is None or match.detection.target_crs is None:
         return None
-    from pyproj import CRS
-
-    from .georef import TransformerCache, parse_crs
-
     target = parse_crs(match.detection.target_crs, "target CRS")
     source = CRS.from_wkt(info.crs_wkt)
     tr = (cache or TransformerCache()).get(target, source)
-    from rasterio.transform import Affine
-
     return ~Affine(*info.transform) * tr.transform(match.point.x, match.point.y)
 
 
@@ -188,8 +183,6 @@ def render_residual_plot(matches: Sequence, size: int = 640) -> np.ndarray:
 
     Vectors are exaggerated so that the longest is a tenth of the plot; the factor is printed.
     """
-    import cv2
-
     img = np.full((size, size, 3), 255, dtype=np.uint8)
     used = [m for m in matches if m.residual_m is not None]
     margin = 60
@@ -222,8 +215,6 @@ def render_residual_plot(matches: Sequence, size: int = 640) -> np.ndarray:
 
 
 def _write_png(path: str, img: np.ndarray) -> None:
-    import cv2
-
     ok, buf = cv2.imencode(".png", img)
     if not ok:
         raise OutputError(f"{path}: the figure could not be encoded as PNG")

@@ -9,7 +9,7 @@ What travels: the job function by reference (its module path, e.g.
 search plan, the parameters), never pixels. So every worker must import the engine under the
 name this process uses, and must read the rasters under the same paths (a shared mount). Both are
 checked when connecting, the first on every worker (with the engine's version, a digest of its
-sources and the modules the jobs import lazily), and fail with one line naming the scheduler; a worker that fails later turns
+sources and the libraries the jobs import), and fail with one line naming the scheduler; a worker that fails later turns
 into one :class:`GcpError` as well. Arguments larger than ``SCATTER_BYTES`` once pickled (the
 search plan with its template banks) are sent to every worker once, not with each job.
 
@@ -25,7 +25,10 @@ Dask's ``distributed.comm.timeouts.connect`` (30 s by default; environment varia
 """
 
 import concurrent.futures as cf
+import hashlib
+import importlib
 import logging
+import os
 import pickle
 import threading
 from contextlib import contextmanager
@@ -36,7 +39,8 @@ from .io import first_line
 
 ENGINE = __package__  # "gcp_plugin", or "gcp_detect.gcp_plugin" inside the QGIS plugin
 SCATTER_BYTES = 8 * 1024  # a search plan is 10 KB per template and scale; a tile or the parameters far less
-# Imported lazily by the jobs (inside functions), so a worker without them would fail only mid-run.
+# What the jobs import besides the engine; OpenCV only on first use (gcp_plugin.opencv), so a worker
+# without it would fail only mid-run: each is imported on every worker when connecting.
 WORKER_MODULES = ("numpy", "cv2", "rasterio", "pyproj")
 INSTALL = 'pip install "dask[distributed]"'
 
@@ -52,6 +56,7 @@ def _install_advice() -> str:
 
 
 def _connect_timeout() -> float:
+    # Dask is optional: imported only when a scheduler is used (dask_executor says how to install it)
     import dask.config
     from dask.utils import parse_timedelta
 
@@ -76,10 +81,6 @@ def _probe_function():
     worker that cannot import the engine, to say so. It also runs here, for the reference answer."""
 
     def probe(engine: str, modules: Tuple[str, ...]) -> Dict[str, Optional[str]]:
-        import hashlib
-        import importlib
-        import os
-
         out: Dict[str, Optional[str]] = {"error": None, "version": None, "sources": None}
         for name in (engine, *modules):
             try:
@@ -213,6 +214,7 @@ class ClusterExecutor(cf.Executor):
         if pending and (cancel_futures or not wait):
             self._client.cancel(pending)
         elif pending:
+            # Dask is optional: imported only when a scheduler is used (dask_executor says how to install it)
             from distributed import wait as dask_wait
 
             dask_wait(pending)
@@ -234,6 +236,7 @@ def _env_name(key: str) -> str:
 def _missing_tls_settings() -> List[str]:
     """The TLS settings a client of a tls:// scheduler needs that Dask's configuration lacks (the
     client key may be inside the certificate file, so it is not required)."""
+    # Dask is optional: imported only when a scheduler is used (dask_executor says how to install it)
     import dask.config
 
     return [k for k in TLS_SETTINGS if not dask.config.get(k, None)]
@@ -243,7 +246,7 @@ def _missing_tls_settings() -> List[str]:
 def dask_executor(address: str) -> Iterator[cf.Executor]:
     """An Executor whose jobs run on the workers of the Dask scheduler at ``address``."""
     address = str(address).strip()
-    try:
+    try:  # Dask is optional: imported here, when a scheduler is asked for, to say how to install it when missing
         from distributed import Client
     except ImportError:
         raise InputError(f"scheduler {address}: the Dask backend needs dask.distributed, which is not installed "

@@ -26,6 +26,7 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 
 from .kernels import disc_kernel, symmetry_order
+from .opencv import cv2
 from .refine import symmetric_centre
 from .targets import BUILTIN_TARGETS, Template, render_target
 
@@ -68,8 +69,6 @@ class Support:
 
 
 def _gradient(image: np.ndarray) -> np.ndarray:
-    import cv2
-
     smooth = cv2.GaussianBlur(image, (0, 0), 1.0)
     gx = cv2.Sobel(smooth, cv2.CV_32F, 1, 0, ksize=3)
     gy = cv2.Sobel(smooth, cv2.CV_32F, 0, 1, ksize=3)
@@ -77,8 +76,6 @@ def _gradient(image: np.ndarray) -> np.ndarray:
 
 
 def _sample(img: np.ndarray, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
-    import cv2
-
     # continuous (pixel centres at +0.5) to OpenCV's index coordinates
     mx = (xs - 0.5).astype(np.float32).reshape(1, -1)
     my = (ys - 0.5).astype(np.float32).reshape(1, -1)
@@ -200,8 +197,6 @@ def _ground_beyond(image, grad, cx: float, cy: float, half: float, heading: Opti
     turned = image[::-1, ::-1]
     ox, oy = 2.0 * cx - w, 2.0 * cy - h  # the half turn about (cx, cy) maps pixel (x, y) to (x - ox... )
     shift = np.float32([[1, 0, ox], [0, 1, oy]])
-    import cv2
-
     mirror = cv2.warpAffine(np.ascontiguousarray(turned), shift, (w, h), flags=cv2.INTER_LINEAR,
                             borderMode=cv2.BORDER_REFLECT)
     a, b = image[beyond].astype(np.float64), mirror[beyond].astype(np.float64)
@@ -223,8 +218,6 @@ RECOGNITION_PX = 48  # the comparison runs on the support shrunk to this many pi
 
 def _model_cut(kind: str, side: float, size: int) -> np.ndarray:
     """The built-in ``kind`` drawn with side ``side`` px, cut to a ``size`` px square about its centre."""
-    import cv2
-
     full = int(math.ceil(max(side, size))) + 4
     scale = side / full
     model = render_target(kind, full)
@@ -244,8 +237,6 @@ def _kind_order(kind: str) -> int:
 def _recognise(image: np.ndarray, cx: float, cy: float, half: float, heading: Optional[float], inside: bool):
     """(kind, side, angle, ncc) of the best built-in kind over the support's disc; kind None below
     MIN_KIND_NCC."""
-    import cv2
-
     size = max(8, int(round(2 * half)))
     patch = cv2.getRectSubPix(np.ascontiguousarray(image, dtype=np.float32), (size, size), (cx - 0.5, cy - 0.5))
     m = min(size, RECOGNITION_PX)
@@ -293,8 +284,6 @@ def find_support(image: np.ndarray) -> Support:
 def prepare_template(template: Template) -> Tuple[Template, dict]:
     """The template reduced to its target's support (or the built-in model it shows), and the audit
     note that says what was done. Built-in and metric templates are returned as they are."""
-    import cv2
-
     if template.size_m is not None or template.name in BUILTIN_TARGETS and _is_render(template):
         return template, {"name": template.name, "support": "built-in model"}
     sup = find_support(template.image)

@@ -48,7 +48,11 @@ import re
 from dataclasses import dataclass, replace
 from typing import Dict, Iterable, List, Optional, Tuple
 
+from pyproj.exceptions import ProjError
+
 from .errors import CrsError, InputError, SurveyError
+from .georef import TransformerCache, crs_label, parse_crs
+from .projdata import ensure_proj_data
 
 HEIGHT_KINDS = ("ellipsoidal", "orthometric")
 
@@ -269,8 +273,6 @@ def read_survey(path: str, crs: Optional[str] = None, heights: Optional[str] = N
     declare mixed units, a row that does not parse, and duplicate point names;
     :class:`CrsError` for an unknown ``crs`` and :class:`InputError` for a bad ``heights``.
     """
-    from .georef import crs_label, parse_crs
-
     path = str(path)
     if heights is not None and heights not in HEIGHT_KINDS:
         raise InputError(f"heights must be one of {', '.join(HEIGHT_KINDS)} (or not given), got '{heights}'")
@@ -402,8 +404,6 @@ def survey_from_points(
     lon/lat out of range, and a survey without points; :class:`CrsError` for a bad ``crs`` and
     :class:`InputError` for a bad ``heights``.
     """
-    from .georef import crs_label, parse_crs
-
     if heights is not None and heights not in HEIGHT_KINDS:
         raise InputError(f"heights must be one of {', '.join(HEIGHT_KINDS)} (or not given), got '{heights}'")
     if not crs:
@@ -443,16 +443,11 @@ def survey_to_crs(survey: Survey, target_crs, cache=None) -> Survey:
     :class:`georef.TransformerCache`, shared with the run) when given. Heights are carried
     unchanged. A point that does not transform raises :class:`SurveyError` naming it.
     """
-    from .georef import TransformerCache, crs_label, parse_crs
-    from .projdata import ensure_proj_data
-
     ensure_proj_data()
     src = parse_crs(survey.crs, f"{survey.path}: survey CRS")
     dst = target_crs if hasattr(target_crs, "to_wkt") else parse_crs(target_crs, "target CRS")
     if src == dst:
         return replace(survey, crs=crs_label(dst), geographic=bool(dst.is_geographic))
-    from pyproj.exceptions import ProjError
-
     try:
         tr = (cache or TransformerCache()).get(src, dst)
         xs, ys = tr.transform([p.x for p in survey.points], [p.y for p in survey.points])

@@ -18,7 +18,11 @@ from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+from PIL import Image
+from PIL.TiffImagePlugin import IFDRational
+from pyproj import CRS, Geod, Transformer
 
+from .opencv import cv2
 from .synthetic_shapes import Shape, shape_value
 
 XMP_HEADER = b"http://ns.adobe.com/xap/1.0/\x00"
@@ -168,8 +172,6 @@ def look_vectors(yaw_grid_deg: float, pitch_deg: float, roll_deg: float):
 
 def grid_yaw(crs: str, x: float, y: float, true_yaw_deg: float) -> float:
     """True heading -> grid azimuth at (x, y): through a point 100 m north along the geodesic."""
-    from pyproj import CRS, Geod, Transformer
-
     to_geo = Transformer.from_crs(CRS.from_user_input(crs), CRS.from_epsg(4326), always_xy=True)
     to_map = Transformer.from_crs(CRS.from_epsg(4326), CRS.from_user_input(crs), always_xy=True)
     lon, lat = to_geo.transform(x, y)
@@ -238,8 +240,6 @@ def ground_value(scene: Scene, x: np.ndarray, y: np.ndarray, shapes: bool = True
 def render(scene: Scene, pose: TruePose, supersample: int = 2, target_supersample: int = 8, blur_sigma: float = 0.6,
            noise_sigma: float = 2.0) -> np.ndarray:
     """The frame as a float grey image (rows, cols), 0-255, before JPEG."""
-    import cv2
-
     yaw = grid_yaw(scene.crs, pose.x, pose.y, pose.yaw_deg)
     right, down, forward = look_vectors(yaw, pose.pitch_deg, pose.roll_deg)
     centre = np.array([pose.x, pose.y, pose.z])
@@ -304,8 +304,6 @@ def truth(scene: Scene, pose: TruePose, margin_m: float = 0.6) -> Dict[str, Tupl
 # ---------------------------------------------------------------------------------- tags, files
 
 def _rational(value: float, denominator: int = 10000):
-    from PIL.TiffImagePlugin import IFDRational
-
     return IFDRational(int(round(value * denominator)), denominator)
 
 
@@ -367,9 +365,6 @@ class TagOptions:
 def write_frame(path: str, scene: Scene, pose: TruePose, error: PoseError = PoseError(),
                 tags: TagOptions = TagOptions(), quality: int = 92, colour: bool = True, **render_kw) -> Frame:
     """Render ``pose`` and write it to ``path`` (.jpg or .tif) with the tags of the *written* pose."""
-    from PIL import Image
-    from pyproj import CRS, Transformer
-
     grey = render(scene, pose, **render_kw)
     if colour:
         tint = np.clip((grey - 120.0) / 100.0, -1, 1)

@@ -126,7 +126,7 @@ def test_chip_marks_the_detection_and_the_surveyed_point(scene):
 
 
 def test_chip_reads_only_a_small_window(scene, monkeypatch):
-    from gcp_detect.gcp_plugin import io
+    from gcp_detect.gcp_plugin import io, report
 
     seen = []
     real = io.read_tile
@@ -135,7 +135,7 @@ def test_chip_reads_only_a_small_window(scene, monkeypatch):
         seen.append(tile)
         return real(path, tile)
 
-    monkeypatch.setattr(io, "read_tile", spy)
+    monkeypatch.setattr(report, "read_tile", spy)  # the name report.py imported
     assoc = _scene_association(scene)
     edge = assoc.matches[1]
     edge.detection.pixel = (195.0, 158.0)  # near the corner: the chip is padded, not shifted
