@@ -4,8 +4,18 @@ Processing provider and adds the review panel (toolbar button, Plugins menu entr
 
 import os
 
-from qgis.core import QgsApplication, QgsSettings
-from qgis.PyQt.QtCore import QCoreApplication, QLocale, QTranslator
+from qgis.core import QgsApplication, QgsProject, QgsSettings
+from qgis.PyQt.QtCore import QCoreApplication, QLocale, Qt, QTranslator
+from qgis.PyQt.QtGui import QIcon
+
+from .processing.base import tr
+from .processing.provider import GcpProvider
+from .review.session import why_not_reviewable
+
+try:
+    from qgis.PyQt.QtGui import QAction  # Qt6
+except ImportError:
+    from qgis.PyQt.QtWidgets import QAction  # Qt5
 
 I18N = os.path.join(os.path.dirname(__file__), "i18n")
 ICONS = os.path.join(os.path.dirname(__file__), "resources", "icons")
@@ -43,8 +53,6 @@ class GcpDetectPlugin:
                 self.translator = translator
 
     def initProcessing(self):  # noqa: N802 (QGIS's name)
-        from .processing.provider import GcpProvider
-
         if self.provider is None:
             self.provider = GcpProvider()
             QgsApplication.processingRegistry().addProvider(self.provider)
@@ -53,15 +61,6 @@ class GcpDetectPlugin:
         self.initProcessing()
         if self.iface is None:
             return
-        from qgis.PyQt.QtGui import QIcon
-
-        try:
-            from qgis.PyQt.QtGui import QAction  # Qt6
-        except ImportError:
-            from qgis.PyQt.QtWidgets import QAction  # Qt5
-
-        from .processing.base import tr
-
         self.review_action = QAction(QIcon(os.path.join(ICONS, "review_panel.svg")), tr("Review GCP markers"),
                                      self.iface.mainWindow())
         self.review_action.setObjectName("GcpDetectReview")
@@ -73,11 +72,9 @@ class GcpDetectPlugin:
     def open_review(self, layer_id=None, fid=None):
         """Show the review panel, on layer ``layer_id`` (default: the active layer, if it is a marker
         layer) at feature ``fid``; the REVIEW layer's actions call this."""
-        from qgis.core import QgsProject
-        from qgis.PyQt.QtCore import Qt
-
+        # The panel's widgets (qgis.gui) load when the desktop first opens it: qgis_process and a desktop
+        # that never reviews load this plugin for its Processing provider alone.
         from .review.panel import ReviewDock
-        from .review.session import why_not_reviewable
 
         if self.dock is None:
             self.dock = ReviewDock(self.iface, self.iface.mainWindow())
@@ -101,8 +98,6 @@ class GcpDetectPlugin:
             self.dock.deleteLater()
             self.dock = None
         if self.review_action is not None:
-            from .processing.base import tr
-
             self.iface.removeToolBarIcon(self.review_action)
             self.iface.removePluginMenu(tr("&GCP Detect"), self.review_action)
             self.review_action.deleteLater()

@@ -23,6 +23,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 OUT = os.environ.get("GCP_STYLES_OUT") or os.path.join(ROOT, "resources", "styles")  # GCP_STYLES_OUT: the tests
 sys.path.insert(0, os.path.join(ROOT, "build", "pkgroot"))  # the plugin as the package gcp_detect (make styles)
 
+from gcp_detect.processing.features import FIELD_SPECS, FIELD_TYPES, FRAME_FIELDS, MISSING_FRAME_FIELDS  # noqa: E402
+from gcp_detect.review.reasons import reason_texts  # noqa: E402
 from qgis.core import (  # noqa: E402
     QgsAction,
     QgsApplication,
@@ -120,8 +122,6 @@ TABLE_WIDTHS = {"note": 200, "reason": 240, "reasons": 240, "file": 200, "image"
 
 
 def _type(kind):
-    from gcp_detect.processing.features import FIELD_TYPES
-
     return FIELD_TYPES[kind]
 
 
@@ -158,8 +158,6 @@ def _look(layer, colour, label_expr, shape="circle", cross_hair=True):
 
 
 def _form(layer, groups, editable, widgets, reasons=True):
-    from gcp_detect.review.reasons import reason_texts
-
     for i in range(layer.fields().count()):  # first: an alias set later drops the editor widgets
         if layer.fields().at(i).name() in ALIASES:
             layer.setFieldAlias(i, ALIASES[layer.fields().at(i).name()])
@@ -255,8 +253,6 @@ def marker_style(name, specs, colour, label, groups, editable, tip, widgets=()):
 def main() -> None:
     app = QgsApplication([], False)
     app.initQgis()
-    from gcp_detect.processing.features import FIELD_SPECS, FRAME_FIELDS, MISSING_FRAME_FIELDS
-
     ortho = [(n, k) for n, k, _ in FIELD_SPECS]
     marker_style("validated", ortho, "#1a9641", "coalesce(\"gcp_name\", format_number(\"score\", 3))", ORTHO_GROUPS,
                  ORTHO_EDITABLE, ORTHO_TIP)
