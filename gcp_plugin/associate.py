@@ -43,6 +43,7 @@ from scipy.optimize import linear_sum_assignment
 from .control import is_control
 from .errors import CrsError, InputError
 from .georef import parse_crs
+from .params import ControlParams
 from .records import REASONS, REVIEW, VALIDATED, Detection
 from .survey import Survey, SurveyPoint
 
@@ -137,10 +138,10 @@ def _codes(d: Detection) -> List[str]:
 
 
 def _check(match_radius_m, residual_budget_m, ambiguity_ratio, duplicate_radius_m) -> None:
-    if not match_radius_m > 0:
-        raise InputError(f"match_radius_m must be above 0, got {match_radius_m}")
-    if not residual_budget_m > 0:
-        raise InputError(f"residual_budget_m must be above 0, got {residual_budget_m}")
+    for name, value in (("match_radius_m", match_radius_m), ("residual_budget_m", residual_budget_m)):
+        lowest = ControlParams.LIMITS[name][0]
+        if not value > lowest:
+            raise InputError(f"{name} must be above {lowest:g}, got {value}")
     if not ambiguity_ratio >= 1:
         raise InputError(f"ambiguity_ratio must be at least 1, got {ambiguity_ratio}")
     if not duplicate_radius_m >= 0:

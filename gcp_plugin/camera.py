@@ -13,8 +13,8 @@ Conventions
 """
 
 import math
-from dataclasses import dataclass, replace
-from typing import Optional, Sequence, Tuple
+from dataclasses import dataclass, fields, replace
+from typing import ClassVar, Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -38,13 +38,21 @@ class PoseUncertainty:
     fallback_yaw_deg: float = 15.0
     fallback_tilt_deg: float = 10.0
 
+    # What check() holds each value to, bounds included (None: no upper bound); the Processing
+    # parameters take their minValue/maxValue from here.
+    LIMITS: ClassVar[Dict[str, Tuple[float, Optional[float]]]] = {
+        "horizontal_m": (0.0, 1000.0), "vertical_m": (0.0, 1000.0), "yaw_deg": (0.0, None), "tilt_deg": (0.0, None),
+        "focal_pct": (0.0, None), "fallback_yaw_deg": (0.0, None), "fallback_tilt_deg": (0.0, None),
+    }
+
     def check(self) -> None:
-        for name in self.__dataclass_fields__:
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
-                raise InputError(f"pose uncertainty {name} must be a number of at least 0, got {value}")
-        if self.vertical_m > 1000 or self.horizontal_m > 1000:
-            raise InputError("pose uncertainties above 1000 m cannot be searched; check the units")
+        for name in (f.name for f in fields(self)):
+            value, lowest = getattr(self, name), self.LIMITS[name][0]
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= lowest):
+                raise InputError(f"pose uncertainty {name} must be a number of at least {lowest:g}, got {value}")
+        if any(getattr(self, name) > self.LIMITS[name][1] for name in ("vertical_m", "horizontal_m")):
+            raise InputError(f"pose uncertainties above {self.LIMITS['horizontal_m'][1]:g} m cannot be searched; "
+                             f"check the units")
 
     def for_pose(self, pose: "FramePose") -> "PoseUncertainty":
         """The uncertainty that applies to ``pose`` (the fallbacks when its attitude is a heading only)."""

@@ -1,13 +1,20 @@
 """The parameters of a run, one source for their defaults: how to search (:class:`DetectParams`,
 with :func:`parse_scales` for its SCALES text) and how detections become control
-(:class:`ControlParams`). The CLI and the Processing algorithms read their defaults from here."""
+(:class:`ControlParams`). The CLI and the Processing algorithms read their defaults from here, and
+the Processing parameters their bounds (``LIMITS``, what ``check`` holds the values to)."""
 
 import math
 from dataclasses import asdict, dataclass
-from typing import Dict, Optional, Tuple
+from typing import ClassVar, Dict, Optional, Tuple
 
 from .errors import InputError
 from .kernels import SCALE_RATIO
+
+Bounds = Tuple[float, Optional[float]]  # (lowest, highest) a value may be; None: no upper bound
+
+
+def _n(value: float) -> str:
+    return f"{value:g}"
 
 
 @dataclass
@@ -26,21 +33,39 @@ class DetectParams:
     id_mapping: Optional[Dict[int, str]] = None
     scheduler: Optional[str] = None  # a Dask scheduler address: tiles run on its workers (executor.task_pool)
 
+    # What check() holds each value to, bounds included (overlap also below chunk_size; scales: every
+    # scale). The Processing parameters take their minValue/maxValue from here.
+    LIMITS: ClassVar[Dict[str, Bounds]] = {
+        "chunk_size": (64, 65536),
+        "overlap": (0, None),
+        "max_workers": (1, None),
+        "min_threshold": (0.0, 1.0),
+        "k_sigma": (0.0, 10.0),
+        "scales": (0.05, 8.0),
+        "max_candidates_per_tile": (1, None),
+    }
+
     def check(self) -> None:
-        if not 64 <= self.chunk_size <= 65536:
-            raise InputError(f"chunk_size must be between 64 and 65536 px, got {self.chunk_size}")
-        if self.overlap is not None and not 0 <= self.overlap < self.chunk_size:
-            raise InputError(f"overlap must be at least 0 and below chunk_size ({self.chunk_size}), got {self.overlap}")
-        if self.max_workers < 1:
-            raise InputError(f"max_workers must be at least 1, got {self.max_workers}")
-        if not 0.0 <= self.min_threshold <= 1.0:
-            raise InputError(f"min_threshold must be between 0 and 1, got {self.min_threshold}")
-        if not 0.0 <= self.k_sigma <= 10.0:
-            raise InputError(f"k_sigma must be between 0 and 10, got {self.k_sigma}")
-        if not self.scales or any(not (0.05 <= s <= 8.0) for s in self.scales):
-            raise InputError(f"scales must be between 0.05 and 8, got {list(self.scales)}")
-        if self.max_candidates_per_tile < 1:
-            raise InputError("max_candidates_per_tile must be at least 1")
+        lim = self.LIMITS
+        lo, hi = lim["chunk_size"]
+        if not lo <= self.chunk_size <= hi:
+            raise InputError(f"chunk_size must be between {_n(lo)} and {_n(hi)} px, got {self.chunk_size}")
+        lo = lim["overlap"][0]
+        if self.overlap is not None and not lo <= self.overlap < self.chunk_size:
+            raise InputError(f"overlap must be at least {_n(lo)} and below chunk_size ({self.chunk_size}), got {self.overlap}")
+        lo = lim["max_workers"][0]
+        if self.max_workers < lo:
+            raise InputError(f"max_workers must be at least {_n(lo)}, got {self.max_workers}")
+        for name in ("min_threshold", "k_sigma"):
+            (lo, hi), value = lim[name], getattr(self, name)
+            if not lo <= value <= hi:
+                raise InputError(f"{name} must be between {_n(lo)} and {_n(hi)}, got {value}")
+        lo, hi = lim["scales"]
+        if not self.scales or any(not (lo <= s <= hi) for s in self.scales):
+            raise InputError(f"scales must be between {_n(lo)} and {_n(hi)}, got {list(self.scales)}")
+        lo = lim["max_candidates_per_tile"][0]
+        if self.max_candidates_per_tile < lo:
+            raise InputError(f"max_candidates_per_tile must be at least {_n(lo)}")
 
     def to_dict(self) -> dict:
         d = asdict(self)
@@ -84,6 +109,10 @@ class ControlParams:
     match_radius_m: float = 1.0
     residual_budget_m: float = 0.05
     survey: Optional[object] = None  # survey.Survey, in its own CRS
+
+    # The association's gates must be above these (associate.associate checks them); the Processing
+    # parameters take their minValue from here.
+    LIMITS: ClassVar[Dict[str, Bounds]] = {"match_radius_m": (0.0, None), "residual_budget_m": (0.0, None)}
 
     def to_dict(self) -> dict:
         """The parameters for the audit: a ready survey is recorded by its source, CRS and height kind."""

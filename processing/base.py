@@ -160,6 +160,13 @@ def raster_path(layer) -> str:
     return path
 
 
+def engine_bounds(limits, name: str) -> dict:
+    """``minValue`` (and ``maxValue`` where there is one) of a number parameter: the range the engine's
+    check holds the value to, from its dataclass's ``LIMITS`` (e.g. ``DetectParams.LIMITS``)."""
+    lowest, highest = limits[name]
+    return {"minValue": lowest} if highest is None else {"minValue": lowest, "maxValue": highest}
+
+
 def enum_parameter(name, description, options, default=None, allow_multiple=False, optional=False):
     """An enum parameter whose values are the option strings themselves (``TARGET_TYPE=cross``), as
     qgis_process, scripts and saved models give them: inserting an option renumbers nothing. The options

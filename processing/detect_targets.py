@@ -33,6 +33,7 @@ from .base import (
     SOURCE_RASTER,
     WKB_POINT,
     GcpAlgorithm,
+    engine_bounds,
     engine_errors,
     make_folders,
     make_sink_folders,
@@ -100,12 +101,12 @@ class DetectTargetsAlgorithm(DetectionParameters, GcpAlgorithm):
         )
         self.add(
             QgsProcessingParameterNumber(self.CHUNK_SIZE, self.tr("Tile size (px)"), NUMBER_INTEGER,
-                                         defaults.chunk_size, minValue=64, maxValue=65536),
+                                         defaults.chunk_size, **engine_bounds(DetectParams.LIMITS, "chunk_size")),
             "Side of the square tiles read at once. Peak memory grows with its square.", True,
         )
         self.add(
             QgsProcessingParameterNumber(self.OVERLAP, self.tr("Tile overlap (px)"), NUMBER_INTEGER,
-                                         defaults.overlap, optional=True, minValue=0),
+                                         defaults.overlap, optional=True, **engine_bounds(DetectParams.LIMITS, "overlap")),
             "Overlap between neighbouring tiles, so no target is cut at a seam. Empty: what the largest "
             "template footprint needs with its verification window (at least 64 px; 256 px for coded "
             "targets). A value that is too small is refused.", True,

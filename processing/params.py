@@ -46,6 +46,7 @@ from .base import (
     NUMBER_INTEGER,
     SOURCE_POINT,
     crs_text,
+    engine_bounds,
     engine_errors,
     enum_parameter,
     marker_layer,
@@ -57,6 +58,8 @@ from .features import guess_name_field, survey_from_source
 # Enum values are the option strings (TARGET_TYPE=cross). The index order released in 0.1.0 is kept in
 # the LEGACY_* tuples only, so that an index from an old script or model still means what it meant.
 TARGET_TYPES = list(BUILTIN_TARGETS) + list(CODED_TYPES)
+# The dialog's cap on parallel tiles or frames; the engine takes any count (task_pool caps it at the cores).
+MAX_WORKERS_UI = 64
 DEFAULT_TARGET_TYPE = "checkerboard"
 LEGACY_TARGET_TYPES = ("checkerboard", "checkerboard_border", "cross_square", "cross", "ring", "aruco_4x4_50",
                        "aruco_4x4_100", "aruco_5x5_100", "aruco_6x6_250", "aruco_original", "apriltag_36h11")
@@ -207,15 +210,17 @@ class MatchingParameters:
 
     def add_matching_parameters(self):
         self.add(QgsProcessingParameterNumber(self.MIN_THRESHOLD, self.tr("Minimum correlation"), NUMBER_DOUBLE,
-                                              self.ENGINE_DEFAULTS.min_threshold, minValue=0.0, maxValue=1.0),
+                                              self.ENGINE_DEFAULTS.min_threshold,
+                                              **engine_bounds(DetectParams.LIMITS, "min_threshold")),
                  self.MIN_THRESHOLD_HELP, True)
         self.add(QgsProcessingParameterNumber(self.K_SIGMA, self.tr("Adaptive cut-off k (sigma)"), NUMBER_DOUBLE,
-                                              self.ENGINE_DEFAULTS.k_sigma, minValue=0.0, maxValue=10.0),
+                                              self.ENGINE_DEFAULTS.k_sigma, **engine_bounds(DetectParams.LIMITS, "k_sigma")),
                  self.K_SIGMA_HELP, True)
 
     def add_worker_parameters(self):
         self.add(QgsProcessingParameterNumber(self.MAX_WORKERS, self.tr(self.MAX_WORKERS_LABEL), NUMBER_INTEGER,
-                                              self.ENGINE_DEFAULTS.max_workers, minValue=1, maxValue=64),
+                                              self.ENGINE_DEFAULTS.max_workers,
+                                              minValue=DetectParams.LIMITS["max_workers"][0], maxValue=MAX_WORKERS_UI),
                  self.MAX_WORKERS_HELP, True)
         self.add(QgsProcessingParameterString(self.SCHEDULER, self.tr("Dask scheduler"), "", optional=True),
                  self.SCHEDULER_HELP, True)
@@ -277,11 +282,13 @@ class SurveyParameters:
                  self.HEIGHTS_HELP)
         if gates:
             self.add(QgsProcessingParameterNumber(self.MATCH_RADIUS_M, self.tr("Match radius (m)"), NUMBER_DOUBLE,
-                                                  self.CONTROL_DEFAULTS.match_radius_m, minValue=0.0),
+                                                  self.CONTROL_DEFAULTS.match_radius_m,
+                                                  **engine_bounds(ControlParams.LIMITS, "match_radius_m")),
                      self.MATCH_RADIUS_M_HELP, True)
             self.add(QgsProcessingParameterNumber(self.RESIDUAL_BUDGET_M, self.tr("Residual budget (m)"),
                                                   NUMBER_DOUBLE, self.CONTROL_DEFAULTS.residual_budget_m,
-                                                  minValue=0.0), self.RESIDUAL_BUDGET_M_HELP, True)
+                                                  **engine_bounds(ControlParams.LIMITS, "residual_budget_m")),
+                     self.RESIDUAL_BUDGET_M_HELP, True)
         self.add(QgsProcessingParameterFeatureSource(self.GCPS_LAYER, self.tr("Surveyed GCPs (point layer)"),
                                                      [SOURCE_POINT], optional=True), self.GCPS_LAYER_HELP)
         self.add(QgsProcessingParameterField(self.GCPS_NAME_FIELD, self.tr("GCP name field"), self.DEFAULT_NAME_FIELD,

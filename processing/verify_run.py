@@ -10,7 +10,7 @@ from qgis.core import (
 from ..gcp_plugin.audit import verify_run
 from ..gcp_plugin.errors import VerifyError
 from ..gcp_plugin.params import ControlParams
-from .base import FILE_BEHAVIOR_FILE, NUMBER_DOUBLE, GcpAlgorithm
+from .base import FILE_BEHAVIOR_FILE, NUMBER_DOUBLE, GcpAlgorithm, engine_bounds
 
 
 class VerifyRunAlgorithm(GcpAlgorithm):
@@ -33,7 +33,8 @@ class VerifyRunAlgorithm(GcpAlgorithm):
         )
         self.add(
             QgsProcessingParameterNumber("MAX_RESIDUAL_M", self.tr("Residual budget (m)"), NUMBER_DOUBLE,
-                                         ControlParams().residual_budget_m, minValue=0.0),
+                                         ControlParams().residual_budget_m,
+                                         **engine_bounds(ControlParams.LIMITS, "residual_budget_m")),
             "Largest residual, in metres, an exported marker may have. Unknown residuals (no survey) pass.",
         )
         self.addOutput(QgsProcessingOutputString("SUMMARY", self.tr("Summary")))

@@ -97,6 +97,87 @@ def test_every_default_is_the_engines(gcp_provider, dataclass_defaults, alg_id):
     assert {name: alg.parameterDefinition(name).defaultValue() for name in expected} == expected
 
 
+def _engine_bounds():
+    """{algorithm id: {parameter name: (lowest, highest)}}: the engine's LIMITS behind each number parameter
+    (highest None: the engine has no upper bound, the dialog may cap it)."""
+    from gcp_detect.gcp_plugin.camera import PoseUncertainty
+    from gcp_detect.gcp_plugin.params import ControlParams, DetectParams
+
+    search = {"MIN_THRESHOLD": DetectParams.LIMITS["min_threshold"], "K_SIGMA": DetectParams.LIMITS["k_sigma"],
+              "MAX_WORKERS": DetectParams.LIMITS["max_workers"]}
+    gates = {"MATCH_RADIUS_M": ControlParams.LIMITS["match_radius_m"],
+             "RESIDUAL_BUDGET_M": ControlParams.LIMITS["residual_budget_m"]}
+    pose = PoseUncertainty.LIMITS
+    return {
+        "gcp:detecttargets": {**search, **gates, "CHUNK_SIZE": DetectParams.LIMITS["chunk_size"],
+                              "OVERLAP": DetectParams.LIMITS["overlap"]},
+        "gcp:detectframes": {**search, "HORIZONTAL_M": pose["horizontal_m"], "VERTICAL_M": pose["vertical_m"],
+                             "YAW_DEG": pose["yaw_deg"], "TILT_DEG": pose["tilt_deg"]},
+        "gcp:verifyrun": {"MAX_RESIDUAL_M": ControlParams.LIMITS["residual_budget_m"]},
+    }
+
+
+@pytest.mark.parametrize("alg_id", ["gcp:detectframes", "gcp:detecttargets", "gcp:verifyrun"])
+def test_processing_bounds_are_the_engines(gcp_provider, alg_id):
+    """A number parameter's minimum is the lowest value the engine's check takes, and its maximum the highest
+    where the engine has one: a bound typed again drifts from the engine's the day one of them changes."""
+    alg = _alg(alg_id)
+    for name, (lowest, highest) in _engine_bounds()[alg_id].items():
+        param = alg.parameterDefinition(name)
+        assert param.minimum() == lowest, name
+        if highest is not None:
+            assert param.maximum() == highest, name
+
+
+def test_the_engine_checks_hold_their_limits():
+    """The LIMITS the Processing bounds come from are what the checks hold the values to: each bound is
+    taken, a value beyond it refused (orthophoto and frame runs alike)."""
+    from gcp_detect.gcp_plugin.camera import PoseUncertainty
+    from gcp_detect.gcp_plugin.errors import InputError
+    from gcp_detect.gcp_plugin.frames import FramesParams
+    from gcp_detect.gcp_plugin.params import DetectParams
+
+    def refused(cls, **values):
+        with pytest.raises(InputError):
+            cls(**values).check()
+
+    for name, (lowest, highest) in DetectParams.LIMITS.items():
+        step = 1 if isinstance(lowest, int) else 0.01
+        wrap = (lambda v: (v,)) if name == "scales" else (lambda v: v)
+        room = {"chunk_size": 65536} if name == "overlap" else {}  # overlap stays below chunk_size
+        DetectParams(**{name: wrap(lowest)}).check()
+        refused(DetectParams, **{name: wrap(lowest - step)})
+        if highest is not None:
+            DetectParams(**{name: wrap(highest)}, **room).check()
+            refused(DetectParams, **{name: wrap(highest + step)})
+    for name in ("min_threshold", "k_sigma"):
+        lowest, highest = DetectParams.LIMITS[name]
+        FramesParams(**{name: lowest}).check()
+        FramesParams(**{name: highest}).check()
+        refused(FramesParams, **{name: lowest - 0.01})
+        refused(FramesParams, **{name: highest + 0.01})
+    refused(FramesParams, max_workers=DetectParams.LIMITS["max_workers"][0] - 1)
+    for name, (lowest, highest) in PoseUncertainty.LIMITS.items():
+        PoseUncertainty(**{name: lowest}).check()
+        refused(PoseUncertainty, **{name: lowest - 0.01})
+        if highest is not None:
+            PoseUncertainty(**{name: highest}).check()
+            refused(PoseUncertainty, **{name: highest + 0.01})
+
+
+def test_the_association_gates_hold_their_limits():
+    from gcp_detect.gcp_plugin.associate import _check
+    from gcp_detect.gcp_plugin.errors import InputError
+    from gcp_detect.gcp_plugin.params import ControlParams
+
+    for name in ("match_radius_m", "residual_budget_m"):
+        gates = {"match_radius_m": 1.0, "residual_budget_m": 0.05}
+        lowest = ControlParams.LIMITS[name][0]
+        _check(**{**gates, name: lowest + 1e-9}, ambiguity_ratio=1.5, duplicate_radius_m=0.0)
+        with pytest.raises(InputError, match=f"{name} must be above"):
+            _check(**{**gates, name: lowest}, ambiguity_ratio=1.5, duplicate_radius_m=0.0)
+
+
 def test_the_verify_budget_is_the_runs_budget():
     """gcp:verifyrun and the CLI's verify take the run's residual budget when none is given."""
     from gcp_detect.gcp_plugin.audit import verify_run
