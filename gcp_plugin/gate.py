@@ -30,23 +30,23 @@ MAX_SIGMA_PX = 0.5
 # by 0.1 px already at 0.98-0.99 (rarely even at 0.997: a faint pole's shadow no model explains).
 # Noise lowers the symmetry too (0.993 at blur 1.5 px, noise 6, JPEG 70), so the bar stays at 0.99.
 MIN_SYMMETRY = 0.99
-# A centre fitted with a shadow edge (refine.shadowed_centre) is trusted when the model explains the
+# A centre fitted with a shadow edge (shadow_fit.shadowed_centre) is trusted when the model explains the
 # target almost entirely and its (inflated, see there) sigma is small: measured errors stay under
 # 0.08 px then (on the ordinary-ground benchmark; at a symmetry of 0.995 one was 0.125 px off, and
 # on held-out presets, with the residuals weighed in the pattern's units, 5 of 36 fits at 0.996-0.997
-# were 0.10-0.11 px off, 1 of 332 above: a shadow edge along the pattern's, refine.SHADOW_ALONG_PX).
+# were 0.10-0.11 px off, 1 of 332 above: a shadow edge along the pattern's, shadow_fit.SHADOW_ALONG_PX).
 MIN_SHADOW_SYMMETRY, MAX_SHADOW_SIGMA_PX = 0.997, 0.075
-# The target's own edges must be there: NCC of the band-passed pattern (refine.edge_score). Texture
+# The target's own edges must be there: NCC of the band-passed pattern (scores.edge_score). Texture
 # that happens to share the pattern's coarse shape (a saddle of grass clumps looks like a checker)
 # has no sharp edges where the pattern has them.
 MIN_EDGE_SCORE = 0.7
 
 
-# The target's corners beyond the searched disc must continue its pattern (refine.extent_score).
+# The target's corners beyond the searched disc must continue its pattern (scores.extent_score).
 MIN_EXTENT_SCORE = 0.5
 
 
-# The pattern must not go on beyond the target's outline (refine.continuation_score).
+# The pattern must not go on beyond the target's outline (scores.continuation_score).
 MAX_CONTINUATION_SCORE = 0.5
 
 
@@ -57,7 +57,7 @@ MAX_CONTINUATION_SCORE = 0.5
 SMALL_FOOTPRINT_PX, MIN_SMALL_SCORE = 16.0, 0.88
 
 
-# A coded marker's centre comes from its four border lines (coded.refine_edges: 0.01-0.1 px, its sigma
+# A coded marker's centre comes from its four border lines (coded_edges.refine_edges: 0.01-0.1 px, its sigma
 # honest to about 1x); when that fit fails the centre is cv2's corners', 0.3 px RMS and up to 1.1 px
 # off (benchmarks/coded.py: 20 px markers blurred 1.5 px), its sigma at least coded.FALLBACK_SIGMA_PX.
 # Such a centre is for review: the bar keeps every border-line fit and no fallback.

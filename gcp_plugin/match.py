@@ -139,11 +139,11 @@ class Candidate:
     ambiguous: bool = False
     marker_id: Optional[int] = None  # coded targets: the decoded ID (template is then -1)
     salience: Optional[float] = None  # local contrast over the tile's median at the matched size
-    edge: Optional[float] = None  # NCC of the band-passed pattern (refine.edge_score), after verification
-    shadow: bool = False  # the centre comes from the shadowed-symmetry model (refine.shadowed_centre)
-    extent: Optional[float] = None  # NCC over the target's corners (refine.extent_score)
-    continuation: Optional[float] = None  # the pattern beyond the target's outline (refine.continuation_score)
-    shadow_params: Optional[np.ndarray] = None  # the fitted shadow (refine.shadowed_centre)
+    edge: Optional[float] = None  # NCC of the band-passed pattern (scores.edge_score), after verification
+    shadow: bool = False  # the centre comes from the shadowed-symmetry model (shadow_fit.shadowed_centre)
+    extent: Optional[float] = None  # NCC over the target's corners (scores.extent_score)
+    continuation: Optional[float] = None  # the pattern beyond the target's outline (scores.continuation_score)
+    shadow_params: Optional[np.ndarray] = None  # the fitted shadow (shadow_fit.shadowed_centre)
     plain_symmetry: Optional[float] = None  # the symmetry without a shadow, when a shadow was fitted
 
 

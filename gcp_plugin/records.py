@@ -53,7 +53,7 @@ class Detection:
     # NCC just outside the target's outline with the template carried on: high for the inner part of a
     # larger look-alike of the same pattern
     continuation_score: Optional[float] = None
-    # The centre was fitted with a straight shadow edge across the target (refine.shadowed_centre)
+    # The centre was fitted with a straight shadow edge across the target (shadow_fit.shadowed_centre)
     shadow_edge: bool = False
     # Side of the matched target in the image, px (None for coded markers and markers an operator added)
     footprint_px: Optional[float] = None

@@ -208,7 +208,7 @@ def _grow(grey, template, mask, hit: Candidate) -> None:
     past the matched outline, try larger sizes that match as well, and keep the first whose outline
     the pattern does not cross (the target's own size). Nothing changes when none does.
 
-    Only a self-similar pattern (refine.self_similar): a square with a cross is not (its bars are a
+    Only a self-similar pattern (scores.self_similar): a square with a cross is not (its bars are a
     fixed share of its side), so it scores best at its own size, and one that goes on past its
     outline there is a look-alike of other proportions (a thinner cross in a larger square): it
     stays what it is."""

@@ -22,7 +22,7 @@ class Template:
     image: np.ndarray
     size_m: Optional[float] = None  # side of the real target in metres; the raster's GSD gives its pixels
     # Where the target itself lies in ``image`` (support.prepare_template), None: everywhere. The search
-    # uses the inscribed disc; the extent check (refine.extent_score) the target's corners beyond it.
+    # uses the inscribed disc; the extent check (scores.extent_score) the target's corners beyond it.
     mask: Optional[np.ndarray] = None
 
     @property

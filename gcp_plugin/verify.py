@@ -32,7 +32,7 @@ def disc_score(grey: np.ndarray, template: np.ndarray, x: float, y: float, footp
     return float(a @ kern[disc]) / den if den > 0 else None
 
 
-# The coarse search is off by up to half a scale step (match.SCALE_RATIO 1.3: +-14 %), a few
+# The coarse search is off by up to half a scale step (kernels.SCALE_RATIO 1.3: +-14 %), a few
 # degrees and about one coarse pixel. Verification first settles scale and angle on a patch
 # resampled so the target is MID_KERNEL px across (cheap, and sharp enough to tell a target from
 # a look-alike), then measures the score and position once at full resolution.

@@ -193,7 +193,7 @@ def test_edge_fit_across_a_shadow_edge():
 def test_fallback_keeps_cv2_corners_and_says_so():
     """A marker whose quiet zone runs off the image keeps cv2's corners: edge_sides 0, the centre
     exactly as before (edges=False), sigma at least FALLBACK_SIGMA_PX; the edge fit names its reason."""
-    from gcp_detect.gcp_plugin import coded
+    from gcp_detect.gcp_plugin import coded, coded_edges
 
     shapes = [Shape("aruco_4x4_50:11", 28.6, 70.3, 48 * 8 / 6, 3.0), Shape("aruco_4x4_50:12", 160.4, 70.8, 48 * 8 / 6, 0.0)]
     img = _render(240, 140, shapes, blur=1.0, seed=3)
@@ -212,8 +212,8 @@ def test_fallback_keeps_cv2_corners_and_says_so():
     assert weak(0.95, a.sigma_px, None, None, 0.75, coded=True)
     assert not weak(0.95, after[12].sigma_px, None, None, 0.75, coded=True)
     quad = dict(coded._detect(coded._to_uint8(img), "aruco_4x4_50", 7))[11]
-    with pytest.raises(coded.EdgeFitFailed, match="image edge"):
-        coded.refine_edges(img, quad, coded.marker_bits("aruco_4x4_50", 11))
+    with pytest.raises(coded_edges.EdgeFitFailed, match="image edge"):
+        coded_edges.refine_edges(img, quad, coded.marker_bits("aruco_4x4_50", 11))
 
 
 def test_a_side_without_its_quiet_zone_stays_near_cv2s_and_sigma_says_so():
