@@ -38,9 +38,12 @@ from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Sequence
 
 import numpy as np
+from scipy.optimize import linear_sum_assignment
 
 from .control import is_control
 from .errors import CrsError, InputError
+from .georef import parse_crs
+from .params import ControlParams
 from .records import REASONS, REVIEW, VALIDATED, Detection
 from .survey import Survey, SurveyPoint
 
@@ -135,10 +138,10 @@ def _codes(d: Detection) -> List[str]:
 
 
 def _check(match_radius_m, residual_budget_m, ambiguity_ratio, duplicate_radius_m) -> None:
-    if not match_radius_m > 0:
-        raise InputError(f"match_radius_m must be above 0, got {match_radius_m}")
-    if not residual_budget_m > 0:
-        raise InputError(f"residual_budget_m must be above 0, got {residual_budget_m}")
+    for name, value in (("match_radius_m", match_radius_m), ("residual_budget_m", residual_budget_m)):
+        lowest = ControlParams.LIMITS[name][0]
+        if not value > lowest:
+            raise InputError(f"{name} must be above {lowest:g}, got {value}")
     if not ambiguity_ratio >= 1:
         raise InputError(f"ambiguity_ratio must be at least 1, got {ambiguity_ratio}")
     if not duplicate_radius_m >= 0:
@@ -146,8 +149,6 @@ def _check(match_radius_m, residual_budget_m, ambiguity_ratio, duplicate_radius_
 
 
 def _check_crs(detections: Sequence[Detection], survey: Survey) -> None:
-    from .georef import parse_crs
-
     wanted = parse_crs(survey.crs, "survey CRS")
     seen = {}
     for d in detections:
@@ -219,8 +220,6 @@ def _image(dets: List[Detection], points: Sequence[SurveyPoint], by_name: Dict[s
     pool = [p for p in points if p.name not in claimed]
     assigned: Dict[int, int] = {}
     if placed and pool:
-        from scipy.optimize import linear_sum_assignment
-
         dxy = np.array([d.projected for d in placed])
         pxy = np.array([(p.x, p.y) for p in pool])
         dist = np.hypot(dxy[:, None, 0] - pxy[None, :, 0], dxy[:, None, 1] - pxy[None, :, 1])

@@ -14,28 +14,17 @@ import numpy as np
 from .coded import detect_markers, fit_score
 from .errors import Cancelled, GcpError, InputError
 from .gate import MAX_CONTINUATION_SCORE, weak
+from .gauss_newton import Refined
 from .io import Tile, first_line, read_tile, read_windows
-from .match import COARSE_KERNEL, SCALE_TIE, Candidate, SearchPlan, coarse_candidates, suppress
+from .kernels import COARSE_KERNEL
+from .match import SCALE_TIE, Candidate, coarse_candidates, suppress
 from .opencv import cv2
 from .params import DetectParams
-from .refine import (
-    EDGE_REJECT,
-    SHADOW_ALONG_INFLATION,
-    SHADOW_ALONG_PX,
-    SHADOW_RADII,
-    Refined,
-    continuation_score,
-    deshadowed,
-    disc_score,
-    edge_score,
-    extent_score,
-    refine,
-    self_similar,
-    shadow_along_pattern,
-    stable_sigma,
-    verify,
-    verify_reach,
-)
+from .refine import refine
+from .scores import EDGE_REJECT, continuation_score, edge_score, extent_score, self_similar
+from .search_plan import SearchPlan
+from .shadow_fit import SHADOW_ALONG_INFLATION, SHADOW_ALONG_PX, SHADOW_RADII, deshadowed, shadow_along_pattern, stable_sigma
+from .verify import disc_score, verify, verify_reach
 
 
 def search_margin(footprint: float) -> float:
@@ -219,7 +208,7 @@ def _grow(grey, template, mask, hit: Candidate) -> None:
     past the matched outline, try larger sizes that match as well, and keep the first whose outline
     the pattern does not cross (the target's own size). Nothing changes when none does.
 
-    Only a self-similar pattern (refine.self_similar): a square with a cross is not (its bars are a
+    Only a self-similar pattern (scores.self_similar): a square with a cross is not (its bars are a
     fixed share of its side), so it scores best at its own size, and one that goes on past its
     outline there is a look-alike of other proportions (a thinner cross in a larger square): it
     stays what it is."""

@@ -3,7 +3,7 @@
 :func:`run_frames` is what the CLI and the Processing algorithm call; :func:`write_frame_outputs`
 writes its result. Per frame (one job each, through :func:`executor.task_pool`, :mod:`.run`):
 
-1. **Pose.** :func:`camera.read_pose` (EXIF + DJI XMP) and :func:`camera.place_pose` in the
+1. **Pose.** :func:`frame_tags.read_pose` (EXIF + DJI XMP) and :func:`camera.place_pose` in the
    run's local projected CRS (the survey's when projected, else the UTM zone of the survey). A
    frame without what it needs is skipped with the reason; the others go on.
 2. **Prediction.** Every GCP is projected with the pinhole model; its search radius is the

@@ -46,7 +46,7 @@ def cross_frame_check(outcomes: Sequence[FrameOutcome], orders: Dict[str, int], 
         for d in o.observations:
             z = d.surveyed[2] if d.surveyed else None
             angle = _ground_angle(o.camera, d, z) if z is not None else None
-            # The engine reports angles modulo the template's symmetry period (match.symmetry_order:
+            # The engine reports angles modulo the template's symmetry period (kernels.symmetry_order:
             # checkerboard 2 -> [0, 180), cross 4 -> [0, 90)); a target without one (a ring) has no angle.
             order = orders.get(d.template, 0)
             period = 360.0 / order if order > 0 else None

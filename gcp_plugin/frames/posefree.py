@@ -33,18 +33,20 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from ..camera import place_pose, read_pose
+from ..camera import place_pose
 from ..coded import gcp_name
 from ..decode import damaged, decode, read_bytes
 from ..errors import Cancelled, GcpError, InputError, TemplateError
+from ..frame_tags import read_pose
 from ..gate import MIN_VALID_FRACTION
 from ..georef import crs_label, parse_crs
 from ..io import Tile, overview_factor, plan_tiles, raster_info, read_windows
-from ..match import build_plan, suppress
+from ..match import suppress
 from ..naming_block import BlockFrame, BlockParams, name_block
 from ..opencv import cv2
 from ..records import Detection
 from ..search import DEFAULT_OVERLAP, tile_job, tiling
+from ..search_plan import build_plan
 from .geometry import to_local
 from .model import FrameContext, FrameOutcome, FramesParams, set_reasons
 from .observations import gate_reasons
@@ -54,7 +56,7 @@ FEATURE_SIDE = BlockParams().max_side  # the features are found on frames reduce
 
 
 def pose_problem(path: str, ctx: FrameContext) -> Optional[str]:
-    """Why ``path`` has no usable pose (the message of :func:`camera.read_pose` or :func:`camera.place_pose`),
+    """Why ``path`` has no usable pose (the message of :func:`frame_tags.read_pose` or :func:`camera.place_pose`),
     None when it has one."""
     params = ctx.params
     try:

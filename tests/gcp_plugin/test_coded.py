@@ -2,7 +2,8 @@
 
 import numpy as np
 import pytest
-from gcp_detect.gcp_plugin.coded import CODED_TYPES, diagonal_centre, gcp_name, read_id_mapping
+from gcp_detect.gcp_plugin.coded import CODED_TYPES, gcp_name, read_id_mapping
+from gcp_detect.gcp_plugin.coded_edges import diagonal_centre
 from gcp_detect.gcp_plugin.errors import InputError, TemplateError
 from gcp_detect.gcp_plugin.pipeline import run_detection
 from gcp_detect.gcp_plugin.synthetic import Shape
@@ -192,7 +193,7 @@ def test_edge_fit_across_a_shadow_edge():
 def test_fallback_keeps_cv2_corners_and_says_so():
     """A marker whose quiet zone runs off the image keeps cv2's corners: edge_sides 0, the centre
     exactly as before (edges=False), sigma at least FALLBACK_SIGMA_PX; the edge fit names its reason."""
-    from gcp_detect.gcp_plugin import coded
+    from gcp_detect.gcp_plugin import coded, coded_edges
 
     shapes = [Shape("aruco_4x4_50:11", 28.6, 70.3, 48 * 8 / 6, 3.0), Shape("aruco_4x4_50:12", 160.4, 70.8, 48 * 8 / 6, 0.0)]
     img = _render(240, 140, shapes, blur=1.0, seed=3)
@@ -211,8 +212,8 @@ def test_fallback_keeps_cv2_corners_and_says_so():
     assert weak(0.95, a.sigma_px, None, None, 0.75, coded=True)
     assert not weak(0.95, after[12].sigma_px, None, None, 0.75, coded=True)
     quad = dict(coded._detect(coded._to_uint8(img), "aruco_4x4_50", 7))[11]
-    with pytest.raises(coded.EdgeFitFailed, match="image edge"):
-        coded.refine_edges(img, quad, coded.marker_bits("aruco_4x4_50", 11))
+    with pytest.raises(coded_edges.EdgeFitFailed, match="image edge"):
+        coded_edges.refine_edges(img, quad, coded.marker_bits("aruco_4x4_50", 11))
 
 
 def test_a_side_without_its_quiet_zone_stays_near_cv2s_and_sigma_says_so():
@@ -231,7 +232,8 @@ def test_a_side_without_its_quiet_zone_stays_near_cv2s_and_sigma_says_so():
 
 def test_marker_bits_follow_cv2_corner_order():
     """Side k of the fit runs from cv2's corner k: the first data row of bits is next to side 0."""
-    from gcp_detect.gcp_plugin.coded import _inner_runs, marker_bits, render_marker
+    from gcp_detect.gcp_plugin.coded import marker_bits, render_marker
+    from gcp_detect.gcp_plugin.coded_edges import _inner_runs
 
     bits = marker_bits("aruco_4x4_50", 3)
     img = render_marker("aruco_4x4_50", 3, 60, border_modules=0)
