@@ -29,7 +29,7 @@ detections to GCP names from the shape of the point pattern alone:
    rival agrees on keep their names (a loose survey lets two close points swap, not the others).
    Two survey points within tolerance of one detection, or a left-out detection within
    ``rival_factor`` tolerances of a named point, make those ``ambiguous_match`` too.
-5. **Chance.** :func:`chance_fits` counts the fits expected by chance as good as the best (a
+5. **Chance.** :func:`naming_chance.chance_fits` counts the fits expected by chance as good as the best (a
    contrario: the hypotheses tried, the matches beyond the 2 (4 for a homography) that fix the fit,
    each as close as its own residual, from the density of the mapped survey there,
    :func:`chance_ps`, :func:`product_tail`). Over ``max_nfa`` nothing is named
@@ -52,7 +52,8 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .opencv import cv2
+from .naming_chance import chance_fits, chance_ps
+from .naming_geometry import apply_h, as_xy, assign, fit_model, lsq_similarity, scale_of
 
 AMBIGUOUS = "ambiguous_match"
 NOT_ENOUGH = "not_enough_geometry"
@@ -147,99 +148,18 @@ class _Fit:
     sim_rms: float = 0.0  # RMS (px) of the least-squares similarity on the same pairs: fits compare on it
 
 
-def _apply_h(h: np.ndarray, pts: np.ndarray) -> np.ndarray:
-    q = pts @ h[:, :2].T + h[:, 2]
-    return q[:, :2] / q[:, 2:3]
-
-
-def _sim_h(a: complex, b: complex) -> np.ndarray:
-    return np.array([[a.real, -a.imag, b.real], [a.imag, a.real, b.imag], [0.0, 0.0, 1.0]])
-
-
-def _lsq_similarity(g: np.ndarray, z: np.ndarray) -> np.ndarray:
-    gc, zc = g - g.mean(), z - z.mean()
-    a = complex(np.vdot(gc, zc) / max(float(np.vdot(gc, gc).real), 1e-12))
-    return _sim_h(a, complex(z.mean() - a * g.mean()))
-
-
-def _orientation_ok(h: np.ndarray, g: np.ndarray) -> bool:
-    """A homography's Jacobian keeps orientation and a sane anisotropy over the matched points."""
-    for p in g:
-        x, y = p.real, p.imag
-        w = h[2, 0] * x + h[2, 1] * y + h[2, 2]
-        if w <= 0:
-            return False
-        u = (h[0, 0] * x + h[0, 1] * y + h[0, 2]) / w
-        v = (h[1, 0] * x + h[1, 1] * y + h[1, 2]) / w
-        j = np.array([[h[0, 0] - u * h[2, 0], h[0, 1] - u * h[2, 1]], [h[1, 0] - v * h[2, 0], h[1, 1] - v * h[2, 1]]]) / w
-        s = np.linalg.svd(j, compute_uv=False)
-        if np.linalg.det(j) <= 0 or s[1] <= 0 or s[0] / s[1] > 4.0:
-            return False
-    return True
-
-
-def _pixels(z: np.ndarray) -> np.ndarray:
-    return np.stack([z.real, z.imag], axis=1)
-
-
-def _assign(h: np.ndarray, g: np.ndarray, z: np.ndarray, tol: float, fixed: Dict[int, int]):
-    """One-to-one assignment of detections to mapped survey points within ``tol`` (nearest pairs
-    first); detections with a second survey point within ``tol`` are reported as ambiguous."""
-    mapped = _apply_h(h, _pixels(g))
-    mz = mapped[:, 0] + 1j * mapped[:, 1]
-    d = np.abs(z[:, None] - mz[None, :])
-    pairs, used = dict(fixed), set(fixed.values())
-    ambiguous: Dict[int, Tuple[int, ...]] = {}
-    order = sorted(((float(d[i, k]), i, k) for i, k in zip(*np.nonzero(d <= tol))), key=lambda t: t)
-    for _dist, i, k in order:
-        if i in pairs or k in used:
-            continue
-        pairs[i] = k
-        used.add(k)
-        close = tuple(int(c) for c in np.nonzero(d[i] <= tol)[0] if c != k)
-        if close:
-            ambiguous[i] = close
-    res = {i: float(d[i, k]) for i, k in pairs.items()}
-    return pairs, res, ambiguous
-
-
-def _scale(h: np.ndarray) -> float:
-    return float(np.hypot(h[0, 0], h[1, 0]))
-
-
-def _lsq_affine(g: np.ndarray, z: np.ndarray) -> Optional[np.ndarray]:
-    """Least-squares affine map of ground ``g`` onto pixels ``z`` (3 x 3), None when degenerate."""
-    src = np.column_stack([_pixels(g), np.ones(len(g))])
-    sol, _, rank, _ = np.linalg.lstsq(src, _pixels(z), rcond=None)
-    if rank < 3:
-        return None
-    return np.vstack([sol.T, [0.0, 0.0, 1.0]])
-
-
-def _model(kind: str, pairs: Dict[int, int], g: np.ndarray, z: np.ndarray) -> Optional[np.ndarray]:
-    idx = sorted(pairs)
-    src, dst = g[[pairs[i] for i in idx]], z[idx]
-    if kind == "similarity":
-        return _lsq_similarity(src, dst)
-    if kind == "affine":
-        h = _lsq_affine(src, dst)
-    else:
-        h, _ = cv2.findHomography(_pixels(src).astype(np.float64), _pixels(dst).astype(np.float64), 0)
-    return h if h is not None and _orientation_ok(h, src) else None
-
-
 def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fixed: Dict[int, int], p: NamingParams) -> Optional[_Fit]:
     """Iterate fit and assignment from a coarse assignment: a similarity first, then, as matches
     allow, an affine map (``affine_min``: a tilted view's foreshortening) and a homography
     (``homography_min``: its perspective). A richer model is kept only when it explains as many."""
     if len(pairs) < 2:
         return None
-    sim = _lsq_similarity(g[[pairs[i] for i in sorted(pairs)]], z[sorted(pairs)])
-    tol = base + p.ground_tol_m * _scale(sim)
+    sim = lsq_similarity(g[[pairs[i] for i in sorted(pairs)]], z[sorted(pairs)])
+    tol = base + p.ground_tol_m * scale_of(sim)
     kind, h = "similarity", sim
     # a similarity misses a tilted view's far points: it gathers within refine_slack tolerances,
     # the affine map or homography it leads to is then held to the tolerance
-    new, res, amb = _assign(h, g, z, p.refine_slack * tol, fixed)
+    new, res, amb = assign(h, g, z, p.refine_slack * tol, fixed)
     for _ in range(6):
         if len(new) < 2:
             return None
@@ -248,14 +168,14 @@ def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fi
         for k in dict.fromkeys((want, "affine" if want == "homography" else want, "similarity")):
             if k == "affine" and len(new) < p.affine_min:
                 continue
-            cand = _model(k, new, g, z)
+            cand = fit_model(k, new, g, z)
             if cand is not None:
                 break
         if cand is None:
             break
         if k == "similarity":
             sim = cand
-        pairs2, res2, amb2 = _assign(cand, g, z, p.refine_slack * tol if k == "similarity" else tol, fixed)
+        pairs2, res2, amb2 = assign(cand, g, z, p.refine_slack * tol if k == "similarity" else tol, fixed)
         if len(pairs2) < len(new) and k == kind:
             break
         done = pairs2 == new and k == kind
@@ -263,11 +183,11 @@ def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fi
         if done:
             break
     if kind != "similarity":
-        sim = _lsq_similarity(g[[new[i] for i in sorted(new)]], z[sorted(new)])
+        sim = lsq_similarity(g[[new[i] for i in sorted(new)]], z[sorted(new)])
     if not new:
         return None
     rms = float(np.sqrt(np.mean([r * r for r in res.values()])))
-    return _Fit(kind, h, new, res, rms, amb, _scale(sim))
+    return _Fit(kind, h, new, res, rms, amb, scale_of(sim))
 
 
 def _disputed(best: Dict[int, int], rivals: Sequence["_Fit"]) -> set:
@@ -288,50 +208,8 @@ def _conflicts(a: Dict[int, int], b: Dict[int, int]) -> bool:
     return any((i in a and a[i] != k) or (k in inv and inv[k] != i) for i, k in b.items())
 
 
-def chance_ps(mapped: np.ndarray, matched: Sequence[int], radii: Sequence[float], reach: float) -> np.ndarray:
-    """Per matched point ``matched[i]``, the probability that a detection falls within ``radii[i]`` of it
-    by chance, from the density of the mapped survey around it: the other mapped points within
-    ``reach`` (plus one) share a disc of that radius. A fit that squeezes the survey into a corner of
-    the image is dense there and gets no credit for it."""
-    out = np.ones(len(matched))
-    for i, k in enumerate(matched):
-        near = int((np.hypot(*(mapped - mapped[k]).T) <= reach).sum()) - 1
-        out[i] = min(1.0, (near + 1) * radii[i] * radii[i] / (reach * reach))
-    return out
-
-
-def product_tail(t: float, m: int) -> float:
-    """P(U1 * ... * Um <= t) for ``m`` independent uniform variables: ``t * sum_j<m (-ln t)^j / j!``."""
-    if m <= 0:
-        return 1.0
-    if t <= 0.0:
-        return 0.0
-    if t >= 1.0:
-        return 1.0
-    lt = -math.log(t)
-    return min(1.0, t * sum(lt ** j / math.factorial(j) for j in range(m)))
-
-
-def chance_fits(hypotheses: int, n: int, ps: Sequence[float], free: int = 2) -> float:
-    """A-contrario number of false alarms of a fit explaining ``len(ps)`` of ``n`` detections: among
-    ``hypotheses`` fits, each fixed by ``free`` correspondences, the other matches happen by chance,
-    each with its own probability (:func:`chance_ps`). The ``free`` most probable are taken as the ones
-    that fixed the fit; the others' product ``t`` is compared with chance by :func:`product_tail`:
-    ``hypotheses * C(n - free, k - free) * P(product <= t)``; or every match as likely as the least
-    likely one, ``p_max ** (k - free)``: the smaller of the two tests, doubled for having two. A fit
-    with most residuals far below its largest gets the credit the product gives it."""
-    k = len(ps)
-    if k < free or n < k:
-        return float("inf")
-    rest = sorted(float(x) for x in ps)[: k - free]
-    t = float(np.prod(rest)) if rest else 1.0
-    # two tests, the smaller doubled: each match as likely as the least likely one, or the product
-    worst = max(rest) ** len(rest) if rest else 1.0
-    return 2.0 * float(hypotheses) * math.comb(n - free, k - free) * min(worst, product_tail(t, len(rest)))
-
-
 def _collinear(z: np.ndarray, tol: float) -> bool:
-    pts = _pixels(z) - _pixels(z).mean(axis=0)
+    pts = as_xy(z) - as_xy(z).mean(axis=0)
     s = np.linalg.svd(pts, compute_uv=False)
     return len(s) < 2 or s[1] / np.sqrt(len(z)) <= tol
 
@@ -431,13 +309,13 @@ def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, p: NamingParams) -> 
                 kinds = ["affine"] + (["homography"] if best.kind == "homography" and len(rest) >= 5 else [])
             ratio = math.inf
             for kind in kinds:
-                h = _model(kind, rest, g, z)
+                h = fit_model(kind, rest, g, z)
                 if h is None:
                     continue
-                src, dst = _pixels(g[list(rest.values())]), _pixels(z[list(rest)])
-                rms = max(float(np.sqrt(np.mean(((_apply_h(h, src) - dst) ** 2).sum(axis=1)))), p.nfa_floor_px,
+                src, dst = as_xy(g[list(rest.values())]), as_xy(z[list(rest)])
+                rms = max(float(np.sqrt(np.mean(((apply_h(h, src) - dst) ** 2).sum(axis=1)))), p.nfa_floor_px,
                           0.5 * p.ground_tol_m * best.scale)
-                miss = float(np.hypot(*(_apply_h(h, _pixels(g[[best.pairs[li]]]))[0] - _pixels(z[[li]])[0])))
+                miss = float(np.hypot(*(apply_h(h, as_xy(g[[best.pairs[li]]]))[0] - as_xy(z[[li]])[0])))
                 ratio = min(ratio, miss / rms)
             if math.isfinite(ratio) and ratio > worst_ratio:
                 worst, worst_ratio = li, ratio
@@ -456,15 +334,15 @@ def _nfa(best: _Fit, g: np.ndarray, z: np.ndarray, use: List[int], diag: float, 
     idx = sorted(best.pairs)
     ks = [best.pairs[i] for i in idx]
     n, m = len(use), len(g)
-    sim = _lsq_similarity(g[ks], z[idx])
-    res = np.hypot(*(_apply_h(sim, _pixels(g[ks])) - _pixels(z[idx])).T) if idx else np.zeros(0)
+    sim = lsq_similarity(g[ks], z[idx])
+    res = np.hypot(*(apply_h(sim, as_xy(g[ks])) - as_xy(z[idx])).T) if idx else np.zeros(0)
     radii = np.clip(res, p.nfa_floor_px, cap)
-    out = chance_fits(hypotheses, n, chance_ps(_apply_h(sim, _pixels(g)), ks, radii, reach))
+    out = chance_fits(hypotheses, n, chance_ps(apply_h(sim, as_xy(g)), ks, radii, reach))
     if best.kind != "similarity":  # as the richer model: fixed by 3 (affine) or 4 (homography) matches
         free = 3 if best.kind == "affine" else 4
         radii = np.clip([best.res[i] for i in idx], p.nfa_floor_px, cap)
         tries = math.comb(n, free) * math.perm(m, free)
-        out = 2.0 * min(out, chance_fits(tries, n, chance_ps(_apply_h(best.h, _pixels(g)), ks, radii, reach), free=free))
+        out = 2.0 * min(out, chance_fits(tries, n, chance_ps(apply_h(best.h, as_xy(g)), ks, radii, reach), free=free))
     return out
 
 
@@ -525,7 +403,7 @@ def name_points(
         f = _refine(pairs, g, z, p.tol_frac * diag, local_anchor, p)
         if f is None:
             continue
-        pairs2, res2, amb2 = _assign(f.h, g, z, p.final_tol_frac * diag + p.ground_tol_m * f.scale, local_anchor)
+        pairs2, res2, amb2 = assign(f.h, g, z, p.final_tol_frac * diag + p.ground_tol_m * f.scale, local_anchor)
         if len(pairs2) < 2:
             continue
         rms = float(np.sqrt(np.mean([r * r for r in res2.values()])))
@@ -534,8 +412,8 @@ def name_points(
             continue
         seen.add(key)
         idx = sorted(pairs2)
-        sim = _lsq_similarity(g[[pairs2[i] for i in idx]], z[idx])
-        sim_res = np.abs(_apply_h(sim, _pixels(g[[pairs2[i] for i in idx]])) - _pixels(z[idx]))
+        sim = lsq_similarity(g[[pairs2[i] for i in idx]], z[idx])
+        sim_res = np.abs(apply_h(sim, as_xy(g[[pairs2[i] for i in idx]])) - as_xy(z[idx]))
         sim_rms = float(np.sqrt(np.mean((sim_res ** 2).sum(axis=1))))
         fits.append(_Fit(f.kind, f.h, pairs2, res2, rms, amb2, f.scale, sim_rms))
     # a homography fits any 4 points: fits are compared on the similarity of their pairs
@@ -549,7 +427,7 @@ def name_points(
     beaten = [f for f in fits[1:] if len(f.pairs) >= 3 and _conflicts(best.pairs, f.pairs)]
     result.fit, result.matrix = best.kind, best.h.tolist()
     idx = sorted(best.pairs)
-    sim = _lsq_similarity(g[[best.pairs[i] for i in idx]], z[idx])  # scale and heading, also of a homography
+    sim = lsq_similarity(g[[best.pairs[i] for i in idx]], z[idx])  # scale and heading, also of a homography
     a = complex(sim[0, 0], sim[1, 0])
     result.gsd_m, result.heading_deg = 1.0 / abs(a), float((-np.degrees(np.angle(a))) % 360.0)
     result.explained, result.rms_px, result.similarity_rms_px = len(best.pairs), best.rms, best.sim_rms
@@ -561,7 +439,7 @@ def name_points(
     result.nfa = _nfa(best, g, z, use, diag, p, result.hypotheses)
     if result.nfa > p.max_nfa:
         return fail(NOT_ENOUGH, {i: (snames[best.pairs[li]],) for li, i in enumerate(use) if li in best.pairs})
-    mapped = _apply_h(best.h, _pixels(g))
+    mapped = apply_h(best.h, as_xy(g))
     outliers = _loo_outliers(best, g, z, p)
     disputed = _disputed(best.pairs, rivals)
     # a detection the fit leaves out, near a point it gave to another detection: which one is it?

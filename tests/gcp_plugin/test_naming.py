@@ -18,10 +18,8 @@ from gcp_detect.gcp_plugin.naming import (
     NamedObservation,
     NamingHints,
     NamingParams,
-    chance_fits,
     gsd_from_camera,
     name_points,
-    product_tail,
 )
 from gcp_detect.gcp_plugin.naming_block import (
     BlockFrame,
@@ -37,6 +35,7 @@ from gcp_detect.gcp_plugin.naming_block import (
     name_block,
     tree_to_root,
 )
+from gcp_detect.gcp_plugin.naming_chance import chance_fits, product_tail
 
 SIZE = (4000, 3000)
 E0, N0 = 500000.0, 5000000.0

@@ -1,0 +1,49 @@
+"""The chance test of naming by geometry (a contrario): how many fits as good as the best one chance
+alone would give, from each match's own residual and the density of the mapped survey around it."""
+
+import math
+from typing import Sequence
+
+import numpy as np
+
+
+def chance_ps(mapped: np.ndarray, matched: Sequence[int], radii: Sequence[float], reach: float) -> np.ndarray:
+    """Per matched point ``matched[i]``, the probability that a detection falls within ``radii[i]`` of it
+    by chance, from the density of the mapped survey around it: the other mapped points within
+    ``reach`` (plus one) share a disc of that radius. A fit that squeezes the survey into a corner of
+    the image is dense there and gets no credit for it."""
+    out = np.ones(len(matched))
+    for i, k in enumerate(matched):
+        near = int((np.hypot(*(mapped - mapped[k]).T) <= reach).sum()) - 1
+        out[i] = min(1.0, (near + 1) * radii[i] * radii[i] / (reach * reach))
+    return out
+
+
+def product_tail(t: float, m: int) -> float:
+    """P(U1 * ... * Um <= t) for ``m`` independent uniform variables: ``t * sum_j<m (-ln t)^j / j!``."""
+    if m <= 0:
+        return 1.0
+    if t <= 0.0:
+        return 0.0
+    if t >= 1.0:
+        return 1.0
+    lt = -math.log(t)
+    return min(1.0, t * sum(lt ** j / math.factorial(j) for j in range(m)))
+
+
+def chance_fits(hypotheses: int, n: int, ps: Sequence[float], free: int = 2) -> float:
+    """A-contrario number of false alarms of a fit explaining ``len(ps)`` of ``n`` detections: among
+    ``hypotheses`` fits, each fixed by ``free`` correspondences, the other matches happen by chance,
+    each with its own probability (:func:`chance_ps`). The ``free`` most probable are taken as the ones
+    that fixed the fit; the others' product ``t`` is compared with chance by :func:`product_tail`:
+    ``hypotheses * C(n - free, k - free) * P(product <= t)``; or every match as likely as the least
+    likely one, ``p_max ** (k - free)``: the smaller of the two tests, doubled for having two. A fit
+    with most residuals far below its largest gets the credit the product gives it."""
+    k = len(ps)
+    if k < free or n < k:
+        return float("inf")
+    rest = sorted(float(x) for x in ps)[: k - free]
+    t = float(np.prod(rest)) if rest else 1.0
+    # two tests, the smaller doubled: each match as likely as the least likely one, or the product
+    worst = max(rest) ** len(rest) if rest else 1.0
+    return 2.0 * float(hypotheses) * math.comb(n - free, k - free) * min(worst, product_tail(t, len(rest)))

@@ -1,0 +1,94 @@
+"""The maps of naming by geometry between the ground plane and a frame's pixels (3 x 3 matrices).
+
+Ground points are complex numbers ``g = (E - E0) - i (N - N0)`` (so a real camera keeps orientation),
+pixels complex ``z = x + i y``. A similarity ``z = a g + b``, an affine map and a homography are
+fitted by least squares (:func:`fit_model`), checked to keep orientation with a sane anisotropy
+(:func:`orientation_ok`), and detections are paired one-to-one with the mapped survey (:func:`assign`).
+"""
+
+from typing import Dict, Optional, Tuple
+
+import numpy as np
+
+from .opencv import cv2
+
+
+def apply_h(h: np.ndarray, pts: np.ndarray) -> np.ndarray:
+    q = pts @ h[:, :2].T + h[:, 2]
+    return q[:, :2] / q[:, 2:3]
+
+
+def sim_h(a: complex, b: complex) -> np.ndarray:
+    return np.array([[a.real, -a.imag, b.real], [a.imag, a.real, b.imag], [0.0, 0.0, 1.0]])
+
+
+def lsq_similarity(g: np.ndarray, z: np.ndarray) -> np.ndarray:
+    gc, zc = g - g.mean(), z - z.mean()
+    a = complex(np.vdot(gc, zc) / max(float(np.vdot(gc, gc).real), 1e-12))
+    return sim_h(a, complex(z.mean() - a * g.mean()))
+
+
+def orientation_ok(h: np.ndarray, g: np.ndarray) -> bool:
+    """A homography's Jacobian keeps orientation and a sane anisotropy over the matched points."""
+    for p in g:
+        x, y = p.real, p.imag
+        w = h[2, 0] * x + h[2, 1] * y + h[2, 2]
+        if w <= 0:
+            return False
+        u = (h[0, 0] * x + h[0, 1] * y + h[0, 2]) / w
+        v = (h[1, 0] * x + h[1, 1] * y + h[1, 2]) / w
+        j = np.array([[h[0, 0] - u * h[2, 0], h[0, 1] - u * h[2, 1]], [h[1, 0] - v * h[2, 0], h[1, 1] - v * h[2, 1]]]) / w
+        s = np.linalg.svd(j, compute_uv=False)
+        if np.linalg.det(j) <= 0 or s[1] <= 0 or s[0] / s[1] > 4.0:
+            return False
+    return True
+
+
+def as_xy(z: np.ndarray) -> np.ndarray:
+    return np.stack([z.real, z.imag], axis=1)
+
+
+def assign(h: np.ndarray, g: np.ndarray, z: np.ndarray, tol: float, fixed: Dict[int, int]):
+    """One-to-one assignment of detections to mapped survey points within ``tol`` (nearest pairs
+    first); detections with a second survey point within ``tol`` are reported as ambiguous."""
+    mapped = apply_h(h, as_xy(g))
+    mz = mapped[:, 0] + 1j * mapped[:, 1]
+    d = np.abs(z[:, None] - mz[None, :])
+    pairs, used = dict(fixed), set(fixed.values())
+    ambiguous: Dict[int, Tuple[int, ...]] = {}
+    order = sorted(((float(d[i, k]), i, k) for i, k in zip(*np.nonzero(d <= tol))), key=lambda t: t)
+    for _dist, i, k in order:
+        if i in pairs or k in used:
+            continue
+        pairs[i] = k
+        used.add(k)
+        close = tuple(int(c) for c in np.nonzero(d[i] <= tol)[0] if c != k)
+        if close:
+            ambiguous[i] = close
+    res = {i: float(d[i, k]) for i, k in pairs.items()}
+    return pairs, res, ambiguous
+
+
+def scale_of(h: np.ndarray) -> float:
+    return float(np.hypot(h[0, 0], h[1, 0]))
+
+
+def lsq_affine(g: np.ndarray, z: np.ndarray) -> Optional[np.ndarray]:
+    """Least-squares affine map of ground ``g`` onto pixels ``z`` (3 x 3), None when degenerate."""
+    src = np.column_stack([as_xy(g), np.ones(len(g))])
+    sol, _, rank, _ = np.linalg.lstsq(src, as_xy(z), rcond=None)
+    if rank < 3:
+        return None
+    return np.vstack([sol.T, [0.0, 0.0, 1.0]])
+
+
+def fit_model(kind: str, pairs: Dict[int, int], g: np.ndarray, z: np.ndarray) -> Optional[np.ndarray]:
+    idx = sorted(pairs)
+    src, dst = g[[pairs[i] for i in idx]], z[idx]
+    if kind == "similarity":
+        return lsq_similarity(src, dst)
+    if kind == "affine":
+        h = lsq_affine(src, dst)
+    else:
+        h, _ = cv2.findHomography(as_xy(src).astype(np.float64), as_xy(dst).astype(np.float64), 0)
+    return h if h is not None and orientation_ok(h, src) else None
