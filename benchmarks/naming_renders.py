@@ -1,0 +1,254 @@
+"""Naming without poses on rendered blocks: every target of every frame, named from the survey alone.
+
+Renders blocks of frames without pose tags (:mod:`gcp_plugin.synthetic_blocks`: 5-12 surveyed cross
+targets on textured ground, overlapping frames seeing 1-5 targets, some one only, and lone frames
+overlapping nothing), detects the targets in each frame, names them with
+:func:`naming_block.name_block` and scores the names against the truth. Presets
+(:data:`synthetic_blocks.PRESETS`): ``nadir`` (tilt 0-3 deg), ``oblique`` (15-35 deg), ``mixed``
+(0-35 deg), ``one-target`` (most frames see one target), ``loose`` (the survey 0.3-1.5 m off, as a
+handheld GPS measures it; named with that much ground tolerance), ``12mpix`` (mixed, 4000 x 3000).
+
+Detections (``--detections``):
+
+- ``engine``: ``run_detection`` on each JPEG as an ungeoreferenced raster (every hit is a
+  ``no_georeference`` record, as ``real_frames.py`` runs it), the built-in ``cross`` at the block's
+  nominal target size in px, SCALES ``--scales`` (default 0.45:1.4 of it: heights +-20 %, tilts to 35 deg);
+- ``truth``: each wholly visible target's true centre plus 0.5 px of noise (the naming alone).
+
+Scoring, per true observation (a target wholly inside a frame): *missed* when no detection lies within
+5 px, else *right* / *wrong* / *review* (with the reason) by the name its detection got. A name on a
+detection of nothing surveyed (a false hit) is wrong too; a hit on a target cut by the frame's edge
+counts right or wrong by its name but is no observation. *Connected* frames are those whose truth
+component (footprints sharing 25 % and views within 40 deg) holds a frame seeing three or more
+targets: the issue's judge wants every observation there named right and none wrong. Seconds per
+frame: detection and naming (grey decode, SIFT, links, fits) apart; peak memory is this process's
+(the renders run in a child process). Run:
+
+    .venv/bin/python benchmarks/naming_renders.py [--presets nadir,oblique,mixed,one-target,loose]
+        [--blocks 2] [--seed0 0] [--detections engine|truth] [--size WxH] [--no-hint] [--workers 2]
+        [--keep DIR] [--verbose]
+"""
+
+import argparse
+import logging
+import multiprocessing
+import os
+import resource
+import sys
+import tempfile
+import time
+from collections import Counter
+from dataclasses import dataclass, field, replace
+from typing import Dict, List, Optional, Tuple
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, "build", "pkgroot"))
+
+from gcp_detect.gcp_plugin import synthetic_blocks as sb  # noqa: E402
+from gcp_detect.gcp_plugin.naming import NamingHints  # noqa: E402
+from gcp_detect.gcp_plugin.naming_block import BlockFrame, BlockParams, name_block  # noqa: E402
+
+FOUND_PX = 5.0  # a detection this close to a true centre is that target
+DEFAULT_PRESETS = ("nadir", "oblique", "mixed", "one-target", "loose")
+
+
+@dataclass
+class Tally:
+    blocks: int = 0
+    frames: int = 0
+    frames_connected: int = 0  # truth
+    frames_linked: int = 0  # name_block put it in a block (or named it alone)
+    observations: int = 0
+    right: int = 0
+    wrong: int = 0
+    review: Counter = field(default_factory=Counter)
+    missed: int = 0
+    conn_obs: int = 0
+    conn_right: int = 0
+    partial_right: int = 0
+    false_hits: int = 0
+    det_s: float = 0.0
+    name_s: float = 0.0
+    notes: List[str] = field(default_factory=list)
+
+
+def _render(folder: str, spec: sb.BlockSpec, seed: int) -> sb.Block:
+    return sb.write_block(folder, spec, seed)
+
+
+def render(folder: str, spec: sb.BlockSpec, seed: int) -> sb.Block:
+    """The block written in a child process: its memory is not this process's peak."""
+    with multiprocessing.get_context("fork").Pool(1) as pool:
+        return pool.apply(_render, (folder, spec, seed))
+
+
+def grey(path: str, width: int) -> np.ndarray:
+    import cv2
+
+    flag = cv2.IMREAD_REDUCED_GRAYSCALE_4 if width >= 6000 else cv2.IMREAD_REDUCED_GRAYSCALE_2 if width >= 2400 \
+        else cv2.IMREAD_GRAYSCALE
+    img = cv2.imdecode(np.fromfile(path, dtype=np.uint8), flag)
+    if img is None:
+        raise OSError(f"{path}: cannot decode")
+    return img
+
+
+Pixels = Dict[str, List[Tuple[float, float]]]
+
+
+def engine_detections(block: sb.Block, scales: str, workers: int) -> Tuple[Pixels, Dict[str, List[float]], float]:
+    from gcp_detect.gcp_plugin.pipeline import DetectParams, parse_scales, run_detection
+    from gcp_detect.gcp_plugin.targets import builtin_template
+
+    template = builtin_template("cross", round(block.spec.target_px))
+    pixels, scores, seconds = {}, {}, 0.0
+    for fr in block.frames:
+        t = time.perf_counter()
+        res = run_detection([fr.path], [template], DetectParams(scales=parse_scales(scales), max_workers=workers), hash_inputs=False)
+        seconds += time.perf_counter() - t
+        hits = sorted((r for r in res.records if r.reason == "no_georeference"), key=lambda r: (r.pixel[1], r.pixel[0]))
+        pixels[fr.key] = [tuple(map(float, r.pixel)) for r in hits]
+        scores[fr.key] = [float(r.score) for r in hits]
+    return pixels, scores, seconds
+
+
+def truth_pixels(block: sb.Block) -> Dict[str, List[Tuple[float, float]]]:
+    return {k: [p for p, _ in v] for k, v in sb.truth_detections(block, noise_px=0.5).items()}
+
+
+def score(block: sb.Block, pixels, result, tally: Tally, verbose: bool) -> None:
+    for fr in block.frames:
+        fn = result.frames[fr.key]
+        det = np.array(pixels[fr.key], float).reshape(-1, 2)
+        conn = block.connected[fr.key]
+        tally.frames += 1
+        tally.frames_connected += conn
+        tally.frames_linked += result.how[fr.key] != "not connected"
+        claimed = {}
+        for name, (x, y) in list(fr.targets.items()) + list(fr.partial.items()):
+            d = np.hypot(det[:, 0] - x, det[:, 1] - y) if len(det) else np.zeros(0)
+            if len(d) and d.min() <= FOUND_PX:
+                claimed[int(d.argmin())] = name
+        for name in fr.targets:
+            tally.observations += 1
+            tally.conn_obs += conn
+            i = next((i for i, n in claimed.items() if n == name), None)
+            if i is None:
+                tally.missed += 1
+                outcome = "missed by the detector"
+            else:
+                o = fn.observations[i]
+                if o.name == name:
+                    tally.right += 1
+                    tally.conn_right += conn
+                    continue
+                if o.name is None:
+                    tally.review[o.reason] += 1
+                    outcome = f"review {o.reason}" + (f" {'/'.join(o.candidates)}" if o.candidates else "")
+                else:
+                    tally.wrong += 1
+                    outcome = f"WRONG {o.name}"
+            if verbose and (conn or outcome.startswith("WRONG")):
+                tally.notes.append(f"seed {block.seed} {fr.key} ({'connected' if conn else 'not connected'}, "
+                                   f"{result.how[fr.key]}, {len(fr.targets)} targets, tilt {fr.pose.pitch_deg + 90:.0f}): "
+                                   f"{name} {outcome}")
+        for i, o in enumerate(fn.observations):
+            if i in claimed:
+                if claimed[i] in fr.partial and o.name is not None:
+                    tally.partial_right += o.name == claimed[i]
+                    if o.name != claimed[i]:
+                        tally.wrong += 1
+                        tally.notes.append(f"seed {block.seed} {fr.key}: a hit on {claimed[i]} (cut by the edge) WRONG {o.name}")
+                continue
+            tally.false_hits += 1
+            if o.name is not None:
+                tally.wrong += 1
+                tally.notes.append(f"seed {block.seed} {fr.key}: a false hit at ({o.pixel[0]:.0f}, {o.pixel[1]:.0f}) WRONG {o.name}")
+
+
+def run_block(block: sb.Block, args, tally: Tally) -> None:
+    spec = block.spec
+    if args.detections == "engine":
+        pixels, scores, seconds = engine_detections(block, args.scales, args.workers)
+    else:
+        pixels, scores, seconds = truth_pixels(block), None, 0.0
+    tally.det_s += seconds
+    t = time.perf_counter()
+    frames = [BlockFrame(fr.key, pixels[fr.key], (spec.width, spec.height), grey(fr.path, spec.width),
+                         scores[fr.key] if scores else None) for fr in block.frames]
+    names = sorted(block.survey)
+    ground = [block.survey[n][:2] for n in names]
+    hints = NamingHints() if args.no_hint else NamingHints(gsd_m=spec.gsd_m)
+    bp = BlockParams()
+    tol = args.ground_tol if args.ground_tol is not None else (spec.loose_m[1] if spec.survey == "loose" else None)
+    if tol is not None:
+        bp = replace(bp, naming=replace(bp.naming, ground_tol_m=tol), frame_naming=replace(bp.frame_naming, ground_tol_m=tol))
+    result = name_block(frames, names, ground, hints, bp)
+    tally.name_s += time.perf_counter() - t
+    tally.blocks += 1
+    score(block, pixels, result, tally, args.verbose)
+
+
+def _size(text: Optional[str]) -> Optional[Tuple[int, int]]:
+    if not text:
+        return None
+    w, h = text.lower().split("x")
+    return int(w), int(h)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--presets", default=",".join(DEFAULT_PRESETS), help=f"comma-separated, of {', '.join(sb.PRESETS)}")
+    ap.add_argument("--blocks", type=int, default=2, help="blocks (seeds) per preset")
+    ap.add_argument("--seed0", type=int, default=0)
+    ap.add_argument("--detections", choices=("engine", "truth"), default="engine")
+    ap.add_argument("--scales", default="0.45:1.4", help="SCALES of the built-in cross at the nominal target size")
+    ap.add_argument("--size", default=None, help="frame size WxH instead of the preset's (focal length and footprint scale with it)")
+    ap.add_argument("--no-hint", action="store_true", help="no GSD hint (default: the nominal nadir GSD)")
+    ap.add_argument("--ground-tol", type=float, default=None, help="survey error allowed, m (default: the loose preset's largest)")
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--keep", default=None, help="write the blocks here (default: a temporary folder)")
+    ap.add_argument("--verbose", action="store_true", help="list every observation of a connected frame not named right")
+    args = ap.parse_args(argv)
+    logging.getLogger("gcp_plugin").setLevel(logging.ERROR)  # one "no CRS" warning per frame
+    presets = [p.strip() for p in args.presets.split(",") if p.strip()]
+    size = _size(args.size)
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="gcp-blocks-") as tmp:
+        base = args.keep or tmp
+        for preset in presets:
+            spec = sb.PRESETS[preset]
+            if size:
+                spec = replace(spec, width=size[0], height=size[1])
+            tally = Tally()
+            for seed in range(args.seed0, args.seed0 + args.blocks):
+                t = time.perf_counter()
+                block = render(os.path.join(base, f"{preset}_{seed}"), spec, seed)
+                print(f"{preset} seed {seed}: {len(block.frames)} frames of {spec.width}x{spec.height} rendered in "
+                      f"{time.perf_counter() - t:.0f} s", file=sys.stderr)
+                run_block(block, args, tally)
+            rows.append((preset, spec, tally, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0))
+    print(f"detections: {args.detections}; {args.blocks} blocks per preset from seed {args.seed0}; GSD hint "
+          f"{'none' if args.no_hint else 'nominal'}; a detection within {FOUND_PX:g} px of a true centre is that target\n")
+    print("| preset | frames | blocks | frames connected / not (truth) | in a named block | observations | named right | "
+          "wrong | review (reason) | missed by detector | connected obs named right | partial named | false hits | "
+          "s/frame detection | s/frame naming | peak MB |")
+    print("| --- " * 16 + "|")
+    for preset, spec, t, peak in rows:
+        review = ", ".join(f"{r} {n}" for r, n in sorted(t.review.items())) or "-"
+        share = f"{t.conn_right}/{t.conn_obs} ({100.0 * t.conn_right / t.conn_obs:.0f} %)" if t.conn_obs else "-"
+        print(f"| {preset} | {spec.width}x{spec.height} | {t.blocks} | {t.frames_connected} / {t.frames - t.frames_connected} | "
+              f"{t.frames_linked} | {t.observations} | {t.right} | {t.wrong} | {sum(t.review.values())} ({review}) | {t.missed} | "
+              f"{share} | {t.partial_right} | {t.false_hits} | {t.det_s / max(1, t.frames):.2f} | {t.name_s / max(1, t.frames):.2f} | "
+              f"{peak:.0f} |")
+    notes = [f"[{preset}] {n}" for preset, _, t, _ in rows for n in t.notes]
+    if notes:
+        print("\n" + "\n".join(f"- {n}" for n in notes))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
