@@ -19,7 +19,7 @@ Scoring, per true observation (a target wholly inside a frame): *missed* when no
 5 px, else *right* / *wrong* / *review* (with the reason) by the name its detection got. A name on a
 detection of nothing surveyed (a false hit) is wrong too; a hit on a target cut by the frame's edge
 counts right or wrong by its name but is no observation. *Connected* frames are those whose truth
-component (footprints sharing 25 % and views within 40 deg) holds a frame seeing three or more
+component (footprints sharing 25 % and views within 30 deg) holds a frame seeing three or more
 targets: the issue's judge wants every observation there named right and none wrong. Seconds per
 frame: detection and naming (grey decode, SIFT, links, fits) apart; peak memory is this process's
 (the renders run in a child process). Run:

@@ -73,7 +73,7 @@ class BlockSpec:
     gnss_sigma_m: float = 0.015  # per horizontal axis (vertical twice that)
     loose_m: Tuple[float, float] = (0.3, 1.5)
     min_overlap: float = 0.25  # footprint overlap (of the smaller one) that links two frames in the truth
-    max_view_deg: float = 40.0  # ... when their optical axes differ by at most this
+    max_view_deg: float = 30.0  # ... when their optical axes differ by at most this (SIFT: a few inliers beyond)
     texture: str = "grass"  # "grass" (module doc) or "clean" (smooth value noise only, no grain, no shadows)
     noise_sigma: float = 2.0  # sensor noise, grey levels
     blur_sigma: float = 0.7

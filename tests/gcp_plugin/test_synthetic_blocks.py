@@ -9,12 +9,13 @@ from gcp_detect.gcp_plugin import synthetic_blocks as sb
 from gcp_detect.gcp_plugin import synthetic_frames as sf
 from gcp_detect.gcp_plugin.camera import read_pose
 from gcp_detect.gcp_plugin.errors import InputError
-from gcp_detect.gcp_plugin.naming import NOT_CONNECTED, NamingHints
+from gcp_detect.gcp_plugin.naming import NOT_CONNECTED, NamingHints, name_points
 from gcp_detect.gcp_plugin.naming_block import BlockFrame, name_block
 from gcp_detect.gcp_plugin.projdata import ensure_proj_data
 
 SMALL = replace(sb.PRESETS["mixed"], width=1000, height=750, n_frames=5, one_target_frames=1, n_lone=1)
 NADIR = replace(SMALL, tilt_deg=(0.0, 3.0), n_frames=6)
+OBLIQUE = replace(SMALL, tilt_deg=(15.0, 35.0), n_frames=6)
 
 
 @pytest.fixture(scope="module")
@@ -167,7 +168,14 @@ def mixed_named(written):
     return written, _name(written)
 
 
-@pytest.mark.parametrize("which", ["nadir_named", "mixed_named"])
+@pytest.fixture(scope="module")
+def oblique_named(tmp_path_factory):
+    ensure_proj_data()
+    block = sb.write_block(str(tmp_path_factory.mktemp("oblique")), OBLIQUE, seed=0)
+    return block, _name(block)
+
+
+@pytest.mark.parametrize("which", ["nadir_named", "mixed_named", "oblique_named"])
 def test_name_block_gives_no_wrong_name_and_leaves_the_lone_frame_to_review(which, request):
     block, (res, out) = request.getfixturevalue(which)
     for key, obs in out.items():
@@ -183,20 +191,40 @@ def _unnamed_connected(block, out):
             and any(n != t for t, n, _ in obs)}
 
 
-def test_every_observation_of_a_connected_nadir_frame_is_named(nadir_named):
-    """Frames that see one or two targets are named through the links; each frame's truth component
-    is what name_block links."""
-    block, (res, out) = nadir_named
+@pytest.mark.parametrize("which", ["nadir_named", "mixed_named"])
+def test_every_observation_of_a_connected_frame_is_named(which, request):
+    """Frames that see one or two targets are named through the links (nadir; mixed: tilts 1-18 deg,
+    the root 13 deg); name_block links what the truth links."""
+    block, (res, out) = request.getfixturevalue(which)
     assert any(len(f.targets) <= 2 and block.connected[f.key] for f in block.frames)
     assert not _unnamed_connected(block, out)
     assert sorted(res.components) == sorted(block.components)
 
 
-@pytest.mark.xfail(strict=True, reason="naming_block: the mosaic's homography explains all 9 targets (RMS 1.3 px) but "
-                   "the leave-one-out check, an affine map of the others (the similarity RMS is 44 px: the root is tilted "
-                   "13 deg), misses 5 of them by over 4 x 3 px: frame_fit_outlier on true names, and ambiguous_match where "
-                   "a frame alone named them right (IMG_0003: GCP4, GCP7)")
-def test_every_observation_of_a_connected_mixed_frame_is_named(mixed_named):
-    block, (res, out) = mixed_named
+@pytest.mark.xfail(strict=True, reason="naming: on the mosaic of an oblique root (IMG_0004, tilted 34 deg, 6 targets) the "
+                   "best similarity explains 3 (RMS 5.3 px, chance count 1.9 > 1e-4): not_enough_geometry for all 15 "
+                   "observations although every link is found; the frames alone (5 targets, 34 deg) find no fit either")
+def test_every_observation_of_a_connected_oblique_frame_is_named(oblique_named):
+    block, (res, out) = oblique_named
     assert sorted(res.components) == sorted(block.components)  # the links are all there
     assert not _unnamed_connected(block, out)
+
+
+@pytest.mark.xfail(strict=True, reason="naming: a frame tilted 15 deg (67 deg field of view) departs from a similarity by "
+                   "~18 px RMS at 1200 px; the coarse similarities gather no 5 for a homography, and a similarity's "
+                   "residuals fail the budget or the chance count: not one frame of 4+ targets is named from 10 deg on")
+def test_an_oblique_frame_alone_is_named():
+    spec = replace(sb.PRESETS["mixed"], n_lone=0)
+    scene, _ = sb.make_scene(spec, seed=2)
+    names, xy = [g.name for g in scene.gcps], [(g.x, g.y) for g in scene.gcps]
+    rng = np.random.default_rng(0)
+    tried = 0
+    for g in scene.gcps:
+        pose = sb.pose_looking_at(scene, spec, (g.x + 2.0, g.y - 1.0), float(rng.uniform(0, 360)), 15.0, 0.0, spec.height_m)
+        truth = sb.frame_truth(scene, spec, "", pose).targets
+        if len(truth) < 4:
+            continue
+        tried += 1
+        res = name_points(list(truth.values()), names, xy, (spec.width, spec.height), hints=NamingHints(gsd_m=spec.gsd_m))
+        assert [o.name for o in res.observations] == list(truth), [(o.name, o.reason) for o in res.observations]
+    assert tried
