@@ -228,3 +228,27 @@ def test_an_oblique_frame_alone_is_named():
         res = name_points(list(truth.values()), names, xy, (spec.width, spec.height), hints=NamingHints(gsd_m=spec.gsd_m))
         assert [o.name for o in res.observations] == list(truth), [(o.name, o.reason) for o in res.observations]
     assert tried
+
+
+@pytest.mark.xfail(strict=True, reason="naming: leave-one-out by an affine map when a similarity leaves over 6 px: on the "
+                   "mosaic of a nadir root tilted 2.6 deg (roll -2.1), 7 targets projected exactly into its px (4 outside "
+                   "the frame), the homography fits at 0.35 px RMS but GCP1, GCP2, GCP4, GCP5 are frame_fit_outlier "
+                   "(the affine map of the others does not extrapolate the perspective)")
+def test_block_mosaic_of_a_slightly_tilted_root_is_named():
+    """What name_block gives naming for the 1200x900 nadir block of seed 0 (its root IMG_0001), without
+    the links' own error: every target of the component where the root's camera sees it."""
+    from gcp_detect.gcp_plugin.naming_block import BLOCK_NAMING
+
+    spec = sb.PRESETS["nadir"]
+    b = sb.make_block(spec, 0)
+    root = b.frame("IMG_0001.jpg")
+    comp = next(c for c in b.components if root.key in c)
+    seen = sorted({n for k in comp for n in b.frame(k).targets})
+    by = {g.name: g for g in b.scene.gcps}
+    yaw = sf.grid_yaw(b.scene.crs, root.pose.x, root.pose.y, root.pose.yaw_deg)
+    pix = [tuple(sf.project(root.pose, yaw, np.array([[by[n].x, by[n].y, b.scene.ground_z]]))[0]) for n in seen]
+    names = sorted(b.survey)
+    res = name_points(pix, names, [b.survey[n][:2] for n in names], (spec.width, spec.height),
+                      hints=NamingHints(gsd_m=spec.gsd_m), params=BLOCK_NAMING)
+    assert res.fit == "homography" and res.rms_px < 1.0
+    assert [o.name for o in res.observations] == seen, [(o.name, o.reason) for o in res.observations]
