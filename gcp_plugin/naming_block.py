@@ -21,8 +21,9 @@ resolution) and the survey, and names every detection it can:
    root's pixels (looser tolerances: chained homographies drift). A frame with three or more
    detections is also named alone; an observation gets a name when the block and the frame agree
    (or one of them has no opinion: too few points, or a fit over its residual budget), or when one
-   names it and the other is ambiguous among candidates that include that name (a frame alone with
-   three targets often cannot choose; the block can). It is ``ambiguous_match`` when they disagree.
+   names it and the other is ambiguous among candidates that include that name, or doubts that name
+   by its leave-one-out check (a frame alone with three to five targets often cannot choose or check;
+   the block can). It is ``ambiguous_match`` when they disagree.
    A frame with fewer than three detections and no link is ``frame_not_connected``; a component
    with fewer than three targets ``not_enough_geometry``.
 
@@ -37,7 +38,18 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 from scipy.optimize import least_squares
 
-from .naming import AMBIGUOUS, NOT_CONNECTED, NOT_ENOUGH, OVER_BUDGET, FrameNaming, NamedObservation, NamingHints, NamingParams, name_points
+from .naming import (
+    AMBIGUOUS,
+    NOT_CONNECTED,
+    NOT_ENOUGH,
+    OUTLIER,
+    OVER_BUDGET,
+    FrameNaming,
+    NamedObservation,
+    NamingHints,
+    NamingParams,
+    name_points,
+)
 from .opencv import cv2
 
 BLOCK_NAMING = NamingParams(tol_frac=0.02, tol_rel=0.05, final_tol_frac=0.015, max_rms_frac=0.008)
@@ -427,7 +439,7 @@ def combine_namings(frame: BlockFrame, own: FrameNaming, block: FrameNaming, whe
         cands = sorted({c for x in opinions for c in x.candidates} | set(named))
         if not opinions:
             o.reason = NOT_ENOUGH if b is not None else NOT_CONNECTED
-        elif len(named) == 1 and all(x.name == named[0] or (x.reason == AMBIGUOUS and named[0] in x.candidates)
+        elif len(named) == 1 and all(x.name == named[0] or (x.reason in (AMBIGUOUS, OUTLIER) and named[0] in x.candidates)
                                      for x in opinions):
             o.name, o.reason = named[0], None
             if inv is not None and o.name in fitted:

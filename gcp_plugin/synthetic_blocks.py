@@ -41,7 +41,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from . import synthetic_frames as sf
-from .synthetic import Shape, shape_value
+from .synthetic_shapes import Shape, shape_value
 
 F32 = np.float32
 

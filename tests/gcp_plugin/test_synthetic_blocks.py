@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic_blocks as sb
 from gcp_detect.gcp_plugin import synthetic_frames as sf
-from gcp_detect.gcp_plugin.camera import read_pose
 from gcp_detect.gcp_plugin.errors import InputError
+from gcp_detect.gcp_plugin.frame_tags import read_pose
 from gcp_detect.gcp_plugin.naming import NOT_CONNECTED, NamingHints, name_points
 from gcp_detect.gcp_plugin.naming_block import BlockFrame, name_block
 from gcp_detect.gcp_plugin.projdata import ensure_proj_data
@@ -230,10 +230,6 @@ def test_an_oblique_frame_alone_is_named():
     assert tried
 
 
-@pytest.mark.xfail(strict=True, reason="naming: leave-one-out by an affine map when a similarity leaves over 6 px: on the "
-                   "mosaic of a nadir root tilted 2.6 deg (roll -2.1), 7 targets projected exactly into its px (4 outside "
-                   "the frame), the homography fits at 0.35 px RMS but GCP1, GCP2, GCP4, GCP5 are frame_fit_outlier "
-                   "(the affine map of the others does not extrapolate the perspective)")
 def test_block_mosaic_of_a_slightly_tilted_root_is_named():
     """What name_block gives naming for the 1200x900 nadir block of seed 0 (its root IMG_0001), without
     the links' own error: every target of the component where the root's camera sees it."""
