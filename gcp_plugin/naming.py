@@ -91,6 +91,8 @@ class NamingParams:
     max_detections: int = 16
     max_hypotheses: int = 120_000  # widest detection pairs first; give a GSD hint for large surveys
     refine_top: int = 48  # distinct coarse assignments refined
+    refine_bare: int = 400  # with fewer than refine_top of them, this many bare hypothesis pairs are grown too
+    grow_rel: float = 0.2  # growing a fit: a detection this fraction of its distance from the matched ones off still joins
     refine_slack: float = 2.0  # a similarity gathers matches within this many tolerances (tilted views)
     affine_min: int = 4  # matches for an affine map (a tilted view's foreshortening; one more than it needs)
     homography_min: int = 5  # matches for a homography (one more than it needs: a residual to check)
@@ -148,18 +150,78 @@ class _Fit:
     sim_rms: float = 0.0  # RMS (px) of the least-squares similarity on the same pairs: fits compare on it
 
 
+def _kind_for(count: int, p: NamingParams, homography_min: Optional[int] = None) -> str:
+    if count >= (homography_min or p.homography_min):
+        return "homography"
+    return "affine" if count >= p.affine_min else "similarity"
+
+
+def _fit_richest(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, p: NamingParams, homography_min: Optional[int] = None):
+    """(kind, matrix) of the richest model the pairs allow that keeps orientation, down to a similarity."""
+    want = _kind_for(len(pairs), p, homography_min)
+    for kind in dict.fromkeys((want, "affine" if want == "homography" else want, "similarity")):
+        if kind == "affine" and len(pairs) < p.affine_min:
+            continue
+        h = fit_model(kind, pairs, g, z)
+        if h is not None:
+            return kind, h
+    return None, None
+
+
+def _grow(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fixed: Dict[int, int], p: NamingParams) -> Dict[int, int]:
+    """Grow an assignment one detection at a time, the nearest to the matched ones first: the model of
+    the pairs so far (similarity, affine map, homography as they allow) predicts it within the
+    tolerance plus ``grow_rel`` of its distance from them. A fit extrapolates little at each step, so a
+    tilted view's perspective is followed out to its far points. Pairs that the model no longer
+    explains are not kept."""
+    pairs = dict(pairs)
+    for _ in range(len(z)):
+        # four pairs fix a homography: no check of its own, but it extrapolates a perspective where an
+        # affine map does not; what it gathers is checked by the fits that follow
+        kind, h = _fit_richest(pairs, g, z, p, homography_min=4)
+        if h is None:
+            break
+        tol = base + p.ground_tol_m * scale_of(h if kind == "similarity" else lsq_similarity(
+            g[[pairs[i] for i in sorted(pairs)]], z[sorted(pairs)]))
+        mapped = apply_h(h, as_xy(g))
+        mz = mapped[:, 0] + 1j * mapped[:, 1]
+        used = set(pairs.values())
+        matched = z[sorted(pairs)]
+        best = None
+        for i in range(len(z)):
+            if i in pairs:
+                continue
+            reach = float(np.abs(matched - z[i]).min())
+            d = np.abs(mz - z[i])
+            for k in np.argsort(d, kind="stable"):
+                if int(k) in used:
+                    continue
+                if d[k] <= tol + p.grow_rel * reach and (best is None or (reach, i) < best[:2]):
+                    best = (reach, i, int(k))
+                break
+        if best is None:
+            break
+        pairs[best[1]] = best[2]
+    return pairs
+
+
 def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fixed: Dict[int, int], p: NamingParams) -> Optional[_Fit]:
     """Iterate fit and assignment from a coarse assignment: a similarity first, then, as matches
     allow, an affine map (``affine_min``: a tilted view's foreshortening) and a homography
     (``homography_min``: its perspective). A richer model is kept only when it explains as many."""
     if len(pairs) < 2:
         return None
+    pairs = _grow(pairs, g, z, base, fixed, p)
     sim = lsq_similarity(g[[pairs[i] for i in sorted(pairs)]], z[sorted(pairs)])
     tol = base + p.ground_tol_m * scale_of(sim)
-    kind, h = "similarity", sim
+    kind, h = _fit_richest(pairs, g, z, p)
+    if h is None:
+        kind, h = "similarity", sim
     # a similarity misses a tilted view's far points: it gathers within refine_slack tolerances,
     # the affine map or homography it leads to is then held to the tolerance
-    new, res, amb = assign(h, g, z, p.refine_slack * tol, fixed)
+    new, res, amb = assign(h, g, z, p.refine_slack * tol if kind == "similarity" else tol, fixed)
+    if len(new) < len(pairs) and kind != "similarity":
+        new, res, amb = assign(h, g, z, p.refine_slack * tol, fixed)
     for _ in range(6):
         if len(new) < 2:
             return None
@@ -271,7 +333,7 @@ def _coarse(z, g, diag, hints, p, anchors):
         tol = tol0 + p.tol_rel * np.abs(z[None, :] - mid[:, None]) + p.ground_tol_m * np.abs(ca)[:, None]
         inl = dmin <= tol
         cnt = inl.sum(axis=1)
-        keep = cnt >= 3  # two are explained by construction: only a third point is evidence
+        keep = cnt >= 2  # two are explained by construction: only a third point is evidence (below)
         if keep.any():
             keys.append(np.where(inl, near, -1)[keep])
             counts.append(cnt[keep])
@@ -279,9 +341,16 @@ def _coarse(z, g, diag, hints, p, anchors):
     if not keys:
         return [], len(a)
     key_arr, cnt_arr, cost_arr = np.concatenate(keys), np.concatenate(counts), np.concatenate(costs)
+    # bare pairs only when too few hypotheses find a third point: a tilted view's far points lie off
+    # any similarity, and growing from the pair (_grow) follows its perspective out to them
+    if int((cnt_arr >= 3).sum()) >= p.refine_top:
+        sel = cnt_arr >= 3
+        key_arr, cnt_arr, cost_arr = key_arr[sel], cnt_arr[sel], cost_arr[sel]
+    if not len(key_arr):
+        return [], len(a)
     order = np.lexsort((cost_arr, -cnt_arr))  # best first; a key keeps its best hypothesis
     _, first = np.unique(key_arr[order], axis=0, return_index=True)
-    rows = order[np.sort(first)][: 4 * p.refine_top]  # distinct assignments, best first
+    rows = order[np.sort(first)][: 4 * p.refine_top + p.refine_bare]  # distinct assignments, best first
     ranked = sorted(((tuple(int(v) for v in key_arr[r]), (int(cnt_arr[r]), float(cost_arr[r]))) for r in rows),
                     key=lambda kv: (-kv[1][0], kv[1][1], kv[0]))
     return [(c, cost, {i: k for i, k in enumerate(key) if k >= 0}) for key, (c, cost) in ranked], len(a)
@@ -399,7 +468,8 @@ def name_points(
     coarse, result.hypotheses = _coarse(z, g, diag, hints, p, local_anchor)
     fits: List[_Fit] = []
     seen = set()
-    for _, _, pairs in coarse[: p.refine_top]:
+    threes = [c for c in coarse if c[0] >= 3][: p.refine_top]
+    for _, _, pairs in threes + [c for c in coarse if c[0] < 3][: p.refine_bare if len(threes) < p.refine_top else 0]:
         f = _refine(pairs, g, z, p.tol_frac * diag, local_anchor, p)
         if f is None:
             continue

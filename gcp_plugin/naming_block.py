@@ -71,6 +71,7 @@ class BlockParams:
     max_candidates: int = 4  # ... for each frame's pairs with most of them, at most this many
     merge_frac: float = 0.015  # detections this close through a link (of the frame's diagonal) are one target
     naming: NamingParams = BLOCK_NAMING  # for the mosaic of a component
+    block_gsd_tolerance: float = 2.0  # the mosaic's scale within a factor 1 + this of the root's GSD hint
     frame_naming: NamingParams = NamingParams()  # for a frame alone
 
 
@@ -310,11 +311,14 @@ def adjust_to_root(root: str, to_root: Dict[str, np.ndarray], links: Sequence[Li
     return unpack(sol.x)
 
 
-def merge_targets(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], links: Sequence[Link], merge_frac: float):
+def merge_targets(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], links: Sequence[Link], merge_frac: float,
+                  root: Optional[str] = None):
     """Targets of a component: lists of (frame key, detection index), and their mean positions in the
     root's px. Two detections are one target when a direct link maps one within ``merge_frac`` of the
     other frame's diagonal of the other, each the other's nearest: only a link's own accuracy counts,
-    never the drift of a chain of them. A target never holds two detections of one frame."""
+    never the drift of a chain of them. Targets of frames with no direct link then meet where they
+    land in the root's px (within ``merge_frac`` of its diagonal, nearest first). A target never
+    holds two detections of one frame."""
     node = {(k, i): (k, i) for k in to_root for i in range(len(frames[k].pixels))}
 
     def find(x):
@@ -342,6 +346,25 @@ def merge_targets(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray],
                 keep, gone = min(ra, rb), max(ra, rb)
                 node[gone] = keep
                 members[keep] |= members.pop(gone)
+    # frames without a direct link: their targets meet in the root's px (within merge_frac of its
+    # diagonal), nearest first, never two of one frame
+    def centre(r):
+        return np.mean([map_points(to_root[k], [frames[k].pixels[i]])[0] for k, i in sorted(x for x in node if find(x) == r)],
+                       axis=0)
+
+    if root is not None:
+        tol = merge_frac * float(np.hypot(*frames[root].size))
+        while True:
+            roots = sorted({find(x) for x in node})
+            cs = {r: centre(r) for r in roots}
+            close = sorted((float(np.hypot(*(cs[a] - cs[b]))), a, b) for ia, a in enumerate(roots) for b in roots[ia + 1:]
+                           if not (members[a] & members[b]) and float(np.hypot(*(cs[a] - cs[b]))) <= tol)
+            if not close:
+                break
+            _, a, b = close[0]
+            keep, gone = min(a, b), max(a, b)
+            node[gone] = keep
+            members[keep] |= members.pop(gone)
     groups: Dict[Tuple[str, int], List[Tuple[str, int]]] = {}
     for x in sorted(node):
         groups.setdefault(find(x), []).append(x)
@@ -389,14 +412,14 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
         root = sorted(members, key=lambda k: (-len(by_key[k].pixels), -sum(ln.inliers for ln in links if k in (ln.a, ln.b)), k))[0]
         to_root = adjust_to_root(root, tree_to_root(root, members, links), links, {k: by_key[k].size for k in members})
         out.to_root.update({k: h.tolist() for k, h in to_root.items()})
-        clusters, centres = merge_targets(by_key, to_root, links, p.merge_frac)
+        clusters, centres = merge_targets(by_key, to_root, links, p.merge_frac, root)
         ids = []
         for c in clusters:
             got = sorted({by_key[k].ids[i] for k, i in c if by_key[k].ids is not None and by_key[k].ids[i] is not None})
             ids.append(got[0] if len(got) == 1 else None)
         scores = [max((by_key[k].scores[i] or 0.0) if by_key[k].scores is not None else 0.0 for k, i in c) for c in clusters]
         block = name_points([tuple(c) for c in centres], names, ground, by_key[root].size, scores, ids,
-                            _hints(hints, by_key[root]), p.naming)
+                            _hints(hints, by_key[root], p.block_gsd_tolerance), p.naming)
         out.blocks[root] = block
         where = {m: ci for ci, c in enumerate(clusters) for m in c}
         fitted = _fitted(block, names, ground)
@@ -406,9 +429,11 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
     return out
 
 
-def _hints(hints: NamingHints, frame: BlockFrame) -> NamingHints:
-    """The frame's measured GSD replaces a rough one given for the whole block."""
-    return replace(hints, gsd_m=frame.gsd_m) if frame.gsd_m else hints
+def _hints(hints: NamingHints, frame: BlockFrame, tolerance: Optional[float] = None) -> NamingHints:
+    """The frame's measured GSD replaces a rough one given for the whole block; ``tolerance`` widens
+    the GSD's (the mosaic in an oblique root's px runs through many scales)."""
+    out = replace(hints, gsd_m=frame.gsd_m) if frame.gsd_m else hints
+    return replace(out, gsd_tolerance=max(out.gsd_tolerance, tolerance)) if tolerance is not None else out
 
 
 def _fitted(block: FrameNaming, names, ground) -> Dict[str, np.ndarray]:

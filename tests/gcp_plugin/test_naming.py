@@ -400,16 +400,19 @@ def test_product_tail():
 
 def test_a_frame_s_measured_gsd_shrinks_its_hypotheses(rendered):
     """A's GSD (30 m up, focal 900 px: 33 mm/px), as the target's size in px would give it, prunes
-    the hypotheses of A alone and of the block rooted at A; the names stay right."""
+    the hypotheses of A named alone; in a block rooted at A it is only a loose bound (a mosaic in an
+    oblique root's px runs through many scales). The names stay right."""
     scene, _ = rendered
     frames, truth = _block_frames(rendered, ["A", "B"])
     names, xy = _survey(scene)
-    free = name_block(frames, names, xy, params=BlockParams(max_side=W))
+    free = name_block(frames[:1], names, xy, params=BlockParams(max_side=W))
     frames[0].gsd_m = 30.0 / 900.0
-    hinted = name_block(frames, names, xy, params=BlockParams(max_side=W))
-    assert hinted.blocks["A"].hypotheses < 0.7 * free.blocks["A"].hypotheses
+    hinted = name_block(frames[:1], names, xy, params=BlockParams(max_side=W))
+    assert hinted.frames["A"].hypotheses < 0.7 * free.frames["A"].hypotheses
+    assert [o.name for o in hinted.frames["A"].observations] == truth["A"]
+    both = name_block(frames, names, xy, params=BlockParams(max_side=W))
     for key in ("A", "B"):
-        assert [o.name for o in hinted.frames[key].observations] == truth[key]
+        assert [o.name for o in both.frames[key].observations] == truth[key]
 
 
 def test_block_name_stands_when_the_frame_alone_is_ambiguous_among_it():
@@ -512,3 +515,16 @@ def test_tilted_frames_of_four_to_six_targets_are_named():
         frames, right, wrong, tot = frames + 1, right + r, wrong + w, tot + len(truth)
     assert frames >= 10 and wrong == 0
     assert right >= 0.45 * tot, (right, tot)
+
+
+def test_targets_of_frames_without_a_direct_link_meet_in_the_root():
+    """B and C both link to A only: their detections of one target meet where they land in A's px."""
+    frames = {"A": BlockFrame("A", [(100.0, 100.0)], (1000, 800)),
+              "B": BlockFrame("B", [(600.0, 300.0)], (1000, 800)),
+              "C": BlockFrame("C", [(400.0, 305.0)], (1000, 800))}
+    to_b, to_c = _sim3(1.0, 0.0, 100.0, 0.0), _sim3(1.0, 0.0, -100.0, -5.0)
+    links = [Link("A", "B", 100, to_b.tolist()), Link("A", "C", 100, to_c.tolist())]
+    to_root = {"A": np.eye(3), "B": np.linalg.inv(to_b), "C": np.linalg.inv(to_c)}
+    clusters, _ = merge_targets(frames, to_root, links, 0.015, "A")
+    assert clusters == [[("A", 0)], [("B", 0), ("C", 0)]]
+    assert len(merge_targets(frames, to_root, links, 0.015)[0]) == 3  # no root: links only
