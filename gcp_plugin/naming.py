@@ -53,7 +53,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .naming_chance import chance_fits, chance_ps
-from .naming_geometry import apply_h, as_xy, assign, fit_model, lsq_similarity, scale_of
+from .naming_geometry import apply_h, as_xy, assign, fit_model, fit_richest, grow, lsq_similarity, scale_of
 
 AMBIGUOUS = "ambiguous_match"
 NOT_ENOUGH = "not_enough_geometry"
@@ -150,71 +150,16 @@ class _Fit:
     sim_rms: float = 0.0  # RMS (px) of the least-squares similarity on the same pairs: fits compare on it
 
 
-def _kind_for(count: int, p: NamingParams, homography_min: Optional[int] = None) -> str:
-    if count >= (homography_min or p.homography_min):
-        return "homography"
-    return "affine" if count >= p.affine_min else "similarity"
-
-
-def _fit_richest(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, p: NamingParams, homography_min: Optional[int] = None):
-    """(kind, matrix) of the richest model the pairs allow that keeps orientation, down to a similarity."""
-    want = _kind_for(len(pairs), p, homography_min)
-    for kind in dict.fromkeys((want, "affine" if want == "homography" else want, "similarity")):
-        if kind == "affine" and len(pairs) < p.affine_min:
-            continue
-        h = fit_model(kind, pairs, g, z)
-        if h is not None:
-            return kind, h
-    return None, None
-
-
-def _grow(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fixed: Dict[int, int], p: NamingParams) -> Dict[int, int]:
-    """Grow an assignment one detection at a time, the nearest to the matched ones first: the model of
-    the pairs so far (similarity, affine map, homography as they allow) predicts it within the
-    tolerance plus ``grow_rel`` of its distance from them. A fit extrapolates little at each step, so a
-    tilted view's perspective is followed out to its far points. Pairs that the model no longer
-    explains are not kept."""
-    pairs = dict(pairs)
-    for _ in range(len(z)):
-        # four pairs fix a homography: no check of its own, but it extrapolates a perspective where an
-        # affine map does not; what it gathers is checked by the fits that follow
-        kind, h = _fit_richest(pairs, g, z, p, homography_min=4)
-        if h is None:
-            break
-        tol = base + p.ground_tol_m * scale_of(h if kind == "similarity" else lsq_similarity(
-            g[[pairs[i] for i in sorted(pairs)]], z[sorted(pairs)]))
-        mapped = apply_h(h, as_xy(g))
-        mz = mapped[:, 0] + 1j * mapped[:, 1]
-        used = set(pairs.values())
-        matched = z[sorted(pairs)]
-        best = None
-        for i in range(len(z)):
-            if i in pairs:
-                continue
-            reach = float(np.abs(matched - z[i]).min())
-            d = np.abs(mz - z[i])
-            for k in np.argsort(d, kind="stable"):
-                if int(k) in used:
-                    continue
-                if d[k] <= tol + p.grow_rel * reach and (best is None or (reach, i) < best[:2]):
-                    best = (reach, i, int(k))
-                break
-        if best is None:
-            break
-        pairs[best[1]] = best[2]
-    return pairs
-
-
 def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fixed: Dict[int, int], p: NamingParams) -> Optional[_Fit]:
     """Iterate fit and assignment from a coarse assignment: a similarity first, then, as matches
     allow, an affine map (``affine_min``: a tilted view's foreshortening) and a homography
     (``homography_min``: its perspective). A richer model is kept only when it explains as many."""
     if len(pairs) < 2:
         return None
-    pairs = _grow(pairs, g, z, base, fixed, p)
+    pairs = grow(pairs, g, z, base, fixed, p)
     sim = lsq_similarity(g[[pairs[i] for i in sorted(pairs)]], z[sorted(pairs)])
     tol = base + p.ground_tol_m * scale_of(sim)
-    kind, h = _fit_richest(pairs, g, z, p)
+    kind, h = fit_richest(pairs, g, z, p)
     if h is None:
         kind, h = "similarity", sim
     # a similarity misses a tilted view's far points: it gathers within refine_slack tolerances,

@@ -4,6 +4,8 @@ Ground points are complex numbers ``g = (E - E0) - i (N - N0)`` (so a real camer
 pixels complex ``z = x + i y``. A similarity ``z = a g + b``, an affine map and a homography are
 fitted by least squares (:func:`fit_model`), checked to keep orientation with a sane anisotropy
 (:func:`orientation_ok`), and detections are paired one-to-one with the mapped survey (:func:`assign`).
+A fit grows from a few pairs, the nearest detection first (:func:`grow`). ``p`` is a
+:class:`naming.NamingParams`.
 """
 
 from typing import Dict, Optional, Tuple
@@ -92,3 +94,58 @@ def fit_model(kind: str, pairs: Dict[int, int], g: np.ndarray, z: np.ndarray) ->
     else:
         h, _ = cv2.findHomography(as_xy(src).astype(np.float64), as_xy(dst).astype(np.float64), 0)
     return h if h is not None and orientation_ok(h, src) else None
+
+
+def kind_for(count: int, p, homography_min: Optional[int] = None) -> str:
+    if count >= (homography_min or p.homography_min):
+        return "homography"
+    return "affine" if count >= p.affine_min else "similarity"
+
+
+def fit_richest(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, p, homography_min: Optional[int] = None):
+    """(kind, matrix) of the richest model the pairs allow that keeps orientation, down to a similarity."""
+    want = kind_for(len(pairs), p, homography_min)
+    for kind in dict.fromkeys((want, "affine" if want == "homography" else want, "similarity")):
+        if kind == "affine" and len(pairs) < p.affine_min:
+            continue
+        h = fit_model(kind, pairs, g, z)
+        if h is not None:
+            return kind, h
+    return None, None
+
+
+def grow(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fixed: Dict[int, int], p) -> Dict[int, int]:
+    """Grow an assignment one detection at a time, the nearest to the matched ones first: the model of
+    the pairs so far (similarity, affine map, homography as they allow) predicts it within the
+    tolerance plus ``grow_rel`` of its distance from them. A fit extrapolates little at each step, so a
+    tilted view's perspective is followed out to its far points. Pairs that the model no longer
+    explains are not kept."""
+    pairs = dict(pairs)
+    for _ in range(len(z)):
+        # four pairs fix a homography: no check of its own, but it extrapolates a perspective where an
+        # affine map does not; what it gathers is checked by the fits that follow
+        kind, h = fit_richest(pairs, g, z, p, homography_min=4)
+        if h is None:
+            break
+        tol = base + p.ground_tol_m * scale_of(h if kind == "similarity" else lsq_similarity(
+            g[[pairs[i] for i in sorted(pairs)]], z[sorted(pairs)]))
+        mapped = apply_h(h, as_xy(g))
+        mz = mapped[:, 0] + 1j * mapped[:, 1]
+        used = set(pairs.values())
+        matched = z[sorted(pairs)]
+        best = None
+        for i in range(len(z)):
+            if i in pairs:
+                continue
+            reach = float(np.abs(matched - z[i]).min())
+            d = np.abs(mz - z[i])
+            for k in np.argsort(d, kind="stable"):
+                if int(k) in used:
+                    continue
+                if d[k] <= tol + p.grow_rel * reach and (best is None or (reach, i) < best[:2]):
+                    best = (reach, i, int(k))
+                break
+        if best is None:
+            break
+        pairs[best[1]] = best[2]
+    return pairs
