@@ -163,6 +163,25 @@ def _focal_px(path: str, exif_ifd, width: int, height: int) -> Tuple[float, str]
                      f"FocalLengthIn35mmFilm)")
 
 
+def _lat_lon(gps) -> Tuple[Optional[float], Optional[float]]:
+    """(lat, lon) of an EXIF GPS IFD, (None, None) when absent or out of range."""
+    lat, lon = _dms(gps.get(_LAT), gps.get(_LAT_REF)), _dms(gps.get(_LON), gps.get(_LON_REF))
+    if lat is None or lon is None or not (-90 <= lat <= 90 and -180 <= lon <= 180):
+        return None, None
+    return lat, lon
+
+
+def read_position(path: str) -> Optional[Tuple[float, float]]:
+    """(lon, lat) of a frame's GPS tags, or None (no tags, unreadable): a rough geotag for frames
+    whose tags give no full pose (no heading, no focal length)."""
+    try:
+        with Image.open(path) as img:
+            lat, lon = _lat_lon(img.getexif().get_ifd(_GPS_IFD))
+    except Exception:  # no EXIF, a damaged block: no geotag, the frame is named without one
+        return None
+    return None if lat is None else (float(lon), float(lat))
+
+
 def read_pose(path: str) -> FramePose:
     """The pose a frame declares; raises :class:`InputError` naming the file and what is missing."""
     try:
@@ -186,8 +205,8 @@ def read_pose(path: str) -> FramePose:
             raise InputError(f"{path}: XMP cannot be read ({str(exc).splitlines()[0]})") from None
     orientation = exif.get(_ORIENTATION)
     orientation = int(orientation) if isinstance(orientation, int) and 1 <= orientation <= 8 else None
-    lat, lon = _dms(gps.get(_LAT), gps.get(_LAT_REF)), _dms(gps.get(_LON), gps.get(_LON_REF))
-    if lat is None or lon is None or not (-90 <= lat <= 90 and -180 <= lon <= 180):
+    lat, lon = _lat_lon(gps)
+    if lat is None or lon is None:
         raise InputError(f"{path}: no GPS position (EXIF GPSLatitude/GPSLongitude)")
     gps_alt = _float(gps.get(_ALT))
     if gps_alt is not None and gps.get(_ALT_REF) in (1, b"\x01"):

@@ -71,6 +71,8 @@ class NamingHints:
     gsd_tolerance: float = 0.5  # GSD accepted within [gsd / (1 + t), gsd * (1 + t)]
     heading_deg: Optional[float] = None  # where the image's top looks, clockwise from grid north
     heading_tolerance_deg: float = 30.0
+    position: Optional[Tuple[float, float]] = None  # rough (E, N) the image centre looks at: a rough geotag
+    position_tolerance_m: float = 30.0  # a fit putting the image centre farther from it is not tried
 
 
 def gsd_from_camera(height_m: float, focal_mm: float, pixel_um: float) -> float:
@@ -221,8 +223,10 @@ def _collinear(z: np.ndarray, tol: float) -> bool:
     return len(s) < 2 or s[1] / np.sqrt(len(z)) <= tol
 
 
-def _hypotheses(z: np.ndarray, g: np.ndarray, diag: float, hints: NamingHints, p: NamingParams, anchors: Dict[int, int]):
-    """(a, b, i, j) arrays of the similarity hypotheses, widest detection pairs first."""
+def _hypotheses(z: np.ndarray, g: np.ndarray, diag: float, hints: NamingHints, p: NamingParams, anchors: Dict[int, int],
+                centre: Optional[Tuple[complex, complex]] = None):
+    """(a, b, i, j) arrays of the similarity hypotheses, widest detection pairs first. ``centre``:
+    (the image centre in px, the geotag in ground coordinates g) when the hints hold a position."""
     n, m = len(z), len(g)
     if len(anchors) >= 2:
         det_pairs = [(i, j) for i in sorted(anchors) for j in sorted(anchors) if i < j]
@@ -249,6 +253,9 @@ def _hypotheses(z: np.ndarray, g: np.ndarray, diag: float, hints: NamingHints, p
         if hints.heading_deg is not None:
             want = np.exp(-1j * np.radians(hints.heading_deg))
             sel &= np.abs(np.angle(a / want)) <= np.radians(hints.heading_tolerance_deg)
+        if centre is not None:  # where the fit puts the image centre, against the rough geotag
+            sel &= np.abs((centre[0] - (z[i] - a * g[sa])) / np.where(np.abs(a) > 0, a, 1.0) - centre[1]) \
+                <= hints.position_tolerance_m
         k = np.nonzero(sel)[0]
         if total + len(k) > p.max_hypotheses:
             k = k[: max(0, p.max_hypotheses - total)]
@@ -262,9 +269,9 @@ def _hypotheses(z: np.ndarray, g: np.ndarray, diag: float, hints: NamingHints, p
     return tuple(np.concatenate([o[c] for o in out]) for c in range(4))
 
 
-def _coarse(z, g, diag, hints, p, anchors):
+def _coarse(z, g, diag, hints, p, anchors, centre=None):
     """Distinct coarse assignments, best first: list of (count, cost, {det: survey})."""
-    a, b, hi, hj = _hypotheses(z, g, diag, hints, p, anchors)
+    a, b, hi, hj = _hypotheses(z, g, diag, hints, p, anchors, centre)
     tol0 = p.tol_frac * diag
     keys, counts, costs = [], [], []
     chunk = max(1, 1_000_000 // max(1, len(z) * len(g)))
@@ -410,7 +417,11 @@ def name_points(
 
     if len(use) < 3 or len(g) < 3 or _collinear(z, p.min_pair_frac * diag * 0.5):
         return fail(NOT_ENOUGH)
-    coarse, result.hypotheses = _coarse(z, g, diag, hints, p, local_anchor)
+    centre = None
+    if hints.position is not None:
+        centre = (complex(image_size[0] / 2.0, image_size[1] / 2.0),
+                  complex(hints.position[0] - origin[0], -(hints.position[1] - origin[1])))
+    coarse, result.hypotheses = _coarse(z, g, diag, hints, p, local_anchor, centre)
     fits: List[_Fit] = []
     seen = set()
     threes = [c for c in coarse if c[0] >= 3][: p.refine_top]

@@ -84,6 +84,7 @@ class BlockFrame:
     scores: Optional[Sequence[Optional[float]]] = None
     ids: Optional[Sequence[Optional[str]]] = None
     gsd_m: Optional[float] = None  # this frame's ground metres per px, measured (target size / its px size)
+    position: Optional[Tuple[float, float]] = None  # its rough geotag: (E, N) of the ground its centre sees
 
 
 @dataclass
@@ -430,9 +431,12 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
 
 
 def _hints(hints: NamingHints, frame: BlockFrame, tolerance: Optional[float] = None) -> NamingHints:
-    """The frame's measured GSD replaces a rough one given for the whole block; ``tolerance`` widens
+    """The frame's measured GSD replaces a rough one given for the whole block, its geotag is its
+    position hint; ``tolerance`` widens
     the GSD's (the mosaic in an oblique root's px runs through many scales)."""
     out = replace(hints, gsd_m=frame.gsd_m) if frame.gsd_m else hints
+    if frame.position is not None:
+        out = replace(out, position=tuple(frame.position))
     return replace(out, gsd_tolerance=max(out.gsd_tolerance, tolerance)) if tolerance is not None else out
 
 

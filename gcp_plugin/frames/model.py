@@ -148,6 +148,7 @@ class FrameOutcome:
     # Pose-free frames: why the frame has no pose, its detections (all of them, frame order) and the
     # grey image the features are found on (reduced); ``fit`` then holds the naming (frames.posefree).
     pose_free: Optional[str] = None
+    geotag: Optional[Tuple[float, float]] = None  # pose-free: (E, N) of its GPS tags in the run's CRS, a rough hint
     detections: List[Detection] = field(default_factory=list)
     features_grey: Optional[object] = None
     size: Optional[Tuple[int, int]] = None

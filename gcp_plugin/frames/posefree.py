@@ -14,7 +14,9 @@ audit). Per frame (one job each, :func:`posefree_job`, in the frames run's pool)
    ``nodata`` is never named; a weak one (``low_confidence`` alone) takes part in the naming after the
    strong ones, and a name it gets is a suggestion in review (real frames' targets are often weak:
    the marks drawn on them break their symmetry), never validated.
-3. **Features.** The frame decoded reduced (JPEG DCT scaling: :func:`feature_grey`), for the links
+3. **Geotag.** GPS tags without a full pose (no heading, no focal length) give a rough position:
+   the naming then only tries fits that put the image centre within ``position_tolerance_m`` of it.
+4. **Features.** The frame decoded reduced (JPEG DCT scaling: :func:`feature_grey`), for the links
    between frames; a chip (PNG) around every detection read from the file.
 
 Then :func:`name_frames` names those detections of all pose-free frames together with
@@ -37,7 +39,7 @@ from ..camera import place_pose
 from ..coded import gcp_name
 from ..decode import damaged, decode, read_bytes
 from ..errors import Cancelled, GcpError, InputError, TemplateError
-from ..frame_tags import read_pose
+from ..frame_tags import read_pose, read_position
 from ..gate import MIN_VALID_FRACTION
 from ..georef import crs_label, parse_crs
 from ..io import Tile, overview_factor, plan_tiles, raster_info, read_windows
@@ -153,6 +155,11 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled)
     if grey is None:
         raise InputError(f"{path}: frame pixels cannot be decoded")
     out = FrameOutcome(index, path, "ok", pose_free=why, features_grey=grey, size=(w, h), decoded=True)
+    lon_lat = read_position(path)
+    if lon_lat is not None:  # GPS without a full pose: where the frame was taken, a hint for its naming
+        x, y = to_local(ctx.crs_wkt).transform(*lon_lat)
+        if np.isfinite(x) and np.isfinite(y):
+            out.geotag = (float(x), float(y))
     dp = params.detect_params()
     plan = ctx.plan
     if plan is None:
@@ -263,7 +270,8 @@ def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional
         blocks.append(BlockFrame(key_of[o.index], [d.pixel for d in dets], o.size, o.features_grey,
                                  [d.score - 1.0 if w else d.score for d, w in zip(dets, weak)],  # strong ones first
                                  ids if params.coded else None,
-                                 measured_gsd([d for d, w in zip(dets, weak) if not w], params.target_size_m)))
+                                 measured_gsd([d for d, w in zip(dets, weak) if not w], params.target_size_m),
+                                 o.geotag))
     result = name_block(blocks, names, ground, params.naming_hints(), params.naming_params())
     for o in todo:
         key = key_of[o.index]
@@ -318,7 +326,7 @@ def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional
         links = sorted(({"frame": ln.b if ln.a == key else ln.a, "inliers": ln.inliers}
                         for ln in result.links if key in (ln.a, ln.b)), key=lambda d: d["frame"])
         root = how.split(":", 1)[1] if how.startswith("block:") else None
-        o.fit = {"pose_free": True, "why": o.pose_free, "connected": how, "root": root,
+        o.fit = {"pose_free": True, "why": o.pose_free, "geotag": list(o.geotag) if o.geotag else None, "connected": how, "root": root,
                  "is_root": root == key, "links": links, "to_root": result.to_root.get(key),
                  **_fit_entry(fr), "observations": entries}
         chips = o.chips

@@ -15,7 +15,7 @@ from gcp_detect.gcp_plugin.camera import (
     window_radii,
 )
 from gcp_detect.gcp_plugin.errors import InputError
-from gcp_detect.gcp_plugin.frame_tags import DIAGONAL_35MM, parse_xmp, read_pose
+from gcp_detect.gcp_plugin.frame_tags import DIAGONAL_35MM, parse_xmp, read_pose, read_position
 from gcp_detect.gcp_plugin.projdata import ensure_proj_data
 
 E, N, U = np.eye(3)
@@ -280,3 +280,16 @@ def test_angles_are_read_as_opendronemap_reads_them(angles):
     assert right == pytest.approx(odm[:, 0], abs=1e-12)
     assert down == pytest.approx(-odm[:, 1], abs=1e-12)
     assert forward == pytest.approx(-odm[:, 2], abs=1e-12)
+
+
+def test_read_position_is_the_gps_of_a_frame_without_a_full_pose(tmp_path):
+    """No heading: no pose, but the GPS tags still say where the frame was taken (a naming hint)."""
+    _, _, full = _frame(tmp_path, "full.jpg", tags=sf.TagOptions())
+    _, _, fr = _frame(tmp_path, "no_heading.jpg", tags=sf.TagOptions(gimbal=False, flight_yaw=False))
+    pose = read_pose(full.path)
+    assert read_position(fr.path) == pytest.approx((pose.lon, pose.lat), abs=1e-7)
+    _, _, none = _frame(tmp_path, "no_gps.jpg", tags=sf.TagOptions(gps=False))
+    assert read_position(none.path) is None
+    bad = tmp_path / "bad.jpg"
+    bad.write_bytes(b"not an image")
+    assert read_position(str(bad)) is None

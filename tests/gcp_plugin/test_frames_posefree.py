@@ -283,3 +283,22 @@ def test_measured_gsd_is_the_target_size_over_its_median_footprint():
             for fp in (100.0, 110.0, 130.0)]
     assert measured_gsd(dets, 0.6) == pytest.approx(0.6 / 110.0)
     assert measured_gsd(dets, None) is None and measured_gsd([], 0.6) is None
+
+
+def test_gps_without_a_heading_goes_pose_free_with_its_geotag(block, tmp_path):
+    """Frames whose tags hold a GPS position but no heading have no pose: with poses auto they are
+    named by geometry, and their position (the run's CRS) is a hint in the audit; the names are
+    those of the same frames without any tag."""
+    d, scene, frames = block
+    tags = sf.TagOptions(gimbal=False, flight_yaw=False, img_direction=False)
+    tagged = [sf.write_frame(str(tmp_path / os.path.basename(f.path)), scene, f.pose, tags=tags) for f in frames[:4]]
+    survey = read_survey(str(d / "gcps.csv"), CRS, "orthometric")
+    res = run_frames([f.path for f in tagged], resolve_templates([], "cross", "0.8m"), survey,
+                     FramesParams(poses="auto", gsd_m=GSD))
+    assert all(f["pose_free"] and "no camera heading" in f["pose_free_reason"] for f in res.frames)
+    for f, fr in zip(res.frames, tagged):
+        x, y = f["fit"]["geotag"]
+        assert math.hypot(x - fr.pose.x, y - fr.pose.y) < 0.5
+    plain = _run(block, paths=[f.path for f in frames[:4]])
+    assert sorted((os.path.basename(o.file), o.gcp_name) for o in res.exported) == \
+        sorted((os.path.basename(o.file), o.gcp_name) for o in plain.exported)

@@ -528,3 +528,20 @@ def test_targets_of_frames_without_a_direct_link_meet_in_the_root():
     clusters, _ = merge_targets(frames, to_root, links, 0.015, "A")
     assert clusters == [[("A", 0)], [("B", 0), ("C", 0)]]
     assert len(merge_targets(frames, to_root, links, 0.015)[0]) == 3  # no root: links only
+
+
+def test_a_rough_geotag_prunes_the_hypotheses_a_wrong_one_names_nothing_wrong():
+    """The ground the image centre sees, known to 20 m (GPS tags without a heading): fewer hypotheses,
+    the same names; a geotag 200 m off leaves no true fit to try and names nothing wrong."""
+    rng = np.random.default_rng(7)
+    names, xy = survey()
+    centre = (E0 + 35, N0 + 25)
+    dets, truth = frame(names, xy, similarity(xy, 0.012, 40.0, centre), rng)
+    free = name_points(dets, names, xy, SIZE)
+    near = name_points(dets, names, xy, SIZE, hints=NamingHints(position=(centre[0] + 12.0, centre[1] - 9.0),
+                                                                position_tolerance_m=20.0))
+    assert check(near, truth)[:2] == (len(truth), 0)
+    assert near.hypotheses < free.hypotheses / 2
+    far = name_points(dets, names, xy, SIZE, hints=NamingHints(position=(centre[0] + 200.0, centre[1]),
+                                                               position_tolerance_m=20.0))
+    assert check(far, truth)[1] == 0 and check(far, truth)[0] == 0
