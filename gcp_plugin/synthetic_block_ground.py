@@ -9,29 +9,12 @@ from typing import Tuple
 import numpy as np
 
 from . import synthetic_frames as sf
-from .synthetic_shapes import Shape, shape_value
+from .synthetic_fields import lattice_uniform, smoothstep
 
 F32 = np.float32
 
 
 # --------------------------------------------------------------------------------- the ground
-
-_K1, _K2, _K3, _K4 = (np.uint32(v) for v in (0x9E3779B1, 0x85EBCA77, 0x7FEB352D, 0x846CA68B))
-
-
-def lattice(ix: np.ndarray, iy: np.ndarray, seed: int) -> np.ndarray:
-    """Uniform values in [0, 1) hashed from integer lattice coordinates (uint32, wrapping), float32."""
-    with np.errstate(over="ignore"):
-        h = ix * _K1
-        h ^= iy * _K2
-        h += np.uint32((int(seed) * 0x27D4EB2F + 0x165667B1) & 0xFFFFFFFF)
-        h ^= h >> np.uint32(16)
-        h *= _K3
-        h ^= h >> np.uint32(15)
-        h *= _K4
-        h ^= h >> np.uint32(16)
-    return (h >> np.uint32(8)).astype(F32) * F32(1.0 / 16777216.0)
-
 
 def value_noise(x: np.ndarray, y: np.ndarray, cell: float, seed: int) -> np.ndarray:
     """Smooth lattice noise in -0.5..0.5 with features of about ``cell`` (same unit as x, y; keep them
@@ -43,14 +26,9 @@ def value_noise(x: np.ndarray, y: np.ndarray, cell: float, seed: int) -> np.ndar
     ix, iy = fx0.astype(np.int32).view(np.uint32), fy0.astype(np.int32).view(np.uint32)
     one = np.uint32(1)
     with np.errstate(over="ignore"):
-        a, b = lattice(ix, iy, seed), lattice(ix + one, iy, seed)
-        c, d = lattice(ix, iy + one, seed), lattice(ix + one, iy + one, seed)
+        a, b = lattice_uniform(ix, iy, seed), lattice_uniform(ix + one, iy, seed)
+        c, d = lattice_uniform(ix, iy + one, seed), lattice_uniform(ix + one, iy + one, seed)
     return (a + (b - a) * fx) * (1 - fy) + (c + (d - c) * fx) * fy - F32(0.5)
-
-
-def _smooth(t: np.ndarray) -> np.ndarray:
-    t = np.clip(t, 0.0, 1.0)
-    return t * t * (3 - 2 * t)
 
 
 @dataclass(frozen=True)
@@ -74,7 +52,7 @@ class Texture:
         out = out + 10.0 * value_noise(lx, ly, 0.6 * s, sd + 3)
         # grass: blades (noise stretched along two directions, mixed in patches), grain, tufts at the targets' scale
         blades = F32(0.0)
-        mix = _smooth(value_noise(lx, ly, 3.0, sd + 4) * 3.0 + 0.5)
+        mix = smoothstep(value_noise(lx, ly, 3.0, sd + 4) * 3.0 + 0.5)
         for k, ang in enumerate((self.blade_deg, self.blade_deg + 70.0)):
             a = math.radians(ang)
             u, v = math.cos(a) * lx + math.sin(a) * ly, -math.sin(a) * lx + math.cos(a) * ly
@@ -82,7 +60,7 @@ class Texture:
             blades = blades + b * (mix if k == 0 else 1 - mix)
         grain = value_noise(lx, ly, 0.035 * s, sd + 7)
         clump = value_noise(lx, ly, 0.35 * s, sd + 8) + 0.6 * value_noise(lx, ly, 0.8 * s, sd + 9)
-        out = out + 22.0 * blades + 14.0 * grain - 26.0 * _smooth((clump - 0.08) / 0.22) + 20.0 * _smooth((-clump - 0.15) / 0.2)
+        out = out + 22.0 * blades + 14.0 * grain - 26.0 * smoothstep((clump - 0.08) / 0.22) + 20.0 * smoothstep((-clump - 0.15) / 0.2)
         return out
 
     def shade(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -92,25 +70,14 @@ class Texture:
         lx, ly = (x - self.origin[0]).astype(F32), (y - self.origin[1]).astype(F32)
         sd = self.seed * 31 + 20
         m = value_noise(lx, ly, 9.0, sd) + 0.45 * value_noise(lx, ly, 2.5, sd + 1) + 0.15 * value_noise(lx, ly, 0.5, sd + 2)
-        return F32(1.0) - F32(0.5) * _smooth((m - 0.22) / 0.05)
+        return F32(1.0) - F32(0.5) * smoothstep((m - 0.22) / 0.05)
 
 
 def ground_value(scene: sf.Scene, texture: Texture, x: np.ndarray, y: np.ndarray, shapes: bool = True) -> np.ndarray:
     """Grey level at ground (x, y) metres: the texture, the scene's shapes on it, the shadows over both."""
     out = texture.value(x, y).astype(np.float64)
-    for s in scene.shapes if shapes else ():
-        r = sf.reach(s)
-        near = (np.abs(x - s.x) < r) & (np.abs(y - s.y) < r)
-        if not near.any():
-            continue
-        a = math.radians(s.angle_deg)
-        dx, dy = x[near] - s.x, -(y[near] - s.y)  # v runs south, as image rows do in a north-up view
-        u = math.cos(a) * dx + math.sin(a) * dy
-        v = -math.sin(a) * dx + math.cos(a) * dy
-        covered, val = shape_value(Shape(s.kind, 0.0, 0.0, s.size_m), u, v)
-        sub = out[near]
-        sub[covered] = val[covered]
-        out[near] = sub
+    if shapes:
+        sf.paint_shapes(scene, x, y, out)
     return out * texture.shade(x, y)
 
 

@@ -219,7 +219,14 @@ def ground_value(scene: Scene, x: np.ndarray, y: np.ndarray, shapes: bool = True
     lx, ly = x - 600000.0, y - 5000000.0  # keep the lattice indices small
     out = 120.0 + 14.0 * _value_noise(lx, ly, 7.0, scene.seed) + 10.0 * _value_noise(lx, ly, 1.3, scene.seed + 1)
     out += 16.0 * _value_noise(lx, ly, 0.06, scene.seed + 2)
-    for s in scene.shapes if shapes else ():
+    if shapes:
+        paint_shapes(scene, x, y, out)
+    return out
+
+
+def paint_shapes(scene: Scene, x: np.ndarray, y: np.ndarray, out: np.ndarray) -> None:
+    """Paint the scene's targets and distractors over the ground values ``out`` at (x, y) metres, in place."""
+    for s in scene.shapes:
         r = reach(s)
         near = (np.abs(x - s.x) < r) & (np.abs(y - s.y) < r)
         if not near.any():
@@ -232,7 +239,6 @@ def ground_value(scene: Scene, x: np.ndarray, y: np.ndarray, shapes: bool = True
         sub = out[near]
         sub[covered] = val[covered]
         out[near] = sub
-    return out
 
 
 # ------------------------------------------------------------------------------------ rendering

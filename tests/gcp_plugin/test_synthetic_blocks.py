@@ -201,10 +201,9 @@ def test_every_observation_of_a_connected_frame_is_named(which, request):
     assert sorted(res.components) == sorted(block.components)
 
 
-@pytest.mark.xfail(strict=True, reason="naming: on the mosaic of an oblique root (IMG_0004, tilted 34 deg, 6 targets) the "
-                   "best similarity explains 3 (RMS 5.3 px, chance count 1.9 > 1e-4): not_enough_geometry for all 15 "
-                   "observations although every link is found; the frames alone (5 targets, 34 deg) find no fit either")
 def test_every_observation_of_a_connected_oblique_frame_is_named(oblique_named):
+    """The oblique block (tilts 15-35 deg, its root 34 deg): every link found, and the mosaic named
+    through a fit grown from its pair out to the root's far points (a similarity alone explained 3)."""
     block, (res, out) = oblique_named
     assert sorted(res.components) == sorted(block.components)  # the links are all there
     assert not _unnamed_connected(block, out)
