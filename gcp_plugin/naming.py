@@ -53,7 +53,19 @@ from typing import Dict, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .naming_chance import chance_fits, chance_ps
-from .naming_geometry import apply_h, as_xy, assign, fit_model, fit_richest, grow, lsq_similarity, scale_of
+from .naming_geometry import (
+    apply_h,
+    as_xy,
+    assign,
+    collinear,
+    conflicts,
+    disputed,
+    fit_model,
+    fit_richest,
+    grow,
+    lsq_similarity,
+    scale_of,
+)
 
 AMBIGUOUS = "ambiguous_match"
 NOT_ENOUGH = "not_enough_geometry"
@@ -197,30 +209,6 @@ def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fi
         return None
     rms = float(np.sqrt(np.mean([r * r for r in res.values()])))
     return _Fit(kind, h, new, res, rms, amb, scale_of(sim))
-
-
-def _disputed(best: Dict[int, int], rivals: Sequence["_Fit"]) -> set:
-    """The detections of ``best`` that a rival names otherwise: it gives the detection another point,
-    or gives the detection's point to another detection. The others keep their names: every fit
-    about as good agrees on them (a loose survey lets two close points swap, not the whole frame)."""
-    out = set()
-    for f in rivals:
-        owner = {k: li for li, k in f.pairs.items()}
-        for li, k in best.items():
-            if f.pairs.get(li, k) != k or owner.get(k, li) != li:
-                out.add(li)
-    return out
-
-
-def _conflicts(a: Dict[int, int], b: Dict[int, int]) -> bool:
-    inv = {k: i for i, k in a.items()}
-    return any((i in a and a[i] != k) or (k in inv and inv[k] != i) for i, k in b.items())
-
-
-def _collinear(z: np.ndarray, tol: float) -> bool:
-    pts = as_xy(z) - as_xy(z).mean(axis=0)
-    s = np.linalg.svd(pts, compute_uv=False)
-    return len(s) < 2 or s[1] / np.sqrt(len(z)) <= tol
 
 
 def _hypotheses(z: np.ndarray, g: np.ndarray, diag: float, hints: NamingHints, p: NamingParams, anchors: Dict[int, int],
@@ -415,7 +403,7 @@ def name_points(
                 obs[i].candidates = cands[i]
         return result
 
-    if len(use) < 3 or len(g) < 3 or _collinear(z, p.min_pair_frac * diag * 0.5):
+    if len(use) < 3 or len(g) < 3 or collinear(z, p.min_pair_frac * diag * 0.5):
         return fail(NOT_ENOUGH)
     centre = None
     if hints.position is not None:
@@ -448,9 +436,9 @@ def name_points(
         return fail(NOT_ENOUGH)
     best = fits[0]
     floor = max(best.sim_rms, 1.0)
-    rivals = [f for f in fits[1:] if len(f.pairs) >= 3 and _conflicts(best.pairs, f.pairs)
+    rivals = [f for f in fits[1:] if len(f.pairs) >= 3 and conflicts(best.pairs, f.pairs)
               and len(f.pairs) > len(best.pairs) - p.min_lead and f.sim_rms <= p.residual_ratio * floor]
-    beaten = [f for f in fits[1:] if len(f.pairs) >= 3 and _conflicts(best.pairs, f.pairs)]
+    beaten = [f for f in fits[1:] if len(f.pairs) >= 3 and conflicts(best.pairs, f.pairs)]
     result.fit, result.matrix = best.kind, best.h.tolist()
     idx = sorted(best.pairs)
     sim = lsq_similarity(g[[best.pairs[i] for i in idx]], z[idx])  # scale and heading, also of a homography
@@ -467,7 +455,7 @@ def name_points(
         return fail(NOT_ENOUGH, {i: (snames[best.pairs[li]],) for li, i in enumerate(use) if li in best.pairs})
     mapped = apply_h(best.h, as_xy(g))
     outliers = _loo_outliers(best, g, z, p)
-    disputed = _disputed(best.pairs, rivals)
+    contested_by_rivals = disputed(best.pairs, rivals)
     # a detection the fit leaves out, near a point it gave to another detection: which one is it?
     reach = p.rival_factor * (p.final_tol_frac * diag + p.ground_tol_m * best.scale)
     contested: Dict[int, set] = {}
@@ -490,7 +478,7 @@ def name_points(
             cands.update(best.ambiguous[li])
         if li not in best.pairs:
             obs[i].reason = AMBIGUOUS if len(cands) > 0 else UNMATCHED
-        elif li in disputed or len(cands) > 1 or li in contested:  # a rival fit names it otherwise
+        elif li in contested_by_rivals or len(cands) > 1 or li in contested:  # a rival fit names it otherwise
             obs[i].reason = AMBIGUOUS
         elif li in outliers:
             obs[i].reason = OUTLIER

@@ -8,7 +8,7 @@ A fit grows from a few pairs, the nearest detection first (:func:`grow`). ``p`` 
 :class:`naming.NamingParams`.
 """
 
-from typing import Dict, Optional, Tuple
+from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
@@ -149,3 +149,27 @@ def grow(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fixed
             break
         pairs[best[1]] = best[2]
     return pairs
+
+
+def disputed(best: Dict[int, int], rivals: Sequence) -> set:
+    """The detections of ``best`` that a rival names otherwise: it gives the detection another point,
+    or gives the detection's point to another detection (``rivals``: fits with ``pairs``). The others keep their names: every fit
+    about as good agrees on them (a loose survey lets two close points swap, not the whole frame)."""
+    out = set()
+    for f in rivals:
+        owner = {k: li for li, k in f.pairs.items()}
+        for li, k in best.items():
+            if f.pairs.get(li, k) != k or owner.get(k, li) != li:
+                out.add(li)
+    return out
+
+
+def conflicts(a: Dict[int, int], b: Dict[int, int]) -> bool:
+    inv = {k: i for i, k in a.items()}
+    return any((i in a and a[i] != k) or (k in inv and inv[k] != i) for i, k in b.items())
+
+
+def collinear(z: np.ndarray, tol: float) -> bool:
+    pts = as_xy(z) - as_xy(z).mean(axis=0)
+    s = np.linalg.svd(pts, compute_uv=False)
+    return len(s) < 2 or s[1] / np.sqrt(len(z)) <= tol
