@@ -265,19 +265,19 @@ def pipeline(args) -> int:
 
     from gcp_detect.gcp_plugin.frames import FramesParams, run_frames
     from gcp_detect.gcp_plugin.params import parse_scales
-    from gcp_detect.gcp_plugin.survey import read_survey
+    from gcp_detect.gcp_plugin.survey import read_survey as read_survey_file
     from gcp_detect.gcp_plugin.targets import builtin_template
 
     folder = real_frames.copr_dir()
     truth = real_frames.load_truth(folder)
-    names, ground = read_survey_labels(folder)
+    names, ground = read_survey(folder)
     with tempfile.TemporaryDirectory() as tmp:
         csv = os.path.join(tmp, "gcps.csv")
         with open(csv, "w", encoding="utf-8") as fh:
             fh.write("name,easting,northing\n")
             for n, (x, y) in zip(names, ground):
                 fh.write(f"{n},{x},{y}\n")
-        survey = read_survey(csv, "EPSG:32611")
+        survey = read_survey_file(csv, "EPSG:32611")
         params = FramesParams(poses="no", scales=parse_scales(real_frames.CROSS_SCALES), max_workers=2,
                               survey_tolerance_m=args.ground_tol or 0.0, gsd_m=args.gsd)
         t = time.perf_counter()
@@ -303,10 +303,6 @@ def pipeline(args) -> int:
           ", ".join(f"{k} {v}" for k, v in sorted(unnamed.items())) +
           f"; {seconds:.1f} s for {len(res.frames)} frames ({len(res.frames) / seconds:.2f} frames/s)")
     return 0
-
-
-def read_survey_labels(folder: str):
-    return read_survey(folder)
 
 
 def _px(v) -> str:

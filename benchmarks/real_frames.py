@@ -255,8 +255,10 @@ def score_frame(image: str, pixels: Sequence[Tuple[float, float]], truth: Truth)
     return s
 
 
-def run_engine(source: Source, paths: Sequence[str], truth: Truth, workers: int = 2):
-    """(scores per frame, detection records per frame): one ``run_detection`` per frame, timed."""
+def run_engine(source: Source, paths: Sequence[str], truth: Truth, workers: int = 2, gated: bool = False):
+    """(scores per frame, detection records per frame): one ``run_detection`` per frame, timed. With
+    ``gated``, only the hits the gate passes count (no reason but ``no_georeference``: what a
+    georeferenced run would validate); else every hit, the gate's weak ones too."""
     from gcp_detect.gcp_plugin.pipeline import DetectParams, parse_scales, run_detection
 
     scores, records = [], {}
@@ -266,7 +268,7 @@ def run_engine(source: Source, paths: Sequence[str], truth: Truth, workers: int 
         res = run_detection([path], source.templates, params, hash_inputs=False)
         seconds = time.perf_counter() - t
         # ungeoreferenced: every hit is in review as no_georeference, and every hit is a marker
-        hits = [r for r in res.records if r.reason == "no_georeference"]
+        hits = [r for r in res.records if r.reason == "no_georeference" and (not gated or r.reasons == ["no_georeference"])]
         name = os.path.basename(path)
         s = score_frame(name, [r.pixel for r in hits], truth)
         s.seconds = seconds
@@ -431,6 +433,7 @@ def main() -> int:
     ap.add_argument("--no-baseline", action="store_true", help="score the engine only")
     ap.add_argument("--totals", action="store_true", help="print totals only, not one row per frame")
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--gated", action="store_true", help="count only the hits the gate passes (a georeferenced run's validated ones)")
     ap.add_argument("--diagnose", action="store_true", help="explain every missed target and false marker")
     args = ap.parse_args()
     logging.getLogger("gcp_plugin").setLevel(logging.ERROR)  # one "no CRS" warning per frame and template
@@ -444,7 +447,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="gcp-copr-") as tmp:
         srcs = sources(args.data, tmp, cuts, cross=not args.no_cross)
         for k, src in enumerate(srcs):
-            scores, records = run_engine(src, paths, truth, args.workers)
+            scores, records = run_engine(src, paths, truth, args.workers, args.gated)
             results.append(("engine", f"{src.name}, scales {src.scales}", scores))
             t = total(scores)
             print(f"done: engine, {src.name}: {t.found}/{t.targets}, false {t.false}, dup {t.duplicates}", file=sys.stderr)

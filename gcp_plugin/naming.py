@@ -184,14 +184,7 @@ def _refine(pairs: Dict[int, int], g: np.ndarray, z: np.ndarray, base: float, fi
     for _ in range(6):
         if len(new) < 2:
             return None
-        want = "homography" if len(new) >= p.homography_min else "affine" if len(new) >= p.affine_min else "similarity"
-        cand = None
-        for k in dict.fromkeys((want, "affine" if want == "homography" else want, "similarity")):
-            if k == "affine" and len(new) < p.affine_min:
-                continue
-            cand = fit_model(k, new, g, z)
-            if cand is not None:
-                break
+        k, cand = fit_richest(new, g, z, p)
         if cand is None:
             break
         if k == "similarity":

@@ -349,28 +349,33 @@ def merge_targets(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray],
                 members[keep] |= members.pop(gone)
     # frames without a direct link: their targets meet in the root's px (within merge_frac of its
     # diagonal), nearest first, never two of one frame
-    def centre(r):
-        return np.mean([map_points(to_root[k], [frames[k].pixels[i]])[0] for k, i in sorted(x for x in node if find(x) == r)],
-                       axis=0)
-
+    pos = {}
+    for k in to_root:
+        if len(frames[k].pixels):
+            for i, q in enumerate(map_points(to_root[k], frames[k].pixels)):
+                pos[(k, i)] = q
+    nodes_of: Dict[Tuple[str, int], List[Tuple[str, int]]] = {}
+    for x in sorted(node):
+        nodes_of.setdefault(find(x), []).append(x)
+    centres_of = {r: np.mean([pos[x] for x in xs], axis=0) for r, xs in nodes_of.items()}
     if root is not None:
         tol = merge_frac * float(np.hypot(*frames[root].size))
         while True:
-            roots = sorted({find(x) for x in node})
-            cs = {r: centre(r) for r in roots}
-            close = sorted((float(np.hypot(*(cs[a] - cs[b]))), a, b) for ia, a in enumerate(roots) for b in roots[ia + 1:]
-                           if not (members[a] & members[b]) and float(np.hypot(*(cs[a] - cs[b]))) <= tol)
+            roots = sorted(nodes_of)
+            close = sorted((float(np.hypot(*(centres_of[a] - centres_of[b]))), a, b) for ia, a in enumerate(roots)
+                           for b in roots[ia + 1:] if not (members[a] & members[b])
+                           and float(np.hypot(*(centres_of[a] - centres_of[b]))) <= tol)
             if not close:
                 break
             _, a, b = close[0]
             keep, gone = min(a, b), max(a, b)
             node[gone] = keep
             members[keep] |= members.pop(gone)
-    groups: Dict[Tuple[str, int], List[Tuple[str, int]]] = {}
-    for x in sorted(node):
-        groups.setdefault(find(x), []).append(x)
-    clusters = sorted(groups.values())
-    centres = [np.mean([map_points(to_root[k], [frames[k].pixels[i]])[0] for k, i in c], axis=0) for c in clusters]
+            nodes_of[keep] = sorted(nodes_of[keep] + nodes_of.pop(gone))
+            centres_of.pop(gone)
+            centres_of[keep] = np.mean([pos[x] for x in nodes_of[keep]], axis=0)
+    clusters = sorted(nodes_of.values())
+    centres = [centres_of[c[0]] for c in clusters]  # a group's root is its smallest node
     return clusters, centres
 
 

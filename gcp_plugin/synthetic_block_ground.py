@@ -9,6 +9,7 @@ from typing import Tuple
 import numpy as np
 
 from . import synthetic_frames as sf
+from .opencv import cv2
 from .synthetic_fields import lattice_uniform, smoothstep
 
 F32 = np.float32
@@ -84,8 +85,6 @@ def ground_value(scene: sf.Scene, texture: Texture, x: np.ndarray, y: np.ndarray
 def render_frame(scene: sf.Scene, texture: Texture, pose: sf.TruePose, supersample: int = 1, target_supersample: int = 8,
                  blur_sigma: float = 0.7, noise_sigma: float = 2.0, noise_seed: int = 0) -> np.ndarray:
     """The frame as a float grey image (rows, cols), 0-255: :func:`synthetic_frames.render` on ``texture``."""
-    import cv2
-
     yaw = sf.grid_yaw(scene.crs, pose.x, pose.y, pose.yaw_deg)
     right, down, forward = sf.look_vectors(yaw, pose.pitch_deg, pose.roll_deg)
     centre = np.array([pose.x, pose.y, pose.z])

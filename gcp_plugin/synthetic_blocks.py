@@ -39,8 +39,11 @@ from functools import lru_cache
 from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+from PIL import Image
+from PIL.TiffImagePlugin import IFDRational
 
 from . import synthetic_frames as sf
+from .opencv import cv2
 from .synthetic_block_ground import Texture, render_frame
 
 F32 = np.float32
@@ -175,8 +178,6 @@ def _area(poly: np.ndarray) -> float:
 
 def overlap(a: np.ndarray, b: np.ndarray) -> float:
     """Shared area of two convex ground footprints, as a fraction of the smaller one."""
-    import cv2
-
     if not (np.isfinite(a).all() and np.isfinite(b).all()):
         return 0.0
     c = np.array([a.mean(axis=0)])  # intersect near the origin: float32 keeps centimetres
@@ -424,15 +425,7 @@ def survey(scene: sf.Scene, spec: BlockSpec, seed: int) -> Dict[str, Tuple[float
 
 def write_jpeg(path: str, grey: np.ndarray, spec: BlockSpec, colour: bool = True) -> None:
     """A JPEG as an older camera writes it: make, model, focal length; no GPS, no XMP (no pose)."""
-    from PIL import Image
-    from PIL.TiffImagePlugin import IFDRational
-
-    if colour:
-        tint = np.clip((grey - 120.0) / 100.0, -1, 1)
-        rgb = np.stack([grey * (0.92 + 0.08 * tint), grey, grey * (0.85 + 0.15 * tint)], axis=-1)
-        img = Image.fromarray(np.clip(np.round(rgb), 0, 255).astype(np.uint8), "RGB")
-    else:
-        img = Image.fromarray(np.clip(np.round(grey), 0, 255).astype(np.uint8), "L")
+    img = sf.grey_image(grey, colour)
     exif = Image.Exif()
     exif[0x010F], exif[0x0110], exif[0x0112] = "SYNTH", "NOGPS1", 1
     sensor_mm = 6.17

@@ -368,16 +368,20 @@ class TagOptions:
     sensor_width_mm: float = 13.2
 
 
+def grey_image(grey: np.ndarray, colour: bool = True) -> Image.Image:
+    """A rendered grey frame as a camera's image: a mild sand tint in RGB, or grey."""
+    if colour:
+        tint = np.clip((grey - 120.0) / 100.0, -1, 1)
+        rgb = np.stack([grey * (0.92 + 0.08 * tint), grey, grey * (0.85 + 0.15 * tint)], axis=-1)
+        return Image.fromarray(np.clip(np.round(rgb), 0, 255).astype(np.uint8), "RGB")
+    return Image.fromarray(np.clip(np.round(grey), 0, 255).astype(np.uint8), "L")
+
+
 def write_frame(path: str, scene: Scene, pose: TruePose, error: PoseError = PoseError(),
                 tags: TagOptions = TagOptions(), quality: int = 92, colour: bool = True, **render_kw) -> Frame:
     """Render ``pose`` and write it to ``path`` (.jpg or .tif) with the tags of the *written* pose."""
     grey = render(scene, pose, **render_kw)
-    if colour:
-        tint = np.clip((grey - 120.0) / 100.0, -1, 1)
-        rgb = np.stack([grey * (0.92 + 0.08 * tint), grey, grey * (0.85 + 0.15 * tint)], axis=-1)
-        img = Image.fromarray(np.clip(np.round(rgb), 0, 255).astype(np.uint8), "RGB")
-    else:
-        img = Image.fromarray(np.clip(np.round(grey), 0, 255).astype(np.uint8), "L")
+    img = grey_image(grey, colour)
     written = TruePose(pose.x + error.dx_m, pose.y + error.dy_m, pose.z + error.dz_m, pose.yaw_deg + error.dyaw_deg,
                        pose.pitch_deg + error.dpitch_deg, pose.roll_deg + error.droll_deg, pose.focal_px,
                        pose.width, pose.height)
