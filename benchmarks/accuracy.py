@@ -130,6 +130,8 @@ GROUND_SCENES = (
     "grass-north", "grass-any", "gravel-north", "gravel-any", "sand-north", "sand-any", "asphalt-north", "asphalt-any",
     "grass-any-small", "gravel-north-small", "sand-any-wide", "grass-any-shadow", "asphalt-north-shadow",
     "grass-north-cross_square", "gravel-any-ring",
+    "sand-any-close-marked_cross", "grass-north-close-marked_cross", "sand-any-close-shadow-marked_cross",
+    "grass-any-close-shadow", "asphalt-north-close-shadow",
 )
 GROUND_SCALES = "0.6:1.6"
 
@@ -142,7 +144,7 @@ def ground_scales(scene, mid=None) -> str:
     a = min(0.6, math.floor(20 * 0.95 * lo / mid) / 20)
     b = max(1.6, math.ceil(20 * 1.05 * hi / mid) / 20)
     return f"{a:g}:{b:g}"
-KIND_TEMPLATE = {"checker": "checkerboard"}  # scene kind -> built-in target name
+KIND_TEMPLATE = {"checker": "checkerboard", "marked_cross": "cross_square"}  # scene kind -> built-in target name
 
 
 def ground_templates(scene, path):

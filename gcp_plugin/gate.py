@@ -36,6 +36,15 @@ MIN_SYMMETRY = 0.99
 # on held-out presets, with the residuals weighed in the pattern's units, 5 of 36 fits at 0.996-0.997
 # were 0.10-0.11 px off, 1 of 332 above: a shadow edge along the pattern's, shadow_fit.SHADOW_ALONG_PX).
 MIN_SHADOW_SYMMETRY, MAX_SHADOW_SIGMA_PX = 0.997, 0.075
+# A worn target (worn_fit: a mark in one quadrant, tape of uneven width, a wrinkle) has its centre fitted
+# robustly, leaving out where its symmetry breaks in one place. The real crosses of ../shared/data/copr keep
+# 0.98-0.998 of their symmetry then (their tape is not straight: 0.98 is tape, not a shadow), and their
+# centres move by 0.02-0.32 px between a smaller and a larger disc: that spread is their sigma
+# (worn_fit.worn_sigma), and the gate asks it to be within MAX_WORN_SIGMA_PX. On renders of such targets
+# (benchmarks/accuracy.py, the marked_cross presets) the validated centres are 0.003-0.007 px RMS, and those
+# crossed by a shadow go to review.
+MIN_WORN_SYMMETRY, MAX_WORN_SIGMA_PX = 0.98, 0.4
+SYMMETRY_BARS = (MIN_SYMMETRY, MIN_SHADOW_SYMMETRY, MIN_WORN_SYMMETRY)  # the bars refine.refine chooses a centre by
 # The target's own edges must be there: NCC of the band-passed pattern (scores.edge_score). Texture
 # that happens to share the pattern's coarse shape (a saddle of grass clumps looks like a checker)
 # has no sharp edges where the pattern has them.
@@ -65,16 +74,18 @@ MAX_CODED_SIGMA_PX = 0.25
 
 
 def weak(score, sigma_px, symmetry, edge_score, min_threshold: float, shadow: bool = False,
-         extent_score=None, continuation_score=None, footprint_px=None, coded: bool = False) -> bool:
+         extent_score=None, continuation_score=None, footprint_px=None, coded: bool = False, worn: bool = False) -> bool:
     """Whether a verified hit is too weak, uncertain, asymmetric or blunt to validate."""
     small = footprint_px is not None and footprint_px < SMALL_FOOTPRINT_PX
+    max_sigma = (MAX_SHADOW_SIGMA_PX if shadow else MAX_CODED_SIGMA_PX if coded else MAX_WORN_SIGMA_PX if worn
+                 else MAX_SIGMA_PX)
     return (
         score is None
         or score < min_threshold + LOW_CONFIDENCE_MARGIN
         or (small and score < MIN_SMALL_SCORE)
         or sigma_px is None
-        or sigma_px > (MAX_SHADOW_SIGMA_PX if shadow else MAX_CODED_SIGMA_PX if coded else MAX_SIGMA_PX)
-        or (symmetry is not None and symmetry < (MIN_SHADOW_SYMMETRY if shadow else MIN_SYMMETRY))
+        or sigma_px > max_sigma
+        or (symmetry is not None and symmetry < (MIN_SHADOW_SYMMETRY if shadow else MIN_WORN_SYMMETRY if worn else MIN_SYMMETRY))
         or (edge_score is not None and edge_score < MIN_EDGE_SCORE)
         or (extent_score is not None and extent_score < MIN_EXTENT_SCORE)
         or (continuation_score is not None and continuation_score > MAX_CONTINUATION_SCORE)
@@ -209,7 +220,7 @@ def apply_gate(records: Sequence[Detection], georef=None, aoi: Optional[Aoi] = N
         if aoi_ok is not None and not aoi_ok[i]:
             reasons.append("outside_aoi")
         if weak(r.score, r.sigma_px, r.symmetry, r.edge_score, min_threshold, r.shadow_edge, r.extent_score,
-                r.continuation_score, r.footprint_px, coded=r.marker_id is not None):
+                r.continuation_score, r.footprint_px, coded=r.marker_id is not None, worn=r.worn_share is not None):
             reasons.append("low_confidence")
         if r.ambiguous:
             reasons.append("ambiguous")

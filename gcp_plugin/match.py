@@ -145,6 +145,7 @@ class Candidate:
     continuation: Optional[float] = None  # the pattern beyond the target's outline (scores.continuation_score)
     shadow_params: Optional[np.ndarray] = None  # the fitted shadow (shadow_fit.shadowed_centre)
     plain_symmetry: Optional[float] = None  # the symmetry without a shadow, when a shadow was fitted
+    worn_share: Optional[float] = None  # the share of the disc a worn target's robust centre left out (worn_fit)
 
 
 def _octave(octaves: Dict[int, np.ndarray], k: int) -> np.ndarray:

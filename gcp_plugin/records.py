@@ -62,6 +62,9 @@ class Detection:
     continuation_score: Optional[float] = None
     # The centre was fitted with a straight shadow edge across the target (shadow_fit.shadowed_centre)
     shadow_edge: bool = False
+    # The centre was fitted robustly, leaving out this share of the disc: a worn target, its symmetry
+    # broken in one place by a mark, tape or a corner's shade (worn_fit.worn_centre); None: not so fitted
+    worn_share: Optional[float] = None
     # Side of the matched target in the image, px (None for coded markers and markers an operator added)
     footprint_px: Optional[float] = None
     ambiguous: bool = False

@@ -13,13 +13,14 @@ inverse normal matrix, as a single radial 1-sigma value in pixels.
 """
 
 
-from typing import Optional
+from typing import Optional, Tuple
 
 import numpy as np
 
 from .gauss_newton import Refined, Spline, centre_sigma, disc_offsets, neighbourhood, normal_step
 from .kernels import disc_kernel
 from .shadow_fit import SHADOW_MIN_FOOTPRINT_PX, SHADOW_SHARE, SHADOW_TRY, shadowed_centre
+from .worn_fit import MAX_WORN_SHARE, WORN_MIN_FOOTPRINT_PX, worn_centre
 
 
 def symmetric_centre(grey: np.ndarray, x: float, y: float, radius: float, iterations: int = 12) -> Refined:
@@ -99,10 +100,12 @@ def is_point_symmetric(template: np.ndarray, min_score: float = 0.9) -> bool:
     return denom > 0 and float((a * b).sum()) / denom >= min_score
 
 
-def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
+def refine(grey: np.ndarray, plan, cand, bars: Tuple[float, float, float], shadows: bool = True) -> None:
     """Sub-pixel centre and its uncertainty, in place: symmetric targets by their centre of
-    symmetry (with ``shadows``, fitted with a shadow edge when one breaks the symmetry), others by
-    a least-squares fit of the matched template."""
+    symmetry (with ``shadows``, fitted with a shadow edge when one breaks the symmetry; when neither
+    centre reaches its bar, by the worn target's robust centre if that reaches its own: worn_fit), others
+    by a least-squares fit of the matched template. ``bars``: the gate's symmetry bars (plain, shadow, worn)."""
+    plain_bar, shadow_bar, worn_bar = bars
     if plan.point_symmetric(cand.template):
         res = symmetric_centre(grey, cand.x, cand.y, 0.35 * cand.footprint)
         # a plain fit that did not converge (a shadow pulls it away) leaves the shadow fit to start at the match
@@ -115,6 +118,15 @@ def refine(grey: np.ndarray, plan, cand, shadows: bool = True) -> None:
                 cand.shadow = True
                 cand.shadow_params = shaded.shadow
                 cand.plain_symmetry = plain
+        if cand.footprint >= WORN_MIN_FOOTPRINT_PX and \
+                (res.symmetry if res.converged and res.symmetry is not None else -1.0) < (shadow_bar if cand.shadow else plain_bar):
+            # neither symmetry passes: a mark, tape or a corner's shade breaks it in one place?
+            start = (res.x, res.y) if res.converged else (cand.x, cand.y)
+            worn, share = worn_centre(grey, start[0], start[1], 0.35 * cand.footprint)
+            if worn.converged and share <= MAX_WORN_SHARE and worn.symmetry >= worn_bar:
+                res = worn
+                cand.shadow, cand.shadow_params, cand.plain_symmetry = False, None, None
+                cand.worn_share = share
     else:
         template = plan.templates[cand.template].image
         size = max(8, int(round(cand.footprint)))

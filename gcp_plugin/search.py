@@ -13,7 +13,7 @@ import numpy as np
 
 from .coded import detect_markers, fit_score
 from .errors import Cancelled, GcpError, InputError
-from .gate import MAX_CONTINUATION_SCORE, weak
+from .gate import MAX_CONTINUATION_SCORE, SYMMETRY_BARS, weak
 from .gauss_newton import Refined
 from .io import Tile, first_line, read_tile, read_windows
 from .kernels import COARSE_KERNEL
@@ -25,6 +25,7 @@ from .scores import EDGE_REJECT, continuation_score, edge_score, extent_score, s
 from .search_plan import SearchPlan
 from .shadow_fit import SHADOW_ALONG_INFLATION, SHADOW_ALONG_PX, SHADOW_RADII, deshadowed, shadow_along_pattern, stable_sigma
 from .verify import disc_score, verify, verify_reach
+from .worn_fit import MAX_WORN_SHARE, WORN_MIN_FOOTPRINT_PX, worn_centre, worn_sigma
 
 
 def search_margin(footprint: float) -> float:
@@ -123,7 +124,7 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     shadows = first is None or first >= SHADOW_EDGE
     if hit.score < params.min_threshold and not (shadows and plan.point_symmetric(hit.template)):
         return None  # below the threshold, and no shadow model will measure it again: refining it is wasted
-    refine(grey, plan, hit, shadows=shadows)
+    refine(grey, plan, hit, SYMMETRY_BARS, shadows=shadows)
     edge = clear = None
     if hit.shadow:
         # a shadow the centre was fitted with costs the plain scores: measure them with it divided out
@@ -165,7 +166,27 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
         if hit.sigma_px is not None and shadow_along_pattern(template, hit.footprint, hit.angle, hit.shadow_params,
                                                              SHADOW_RADII[-1] * hit.footprint) >= SHADOW_ALONG_PX:
             hit.sigma_px *= SHADOW_ALONG_INFLATION
+    if hit.shadow and plan.point_symmetric(hit.template) and weak(hit.score, hit.sigma_px, hit.symmetry, hit.edge,
+                                                                   params.min_threshold, True, hit.extent, hit.continuation,
+                                                                   hit.footprint):
+        _worn_instead(grey, hit)  # a shadow model that does not hold: is it a mark the robust centre leaves out?
+    if hit.worn_share is not None and not weak(hit.score, hit.sigma_px, hit.symmetry, hit.edge, params.min_threshold,
+                                               extent_score=hit.extent, continuation_score=hit.continuation,
+                                               footprint_px=hit.footprint, worn=True):
+        # a worn centre that would be validated: its sigma is how far it moves on a smaller and a larger disc
+        hit.sigma_px = worn_sigma(grey, Refined(hit.x, hit.y, hit.sigma_px, True, hit.symmetry), hit.footprint)
     return hit
+
+
+def _worn_instead(grey, hit) -> None:
+    """The worn target's robust centre (worn_fit) in place of a shadow fit the gate would not validate, when it
+    reaches the worn bar; the scores measured with the shadow divided out stay (a shadow only lowers them)."""
+    if hit.footprint < WORN_MIN_FOOTPRINT_PX:
+        return
+    worn, share = worn_centre(grey, hit.x, hit.y, 0.35 * hit.footprint)
+    if worn.converged and share <= MAX_WORN_SHARE and worn.symmetry >= SYMMETRY_BARS[2]:
+        hit.x, hit.y, hit.sigma_px, hit.symmetry = worn.x, worn.y, worn.sigma_px, worn.symmetry
+        hit.shadow, hit.shadow_params, hit.plain_symmetry, hit.worn_share = False, None, None, share
 
 
 GROW_STEP, GROW_MAX = 1.08, 3.0  # growth of self-similar matches: steps, and how far at most

@@ -11,6 +11,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 from .errors import TemplateError
 from .kernels import MIN_KERNEL, SCALE_RATIO, Bank, coarse_kernel, finer_scales, make_bank, scale_step, symmetry_order
 from .targets import Template
+from .worn_fit import worn_symmetric
 
 
 @dataclass(frozen=True)
@@ -34,6 +35,8 @@ class SearchPlan:
     searches: List[Search]
     banks: Dict[Tuple[int, int], Bank] = field(default_factory=dict)
     factors: List[float] = field(default_factory=list)  # expected size / template image size, per template
+    # per template: point-symmetric but for a mark in one place (worn_fit.worn_symmetric), searched as asymmetric
+    worn: List[bool] = field(default_factory=list)
 
     @property
     def largest_footprint(self) -> float:
@@ -48,7 +51,9 @@ class SearchPlan:
         return min(sizes) / math.sqrt(SCALE_RATIO), max(sizes) * SCALE_RATIO ** 2
 
     def point_symmetric(self, template: int) -> bool:
-        return self.orders[template] in (0, 2, 4)
+        """Whether hits of ``template`` are centred by their symmetry (a template with a mark, such as a cut
+        of a real target carrying its number, is searched over every angle but centred by its cross)."""
+        return self.orders[template] in (0, 2, 4) or (template < len(self.worn) and self.worn[template])
 
 
 def build_plan(templates: Sequence[Template], scales: Sequence[float], rotation: bool = True,
@@ -56,6 +61,7 @@ def build_plan(templates: Sequence[Template], scales: Sequence[float], rotation:
     """The searches for every template and scale. ``factors`` (default 1) multiply the scales of
     each template: a metric target's expected size in pixels over its image size."""
     orders = [symmetry_order(t.image) for t in templates]
+    worn = [order == 1 and worn_symmetric(t.image) for t, order in zip(templates, orders)]
     kernels = [coarse_kernel(t.image) for t in templates]
     factors = list(factors) if factors is not None else [1.0] * len(templates)
     searches = []
@@ -73,4 +79,4 @@ def build_plan(templates: Sequence[Template], scales: Sequence[float], rotation:
                 banks[(ti, size)] = make_bank(t.image, size, orders[ti], rotation)
     if not searches:
         raise TemplateError("no usable template at the requested scales (every scaled template is below 8 px)")
-    return SearchPlan(list(templates), orders, rotation, searches, banks, factors)
+    return SearchPlan(list(templates), orders, rotation, searches, banks, factors, worn)

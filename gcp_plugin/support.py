@@ -29,9 +29,12 @@ from .kernels import disc_kernel, symmetry_order
 from .opencv import cv2
 from .refine import symmetric_centre
 from .targets import BUILTIN_TARGETS, Template, render_target
+from .worn_fit import MAX_WORN_SHARE, worn_centre
 
 # The crop's centre is taken as the target's when the half-turn symmetry there is below this.
 MIN_CENTRE_SYMMETRY = 0.6
+# Below this the crop's centre is fitted robustly too (worn_fit), and the better of the two taken.
+CLEAN_SYMMETRY = 0.99
 # An outline counts when the edge strength along it is at least this share of the strongest
 # outline's and this many times the crop's median edge strength (the ground's).
 OUTLINE_SHARE, OUTLINE_OVER_GROUND = 0.45, 3.0
@@ -135,6 +138,11 @@ def _centre(image: np.ndarray) -> Tuple[Tuple[float, float], Optional[float]]:
     side = float(min(h, w))
     x0, y0 = _symmetry_peak(image)
     res = symmetric_centre(image, x0, y0, 0.3 * side)
+    if not res.converged or res.symmetry is None or res.symmetry < CLEAN_SYMMETRY:
+        # a mark in one quadrant (a real target's number) pulls the plain centre: the robust one leaves it out
+        worn, share = worn_centre(image, res.x if res.converged else x0, res.y if res.converged else y0, 0.3 * side)
+        if worn.converged and share <= MAX_WORN_SHARE and (res.symmetry is None or worn.symmetry > res.symmetry):
+            res = worn
     if res.converged and res.symmetry is not None and res.symmetry >= MIN_CENTRE_SYMMETRY \
             and math.hypot(res.x - w / 2.0, res.y - h / 2.0) < 0.25 * side:
         return (res.x, res.y), res.symmetry

@@ -109,6 +109,7 @@ class GroundScene:
         return render_array(self.width, self.height, self.shapes, ground=self.ground, shadows=self.shadows, **kw)
 
 
+CLOSE_GSD = 0.005  # m/px of the "-close" presets
 PRESETS: Dict[str, dict] = {}
 for _g in ("grass", "gravel", "sand", "asphalt"):
     for _h in ("north", "any"):
@@ -129,7 +130,7 @@ def _parse(name: str) -> dict:
         return dict(PRESETS[name])
     parts = name.split("-")
     if len(parts) < 2 or parts[0] not in TEXTURES or parts[1] not in ("north", "any"):
-        raise ValueError(f"unknown scene preset '{name}'; use GROUND-north|any[-small|-wide][-shadow][-KIND], e.g. "
+        raise ValueError(f"unknown scene preset '{name}'; use GROUND-north|any[-small|-wide|-close][-shadow][-KIND], e.g. "
                          f"{', '.join(PRESETS)}")
     out = dict(ground=parts[0], heading=parts[1])
     for p in parts[2:]:
@@ -137,9 +138,11 @@ def _parse(name: str) -> dict:
             out["small"] = True
         elif p == "wide":
             out["wide"] = True
+        elif p == "close":  # flown low: 5 mm/px, targets of 110-140 px (the real frames' 90-160 px)
+            out["gsd"] = CLOSE_GSD
         elif p == "shadow":
             out["shadow_fraction"] = 0.5
-        elif p in OTHER_TARGETS or p in ("checkerboard_border",):
+        elif p in OTHER_TARGETS or p in ("checkerboard_border", "marked_cross"):
             out["kind"] = p
         else:
             raise ValueError(f"unknown scene preset part '{p}' in '{name}'")
@@ -201,7 +204,7 @@ SHADOW_WEIGHTS = (0.35, 0.3, 0.25, 0.1)
 
 def scene_preset(name: str, size: int = 4096, seed: int = 0, gsd: float = 0.02, n_targets: Optional[int] = None,
                  kind: Optional[str] = None, height: Optional[int] = None, n_distractors: Optional[int] = None) -> GroundScene:
-    """A named scene on ordinary ground (see ``PRESETS``; also GROUND-north|any[-small|-wide][-shadow][-KIND]).
+    """A named scene on ordinary ground (see ``PRESETS``; also GROUND-north|any[-small|-wide|-close][-shadow][-KIND]).
 
     Checkerboards of 0.55-0.7 m (27-35 px at 2 cm; ``-small``: 12-20 px; ``-wide``: 12-40 px) on a white plate, one plate
     ratio per scene and a size per target, near north (within 3 degrees) or at any heading; 24
@@ -215,6 +218,7 @@ def scene_preset(name: str, size: int = 4096, seed: int = 0, gsd: float = 0.02, 
     spec = _parse(name)
     if kind:
         spec["kind"] = kind
+    gsd = spec.get("gsd", gsd)
     width, height = int(size), int(height or size)
     rng = np.random.default_rng((int(seed), zlib.crc32(name.encode())))
     sc = 0.02 / gsd
@@ -223,7 +227,7 @@ def scene_preset(name: str, size: int = 4096, seed: int = 0, gsd: float = 0.02, 
     band = (band_m[0] / gsd, band_m[1] / gsd)
     target_kind = spec.get("kind", "checker")
     plate = float(rng.uniform(0.12, 0.25)) if target_kind == "checker" else 0.0
-    n = n_targets or max(8, int(round(24 * width * height / 4096.0 ** 2)))
+    n = n_targets or max(8, int(round((8 if "gsd" in spec else 24) * width * height / 4096.0 ** 2)))  # -close: larger
     fp_max = band[1] * (1 + 2 * plate)
     spacing = min(6 * fp_max + 60, 0.7 * math.sqrt(width * height / n))
     centres = _place(rng, width, height, n, spacing, 2 * fp_max + 10)

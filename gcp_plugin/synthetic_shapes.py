@@ -50,6 +50,10 @@ def shape_value(s: Shape, u: np.ndarray, v: np.ndarray) -> Tuple[np.ndarray, np.
             outer = (np.abs(u) < h + s.border) & (np.abs(v) < h + s.border)
             return outer, np.where(inner, val, light)
         return inner, val
+    if s.kind == "marked_cross":  # the real frames' target: a white cross on a black square, a numeral taped in a quadrant
+        inside = (np.abs(u) < h) & (np.abs(v) < h)
+        return inside, dark + (light - dark) * np.maximum(target_pattern("cross_square")(u / s.size, v / s.size),
+                                                         _numeral(u / s.size, v / s.size))
     if ":" in s.kind:  # a coded marker "dictionary:id", quiet zone included in its size
         kind, marker_id = s.kind.split(":")
         img = _marker_image(kind, int(marker_id))
@@ -88,6 +92,18 @@ def shape_value(s: Shape, u: np.ndarray, v: np.ndarray) -> Tuple[np.ndarray, np.
         r2 = u * u + v * v
         return r2 < h * h, np.where(r2 < (0.72 * h) ** 2, dark, light)
     raise ValueError(f"unknown shape kind {s.kind}")
+
+
+MARK_HALF_WIDTH = 0.035  # of the side: the numeral's tape (the cross's is 0.1)
+
+
+def _numeral(u, v):
+    """A "1" of tape in the top right quadrant, 0.17-0.42 of the side out, with its flag (as on the real targets)."""
+    stem = (np.abs(u - 0.26) < MARK_HALF_WIDTH) & (v > -0.42) & (v < -0.17)
+    a, b = np.array([0.26, -0.42]), np.array([0.36, -0.33])
+    t = np.clip(((u - a[0]) * (b[0] - a[0]) + (v - a[1]) * (b[1] - a[1])) / float(np.sum((b - a) ** 2)), 0.0, 1.0)
+    flag = np.hypot(u - a[0] - t * (b[0] - a[0]), v - a[1] - t * (b[1] - a[1])) < MARK_HALF_WIDTH
+    return np.where(stem | flag, 1.0, 0.0)
 
 
 _MARKERS: dict = {}

@@ -29,7 +29,7 @@ def _chip(grey: np.ndarray, x: float, y: float, size: int) -> bytes:
 def gate_reasons(c, min_threshold: float) -> List[str]:
     reasons = []
     if weak(c.score, c.sigma_px, c.symmetry, c.edge, min_threshold, c.shadow, c.extent, c.continuation,
-            None if c.marker_id is not None else c.footprint, coded=c.marker_id is not None):
+            None if c.marker_id is not None else c.footprint, coded=c.marker_id is not None, worn=c.worn_share is not None):
         reasons.append("low_confidence")
     if c.ambiguous:
         reasons.append("ambiguous")
@@ -56,7 +56,7 @@ def frame_records(out: FrameOutcome, ctx: FrameContext, cam, idx, uv, sizes, can
             scale=(float(c.footprint / exp) if (exp and not coded) else None),
             template=params.coded if coded else (plan.templates[c.template].name if plan else ""),
             angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge,
-            extent_score=c.extent, continuation_score=c.continuation, shadow_edge=c.shadow, ambiguous=c.ambiguous,
+            extent_score=c.extent, continuation_score=c.continuation, shadow_edge=c.shadow, worn_share=c.worn_share, ambiguous=c.ambiguous,
             footprint_px=None if coded else float(c.footprint),
             valid_fraction=c.valid_fraction, flood=bool(getattr(c, "flooded", False)),
             marker_id=str(c.marker_id) if coded else None, target_crs=label,

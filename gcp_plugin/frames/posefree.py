@@ -196,7 +196,7 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled)
             scale=None if coded else float(c.scale / plan.factors[c.template]),
             template=params.coded if coded else plan.templates[c.template].name,
             angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge,
-            extent_score=c.extent, continuation_score=c.continuation, shadow_edge=c.shadow, ambiguous=c.ambiguous,
+            extent_score=c.extent, continuation_score=c.continuation, shadow_edge=c.shadow, worn_share=c.worn_share, ambiguous=c.ambiguous,
             footprint_px=None if coded else float(c.footprint), valid_fraction=c.valid_fraction,
             flood=bool(getattr(c, "flooded", False)), marker_id=str(c.marker_id) if coded else None, target_crs=label,
         )

@@ -39,8 +39,10 @@ def run(request, tmp_path_factory):
     cuts = bench.CUTS[:1] if request.param == "cut" else ()
     source = bench.sources(folder, str(tmp_path_factory.mktemp("copr-template")), cuts, cross=request.param == "cross")
     assert len(source) == 1, f"no {request.param} template could be made from {folder}"
-    scores, _ = bench.run_engine(source[0], bench.frame_paths(folder), truth, WORKERS)
-    return source[0], scores
+    scores, records = bench.run_engine(source[0], bench.frame_paths(folder), truth, WORKERS)
+    gated = [bench.score_frame(name, [r.pixel for r in hits if r.reasons == ["no_georeference"]], truth)
+             for name, hits in records.items()]
+    return source[0], scores, gated
 
 
 def _summary(scores) -> str:
@@ -53,7 +55,7 @@ def _summary(scores) -> str:
 
 
 def test_finds_the_labelled_targets(run):
-    source, scores = run
+    source, scores, _ = run
     t = bench.total(scores)
     assert t.targets > 0
     found, needed = t.found, math.ceil(MIN_RECALL * t.targets)
@@ -64,13 +66,27 @@ def test_finds_the_labelled_targets(run):
 
 
 def test_no_false_marker(run):
-    source, scores = run
+    source, scores, _ = run
     false = bench.total(scores).false
     assert false == 0, (f"{source.name}: {false} markers farther than {bench.NEAR_PX:g} px from every true "
                           f"target\n{_summary(scores)}")
 
 
 def test_one_marker_per_target(run):
-    source, scores = run
+    source, scores, _ = run
     duplicates = bench.total(scores).duplicates
     assert duplicates == 0, f"{source.name}: {duplicates} second markers on one target\n{_summary(scores)}"
+
+
+MIN_GATED_RECALL = 0.9
+
+
+def test_the_gate_passes_the_worn_targets(run):
+    """Precision first must not send the real targets to review: their crosses carry a numeral in one
+    quadrant and uneven tape (plain symmetry 0.77-0.996), and the gate must still pass 90 % of them."""
+    source, _, gated = run
+    t = bench.total(gated)
+    needed = math.ceil(MIN_GATED_RECALL * t.targets)
+    assert t.found >= needed, (f"{source.name}: the gate passes {t.found} of {t.targets} labelled targets (at least "
+                               f"{needed} wanted)\n{_summary(gated)}")
+    assert t.false == 0

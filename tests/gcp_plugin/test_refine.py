@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 from gcp_detect.gcp_plugin import synthetic
+from gcp_detect.gcp_plugin.gate import SYMMETRY_BARS
 from gcp_detect.gcp_plugin.match import Candidate
 from gcp_detect.gcp_plugin.refine import aligned_centre, is_point_symmetric, refine, symmetric_centre
 from gcp_detect.gcp_plugin.search_plan import build_plan
@@ -63,7 +64,7 @@ def test_verify_measures_the_full_resolution_score_and_refine_the_centre():
     rough = Candidate(101.5, 98.5, 0.8, 1.3, 22.0, 0, 52.0)
     hit = verify(norm, plan, rough, 3.0)
     assert hit.score > 0.95 and abs(hit.angle - 24.0) < 2.0 and abs(hit.scale - 1.3) < 0.1
-    refine(norm, plan, hit)
+    refine(norm, plan, hit, SYMMETRY_BARS)
     assert np.hypot(hit.x - 100.3, hit.y - 99.6) < 0.05 and hit.sigma_px is not None
     # a window that leaves the image is left to the neighbouring tile
     assert verify(norm, plan, Candidate(20.0, 100.0, 0.8, 1.3, 22.0, 0, 52.0), 3.0) is None
@@ -136,7 +137,7 @@ def test_refine_takes_the_shadow_model_only_when_it_explains_the_target():
     out = []
     for img in (clean, shaded):
         c = Candidate(x + 0.4, y - 0.3, 0.9, 1.0, 12.0, 0, 32.0)
-        refine(img, plan, c)
+        refine(img, plan, c, SYMMETRY_BARS)
         out.append(c)
     assert not out[0].shadow and out[1].shadow
     assert all(np.hypot(c.x - x, c.y - y) < 0.05 for c in out)
