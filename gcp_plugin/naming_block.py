@@ -28,8 +28,8 @@ resolution) and the survey, and names every detection it can:
    with fewer than three targets ``not_enough_geometry``.
 
 Residuals are in each frame's own pixels: the block fit's position of the name mapped back into
-the frame. Keypoints are converted once from OpenCV's index convention to the engine's (pixel
-centres at +0.5) by :func:`keypoint_to_engine`. SIFT and OpenCV's RANSAC are deterministic.
+the frame. The features are :mod:`naming_features`' (a frame may bring its own, found in its frame
+job: :func:`naming_features.frame_features`). SIFT and OpenCV's RANSAC are deterministic.
 """
 
 from dataclasses import dataclass, field, replace
@@ -50,6 +50,7 @@ from .naming import (
     NamingParams,
     name_points,
 )
+from .naming_features import Features, frame_features
 from .opencv import cv2
 
 BLOCK_NAMING = NamingParams(tol_frac=0.02, tol_rel=0.05, final_tol_frac=0.015, max_rms_frac=0.008)
@@ -85,6 +86,7 @@ class BlockFrame:
     ids: Optional[Sequence[Optional[str]]] = None
     gsd_m: Optional[float] = None  # this frame's ground metres per px, measured (target size / its px size)
     position: Optional[Tuple[float, float]] = None  # its rough geotag: (E, N) of the ground its centre sees
+    features: Optional[Features] = None  # found beforehand (naming_features.sift_features with these BlockParams)
 
 
 @dataclass
@@ -105,41 +107,7 @@ class BlockNaming:
     to_root: Dict[str, List[List[float]]] = field(default_factory=dict)  # frame -> homography into its root's px
 
 
-def keypoint_to_engine(pt: Tuple[float, float], factor: float) -> Tuple[float, float]:
-    """OpenCV index coordinates (pixel centres at integers) on an image reduced by ``factor`` ->
-    engine coordinates (corner at 0, centres at +0.5) in full-resolution px."""
-    return (pt[0] + 0.5) * factor, (pt[1] + 0.5) * factor
-
-
-@dataclass
-class _Features:
-    pts: np.ndarray  # (k, 2) full-resolution engine px
-    desc: Optional[np.ndarray]
-    factor: float  # full px per px of the image the features were found on
-    probe: Optional[np.ndarray] = None  # descriptors of the strongest features (candidate pairs)
-    probe_pts: Optional[np.ndarray] = None  # their points, px of the reduced image
-
-
-def frame_features(frame: BlockFrame, p: BlockParams) -> _Features:
-    if frame.grey is None:
-        return _Features(np.zeros((0, 2)), None, 1.0)
-    grey = frame.grey
-    factor = frame.size[0] / float(grey.shape[1])
-    longest = max(grey.shape[:2])
-    if longest > p.max_side:
-        r = p.max_side / float(longest)
-        grey = cv2.resize(grey, (max(1, round(grey.shape[1] * r)), max(1, round(grey.shape[0] * r))), interpolation=cv2.INTER_AREA)
-        factor = frame.size[0] / float(grey.shape[1])
-    kps, desc = cv2.SIFT_create(nfeatures=p.n_features).detectAndCompute(grey, None)
-    pts = np.array([keypoint_to_engine(k.pt, factor) for k in kps], dtype=np.float64).reshape(-1, 2)
-    strongest = sorted(range(len(kps)), key=lambda i: (-kps[i].response, i))[: p.probe_features]
-    if desc is None or not strongest:
-        return _Features(pts, desc, factor)
-    probe_pts = np.array([kps[i].pt for i in strongest], dtype=np.float32)
-    return _Features(pts, desc, factor, desc[strongest], probe_pts)
-
-
-def _probe(fa: "_Features", fb: "_Features", p: BlockParams) -> int:
+def _probe(fa: Features, fb: Features, p: BlockParams) -> int:
     """RANSAC inliers of a homography among the ratio-test matches of the two frames' strongest features."""
     if fa.probe is None or fb.probe is None or len(fa.probe) < 2 or len(fb.probe) < 2:
         return 0
@@ -153,7 +121,7 @@ def _probe(fa: "_Features", fb: "_Features", p: BlockParams) -> int:
     return int(mask.sum()) if mask is not None else 0
 
 
-def candidate_pairs(keys: Sequence[str], feats: Dict[str, "_Features"], p: BlockParams) -> List[Tuple[str, str]]:
+def candidate_pairs(keys: Sequence[str], feats: Dict[str, Features], p: BlockParams) -> List[Tuple[str, str]]:
     """The pairs of frames worth matching in full: neighbours within ``window`` in the sorted order,
     and for each frame the ``max_candidates`` other frames whose strongest features agree best (at
     least ``probe_min`` RANSAC inliers, :func:`_probe`: cheap). A pair kept by either frame is matched.
@@ -204,7 +172,7 @@ def _sane(h: np.ndarray, size: Tuple[int, int], p: BlockParams) -> bool:
     return True
 
 
-def link(fa: _Features, fb: _Features, size_a, size_b, p: BlockParams) -> Optional[Tuple[int, np.ndarray]]:
+def link(fa: Features, fb: Features, size_a, size_b, p: BlockParams) -> Optional[Tuple[int, np.ndarray]]:
     """(inliers, homography a -> b) when the two frames overlap convincingly, else None."""
     if fa.desc is None or fb.desc is None or len(fa.pts) < p.min_inliers or len(fb.pts) < p.min_inliers:
         return None

@@ -145,12 +145,12 @@ class FrameOutcome:
     gsd_m: Optional[float] = None
     yaw_grid_deg: Optional[float] = None
     camera: Optional[object] = None  # camera.Camera in the local CRS
-    # Pose-free frames: why the frame has no pose, its detections (all of them, frame order) and the
-    # grey image the features are found on (reduced); ``fit`` then holds the naming (frames.posefree).
+    # Pose-free frames: why the frame has no pose, its detections (all of them, frame order) and its
+    # SIFT features for the links between frames; ``fit`` then holds the naming (frames.posefree).
     pose_free: Optional[str] = None
     geotag: Optional[Tuple[float, float]] = None  # pose-free: (E, N) of its GPS tags in the run's CRS, a rough hint
     detections: List[Detection] = field(default_factory=list)
-    features_grey: Optional[object] = None
+    features: Optional[object] = None  # naming_features.Features (plain arrays: they pickle)
     size: Optional[Tuple[int, int]] = None
 
     def report(self) -> dict:

@@ -16,8 +16,11 @@ audit). Per frame (one job each, :func:`posefree_job`, in the frames run's pool)
    the marks drawn on them break their symmetry), never validated.
 3. **Geotag.** GPS tags without a full pose (no heading, no focal length) give a rough position:
    the naming then only tries fits that put the image centre within ``position_tolerance_m`` of it.
-4. **Features.** The frame decoded reduced (JPEG DCT scaling: :func:`feature_grey`), for the links
-   between frames; a chip (PNG) around every detection read from the file.
+4. **Features.** The frame decoded reduced (JPEG DCT scaling: :func:`feature_grey`) and its SIFT
+   features found on it (:func:`naming_features.sift_features`, with the run's block parameters), for
+   the links between frames: here, beside the other frames' jobs, not in the naming one frame after
+   the other (plain arrays: they pickle to a worker process or a Dask client); a chip (PNG) around
+   every detection read from the file.
 
 Then :func:`name_frames` names those detections of all pose-free frames together with
 :func:`naming_block.name_block` (frames that see three or more targets alone, the others through the
@@ -45,6 +48,7 @@ from ..georef import crs_label, parse_crs
 from ..io import Tile, overview_factor, plan_tiles, raster_info, read_windows
 from ..match import suppress
 from ..naming_block import BlockFrame, BlockParams, name_block
+from ..naming_features import sift_features
 from ..opencv import cv2
 from ..records import Detection
 from ..search import DEFAULT_OVERLAP, tile_job, tiling
@@ -150,11 +154,14 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled)
     except GcpError as exc:
         raise InputError(str(exc) if path in str(exc) else f"{path}: {exc}") from None
     w, h = info.width, info.height
-    grey = feature_grey(raw, w, h)
+    block = params.naming_params()
+    grey = feature_grey(raw, w, h, block.max_side)
     del raw
     if grey is None:
         raise InputError(f"{path}: frame pixels cannot be decoded")
-    out = FrameOutcome(index, path, "ok", pose_free=why, features_grey=grey, size=(w, h), decoded=True)
+    features = sift_features(grey, (w, h), block)
+    del grey
+    out = FrameOutcome(index, path, "ok", pose_free=why, features=features, size=(w, h), decoded=True)
     lon_lat = read_position(path)
     if lon_lat is not None:  # GPS without a full pose: where the frame was taken, a hint for its naming
         x, y = to_local(ctx.crs_wkt).transform(*lon_lat)
@@ -267,11 +274,11 @@ def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional
         weak = [bool(d.reasons) for d in dets]
         ids = [gcp_name(d.marker_id, params.gcp_pattern, params.id_mapping) if d.marker_id is not None else None
                for d in dets]
-        blocks.append(BlockFrame(key_of[o.index], [d.pixel for d in dets], o.size, o.features_grey,
+        blocks.append(BlockFrame(key_of[o.index], [d.pixel for d in dets], o.size, None,
                                  [d.score - 1.0 if w else d.score for d, w in zip(dets, weak)],  # strong ones first
                                  ids if params.coded else None,
                                  measured_gsd([d for d, w in zip(dets, weak) if not w], params.target_size_m),
-                                 o.geotag))
+                                 o.geotag, o.features))
     result = name_block(blocks, names, ground, params.naming_hints(), params.naming_params())
     for o in todo:
         key = key_of[o.index]
@@ -343,7 +350,7 @@ def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional
 
 
 def drop_images(outcomes: Sequence[FrameOutcome]) -> None:
-    """The feature images and the frames' detection lists are not kept past the naming."""
+    """The frames' features and detection lists are not kept past the naming."""
     for o in outcomes:
-        o.features_grey = None
+        o.features = None
         o.detections = []

@@ -5,7 +5,9 @@ import csv
 import json
 import math
 import os
+import pickle
 import shutil
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -21,9 +23,13 @@ from gcp_detect.gcp_plugin.frames import (
     set_reasons,
     write_frame_outputs,
 )
-from gcp_detect.gcp_plugin.frames.posefree import measured_gsd
+from gcp_detect.gcp_plugin.frames.posefree import feature_grey, measured_gsd, posefree_job, search_plan
 from gcp_detect.gcp_plugin.georef import parse_crs
+from gcp_detect.gcp_plugin.naming_block import BlockFrame, name_block
+from gcp_detect.gcp_plugin.naming_features import frame_features
+from gcp_detect.gcp_plugin.opencv import cv2
 from gcp_detect.gcp_plugin.records import REASONS, VALIDATED, Detection
+from gcp_detect.gcp_plugin.support import prepare_templates
 from gcp_detect.gcp_plugin.survey import read_survey
 from gcp_detect.gcp_plugin.targets import resolve_templates
 
@@ -177,6 +183,41 @@ def test_same_inputs_same_outputs_whatever_the_worker_count(block, result):
     one = _run(block, max_workers=1)
     assert _records(one) == _records(result)  # result: max_workers 2
     assert one.chips == result.chips and one.naming == result.naming
+
+
+def test_the_frame_job_finds_the_features_the_naming_would_find(block):
+    """Each frame's SIFT features are found in its frame job (OpenCV on one thread, as in a pool of
+    several): they are those name_block finds itself on the frame's reduced grey image, they survive
+    pickling (worker processes, Dask), and name_block names the same with them as without them."""
+    d, scene, frames = block
+    params = FramesParams(poses="no", gsd_m=GSD)
+    templates, _ = prepare_templates(resolve_templates([], "cross", "0.8m"))
+    ctx = FrameContext(sf_crs_wkt(), ("GCP1",), ((CENTRE[0], CENTRE[1], 0.0),), 0.0, tuple(templates), params)
+    ctx = replace(ctx, plan=search_plan(templates, params))
+    bp = params.naming_params()
+    before = cv2.getNumThreads()
+    cv2.setNumThreads(1)
+    try:
+        outs = [posefree_job(i, f.path, ctx, "test") for i, f in enumerate(frames)]
+    finally:
+        cv2.setNumThreads(before)
+    with_features, with_grey = [], []
+    for o in outs:
+        grey = feature_grey(np.fromfile(o.path, dtype=np.uint8), *o.size)
+        found = frame_features(BlockFrame(o.path, [], o.size, grey), bp)  # what name_block finds without them
+        got = pickle.loads(pickle.dumps(o)).features
+        assert got.key == found.key and got.factor == found.factor and len(got.pts)
+        for name in ("pts", "desc", "probe", "probe_pts"):
+            a, b = getattr(got, name), getattr(found, name)
+            assert isinstance(a, np.ndarray) and a.dtype == b.dtype and np.array_equal(a, b), name
+        key, pixels = os.path.basename(o.path), [det.pixel for det in o.detections]
+        with_features.append(BlockFrame(key, pixels, o.size, None, features=got))
+        with_grey.append(BlockFrame(key, pixels, o.size, grey))
+    names, ground = [g.name for g in scene.gcps], [(g.x, g.y) for g in scene.gcps]
+    a = name_block(with_features, names, ground, params.naming_hints(), bp)
+    b = name_block(with_grey, names, ground, params.naming_hints(), bp)
+    assert a.links and any(ob.name for fr in a.frames.values() for ob in fr.observations)
+    assert repr(a) == repr(b)
 
 
 def test_auto_names_frames_without_a_pose_and_says_why(block):

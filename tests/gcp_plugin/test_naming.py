@@ -28,14 +28,13 @@ from gcp_detect.gcp_plugin.naming_block import (
     adjust_to_root,
     candidate_pairs,
     combine_namings,
-    frame_features,
-    keypoint_to_engine,
     map_points,
     merge_targets,
     name_block,
     tree_to_root,
 )
 from gcp_detect.gcp_plugin.naming_chance import chance_fits, product_tail
+from gcp_detect.gcp_plugin.naming_features import frame_features, keypoint_to_engine
 
 SIZE = (4000, 3000)
 E0, N0 = 500000.0, 5000000.0
@@ -442,6 +441,19 @@ def test_candidate_pairs_find_an_overlap_beyond_the_window(rendered):
     assert candidate_pairs(["A", "B", "C"], feats, replace(p, window=1)) == [("A", "B"), ("B", "C")]
     res = name_block(frames, *_survey(rendered[0]), params=p)
     assert [(ln.a, ln.b) for ln in res.links] == [("A", "B")]
+
+
+def test_a_frame_s_own_features_are_used_when_found_with_the_same_parameters(rendered):
+    frames, _ = _block_frames(rendered, ["A"])
+    p = BlockParams()
+    own = frame_features(frames[0], p)
+    brought = replace(frames[0], grey=None, features=own)
+    assert frame_features(brought, p) is own
+    other = replace(p, n_features=100)
+    with pytest.raises(ValueError, match="other parameters"):
+        frame_features(brought, other)
+    again = frame_features(replace(frames[0], features=own), other)  # found again on its image
+    assert again.key == (W, 100, p.probe_features) and len(again.pts) < len(own.pts)
 
 
 def test_targets_merge_through_direct_links_not_the_chain_drift():
