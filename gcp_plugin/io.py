@@ -191,6 +191,46 @@ def read_windows(path: str, tiles: Sequence[Tile]) -> List[Tuple[np.ndarray, np.
         return [_to_grey(*_read_bands(src, t, 1)) for t in tiles]
 
 
+@dataclass
+class Decimated:
+    """A raster's colour bands and valid mask read whole, decimated by ``factor`` (:func:`read_decimated`)."""
+
+    data: np.ndarray  # (bands, rows, cols)
+    valid: np.ndarray
+    factor: int
+    width: int  # of the raster at full resolution
+    height: int
+
+
+def read_decimated(path: str, width: int, height: int, factor: int) -> Optional[Decimated]:
+    """The whole raster read once decimated by ``factor`` (from its overview of that factor, as
+    :func:`read_tile` reads a tile), so that the tiles are cut from it (:func:`decimated_tile`)
+    instead of each decoding the file again (a JPEG frame's overview is decoded from its top for
+    every window read). None when the sides are not multiples of ``factor``: a window's place on the
+    overview is then not a whole pixel, and its read is resampled, not a cut."""
+    if factor < 2 or width % factor or height % factor:
+        return None
+    with _gdal_env(), _open(path) as src:
+        data, valid = _read_bands(src, Tile(0, 0, 0, width, height), factor)
+    if data.shape[1:] != (height // factor, width // factor):
+        return None
+    return Decimated(data, valid, factor, width, height)
+
+
+def decimated_tile(whole: Decimated, tile: Tile) -> Optional[Tuple[np.ndarray, np.ndarray]]:
+    """``read_tile(path, tile, whole.factor)`` cut from ``whole``: the same grey image and mask (the
+    mean fill of invalid pixels is the tile's own); None when the tile does not start on a whole
+    decimated pixel or its side is not one (read it from the file then)."""
+    f = whole.factor
+    if tile.col % f or tile.row % f:
+        return None
+    if (tile.width % f and tile.col + tile.width != whole.width) or (tile.height % f and tile.row + tile.height != whole.height):
+        return None
+    r0, c0 = tile.row // f, tile.col // f
+    r1, c1 = r0 + max(1, -(-tile.height // f)), c0 + max(1, -(-tile.width // f))
+    return _to_grey(np.ascontiguousarray(whole.data[:, r0:r1, c0:c1]), whole.valid[r0:r1, c0:c1].copy())
+
+
 def overview_factor(info: RasterInfo, finest_level: float) -> int:
     """The largest overview factor of ``info`` (2, 4, ...) no coarser than ``finest_level``, the
     decimation of the search's finest level; 1 when there is none (read full resolution)."""

@@ -240,19 +240,20 @@ def _valid_share(valid: np.ndarray, x: float, y: float, footprint: float) -> flo
 
 
 def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectParams, cancelled=None,
-             factor: int = 1):
+             factor: int = 1, coarse: Optional[Tuple[np.ndarray, np.ndarray]] = None):
     """Read and search one tile: ("ok", (candidates, raw)), ("empty", None) or ("error", reason).
 
     With ``factor`` > 1 (the raster has an overview that fine, see io.overview_factor) the coarse
     search reads the tile from that overview and only windows around its candidates are read at
     full resolution; otherwise the tile is read once at full resolution and decimated in memory.
     A plain function of plain inputs, so it runs in a local thread or on a Dask worker alike.
+    ``coarse``: the tile as read at ``factor`` already (:func:`io.decimated_tile`), not read again.
     """
     if cancelled is not None and cancelled():
         raise Cancelled("cancelled")
     overview = factor > 1 and plan is not None and not params.coded
     try:
-        grey, valid = read_tile(path, tile, factor if overview else 1)
+        grey, valid = coarse if overview and coarse is not None else read_tile(path, tile, factor if overview else 1)
     except GcpError:
         raise
     except Exception as exc:  # GDAL/rasterio read failure of one tile: logged, the run goes on

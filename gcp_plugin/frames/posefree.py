@@ -6,7 +6,9 @@ audit). Per frame (one job each, :func:`posefree_job`, in the frames run's pool)
 
 1. **Search.** The whole frame, tile by tile, with the orthophoto engine's tile search
    (:func:`search.tile_job`, :func:`search.tiling`, :func:`io.plan_tiles`): memory is bounded by the
-   tiles, never the whole raster in float. Target sizes in pixels: with a GSD hint (``gsd_m``, or the
+   tiles, never the whole raster in float at full resolution. The coarse search's tiles are cut from
+   one read of the frame at its factor (:func:`io.read_decimated`, bands in their own type): a JPEG
+   is decoded once for them, not once per tile. Target sizes in pixels: with a GSD hint (``gsd_m``, or the
    flight height with the focal length and pixel pitch) and the target size in metres, the size the
    GSD gives within the hint's tolerance (:class:`naming.NamingHints`); otherwise the run's
    ``scales`` of the templates' pixel sizes, as for orthophotos.
@@ -45,7 +47,7 @@ from ..errors import Cancelled, GcpError, InputError, TemplateError
 from ..frame_tags import read_pose, read_position
 from ..gate import MIN_VALID_FRACTION
 from ..georef import crs_label, parse_crs
-from ..io import Tile, overview_factor, plan_tiles, raster_info, read_windows
+from ..io import Tile, decimated_tile, overview_factor, plan_tiles, raster_info, read_decimated, read_windows
 from ..match import suppress
 from ..naming_block import BlockFrame, BlockParams, name_block
 from ..naming_features import sift_features
@@ -130,6 +132,16 @@ def _chips(path: str, dets: List[Detection], size: int, width: int, height: int)
     return out
 
 
+def _decimated(path: str, width: int, height: int, factor: int):
+    """The frame read once at the coarse search's ``factor``, its tiles cut from it (:func:`io.read_decimated`:
+    a JPEG's overview is decoded from its top for every window read); None when it cannot be (each
+    tile is then read, and reports its own failure)."""
+    try:
+        return read_decimated(path, width, height, factor)
+    except Exception:  # noqa: BLE001 - a read failure is reported by the tile that meets it
+        return None
+
+
 def posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled=None) -> FrameOutcome:
     """Search one pose-free frame whole (module doc). A plain function of plain inputs (thread or Dask worker)."""
     try:
@@ -177,10 +189,12 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled)
         factor = overview_factor(info, min(s.level for s in plan.searches))
     merged = []
     tiles = plan_tiles(w, h, chunk, overlap)
+    whole = _decimated(path, w, h, factor) if factor > 1 and not params.coded else None
     for tile in tiles:
         if cancelled is not None and cancelled():
             raise Cancelled("cancelled")
-        kind, found = tile_job(path, tile, plan, dp, cancelled, factor)
+        coarse = decimated_tile(whole, tile) if whole is not None else None
+        kind, found = tile_job(path, tile, plan, dp, cancelled, factor, coarse)
         if kind == "error":
             raise InputError(f"{path}: tile at col {tile.col}, row {tile.row} cannot be read ({found}); the frame is "
                              f"truncated or corrupt")

@@ -220,6 +220,36 @@ def test_the_frame_job_finds_the_features_the_naming_would_find(block):
     assert repr(a) == repr(b)
 
 
+def test_the_coarse_search_cuts_its_tiles_from_one_read_and_finds_the_same(tmp_path, monkeypatch):
+    """Frames 15 m up (GSD 1.5 cm, targets of 53 px: the coarse search reads the JPEG's overview of
+    factor 2): the tiles are cut from one decimated read of the frame, never read one by one, and the
+    job finds what it finds reading each tile from the file, to the bit."""
+    from gcp_detect.gcp_plugin import search
+    from gcp_detect.gcp_plugin.frames import posefree
+
+    scene = posefree_scene()
+    frames = [sf.write_frame(str(tmp_path / f"LOW_{k}.jpg"), scene,
+                             sf.TruePose(CENTRE[0] + dx, CENTRE[1] + dy, scene.ground_z + 15.0, 10.0 * k, -90.0, 0.0,
+                                         1000.0, 1000, 680), tags=NO_TAGS)
+              for k, (dx, dy) in enumerate([(0.0, 0.0), (3.5, -3.5)])]
+    params = FramesParams(poses="no", gsd_m=0.015)
+    templates, _ = prepare_templates(resolve_templates([], "cross", "0.8m"))
+    ctx = replace(FrameContext(sf_crs_wkt(), ("GCP1",), ((CENTRE[0], CENTRE[1], 0.0),), 0.0, tuple(templates), params),
+                  plan=search_plan(templates, params))
+    assert min(s.level for s in ctx.plan.searches) >= 2
+    reads = []
+    read_tile = search.read_tile
+    monkeypatch.setattr(search, "read_tile", lambda *a: reads.append(a) or read_tile(*a))
+    cut = [posefree_job(i, f.path, ctx, "test") for i, f in enumerate(frames)]
+    assert reads == []
+    monkeypatch.setattr(posefree, "read_decimated", lambda *a: None)
+    each = [posefree_job(i, f.path, ctx, "test") for i, f in enumerate(frames)]
+    assert len(reads) >= 2
+    for a, b in zip(cut, each):
+        assert a.detections and [x.to_dict() for x in a.detections] == [x.to_dict() for x in b.detections]
+        assert a.chips == b.chips and a.searched_px == b.searched_px
+
+
 def test_auto_names_frames_without_a_pose_and_says_why(block):
     d, scene, frames = block
     res = _run(block, paths=[f.path for f in frames[:4]], poses="auto")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import rasterio
 from gcp_detect.gcp_plugin.errors import InputError
-from gcp_detect.gcp_plugin.io import Tile, file_sha256, plan_tiles, raster_info, read_tile
+from gcp_detect.gcp_plugin.io import Tile, decimated_tile, file_sha256, plan_tiles, raster_info, read_decimated, read_tile
 
 # (width, height, chunk_size, overlap): square, non-square, smaller than a tile, one pixel over
 # a tile, overlap 0 and overlap just below chunk_size.
@@ -160,3 +160,38 @@ def test_read_tile_marks_non_finite_floats_invalid(tmp_path):
 def test_file_sha256_matches_hashlib(ortho):
     with open(ortho.path, "rb") as fh:
         assert file_sha256(ortho.path, block=4096) == hashlib.sha256(fh.read()).hexdigest()
+
+
+def _jpeg(path, width, height, seed=0):
+    import cv2
+
+    rng = np.random.default_rng(seed)
+    small = rng.integers(0, 256, (height // 8 + 1, width // 8 + 1, 3), dtype=np.uint8)
+    img = cv2.resize(small, (width, height), interpolation=cv2.INTER_CUBIC)
+    img = np.clip(img.astype(np.int16) + rng.integers(-20, 21, img.shape), 0, 255).astype(np.uint8)
+    assert cv2.imwrite(str(path), img, [cv2.IMWRITE_JPEG_QUALITY, 90])
+    return str(path)
+
+
+def test_tiles_cut_from_one_decimated_read_are_those_read_from_the_file(tmp_path):
+    """A JPEG's overviews (its DCT scaling) read whole once: every aligned tile cut from it is the
+    tile read_tile reads at that factor, to the bit; a tile off the decimated grid is not cut."""
+    path = _jpeg(tmp_path / "frame.jpg", 1600, 1200)
+    info = raster_info(path)
+    assert info.overviews == (2, 4, 8)
+    cut = 0
+    for factor in info.overviews:
+        whole = read_decimated(path, info.width, info.height, factor)
+        assert whole.data.shape[1:] == (1200 // factor, 1600 // factor)
+        for tile in plan_tiles(info.width, info.height, 512, 64) + [Tile(99, 8, 16, 1592, 1184)]:
+            got = decimated_tile(whole, tile)
+            assert got is not None
+            grey, valid = read_tile(path, tile, factor)
+            assert got[0].dtype == grey.dtype and np.array_equal(got[0], grey) and np.array_equal(got[1], valid)
+            cut += 1
+        assert decimated_tile(whole, Tile(0, 1, 0, 512, 512)) is None  # off the grid: read from the file
+        assert decimated_tile(whole, Tile(0, 0, 0, 512 + 1, 512)) is None
+    assert cut == 3 * (len(plan_tiles(1600, 1200, 512, 64)) + 1)
+    odd = _jpeg(tmp_path / "odd.jpg", 1601, 1200)
+    assert read_decimated(odd, 1601, 1200, 2) is None  # its overview's pixels are not whole ones of the frame's
+    assert read_decimated(path, 1600, 1200, 1) is None
