@@ -26,7 +26,18 @@ frame: detection and naming (grey decode, SIFT, links, fits) apart; peak memory 
 
     .venv/bin/python benchmarks/naming_renders.py [--presets nadir,oblique,mixed,one-target,loose]
         [--blocks 2] [--seed0 0] [--detections engine|truth] [--size WxH] [--no-hint] [--workers 2]
-        [--keep DIR] [--verbose]
+        [--keep DIR [--reuse]] [--verbose] [--wired [--repeat 3]]
+
+``--wired``: also the wired path end to end, ``frames.run_frames`` with poses off on each block's JPEGs
+(the built-in cross at the nominal size in px, the same SCALES, the nominal GSD hint, ``--workers``),
+in frames/s, beside the path as it was, run in this process by turns (:func:`before`: each frame job
+keeps its reduced grey image and the naming finds every frame's SIFT features after the jobs, one
+frame after the other; the coarse search reads each tile from the file), and the features in the
+jobs alone: the ratio of the seconds to the path before (median of ``--repeat`` rounds, with the
+range), whether the outputs are identical to it (records, frames' audit, naming, chips), each one's
+peak resident memory (VmHWM, reset before each run through /proc/self/clear_refs) and the CPU other
+processes took meanwhile, in cores (the machine has two; 0: otherwise idle). ``--reuse`` takes the
+blocks already rendered in ``--keep`` (renders are deterministic).
 """
 
 import argparse
@@ -34,10 +45,12 @@ import logging
 import multiprocessing
 import os
 import resource
+import statistics
 import sys
 import tempfile
 import time
 from collections import Counter
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field, replace
 from typing import Dict, List, Optional, Tuple
 
@@ -77,6 +90,15 @@ class Tally:
 
 def _render(folder: str, spec: sb.BlockSpec, seed: int) -> sb.Block:
     return sb.write_block(folder, spec, seed)
+
+
+def rendered(folder: str, spec: sb.BlockSpec, seed: int) -> Optional[sb.Block]:
+    """The block ``render`` wrote into ``folder`` before (renders are deterministic), None when not all there."""
+    block = sb.make_block(spec, seed)
+    for fr in block.frames:
+        fr.path = os.path.join(folder, fr.key)
+    block.survey_path = os.path.join(folder, "survey.csv")
+    return block if all(os.path.isfile(p) for p in [block.survey_path] + [fr.path for fr in block.frames]) else None
 
 
 def render(folder: str, spec: sb.BlockSpec, seed: int) -> sb.Block:
@@ -192,6 +214,118 @@ def run_block(block: sb.Block, args, tally: Tally) -> None:
     score(block, pixels, result, tally, args.verbose)
 
 
+class _Grey:
+    """What a frame job keeps instead of its features on the path before they moved into it."""
+
+    def __init__(self, grey):
+        self.grey = grey
+
+
+@contextmanager
+def before(features: bool = True, tiles: bool = True):
+    """The path as it was, in this process: with ``features`` each frame job keeps its reduced grey
+    image and the naming finds every frame's features after the jobs, one frame after the other; with
+    ``tiles`` the coarse search reads each tile from the file (a JPEG decoded again for each)."""
+    from gcp_detect.gcp_plugin import naming_block, naming_features
+    from gcp_detect.gcp_plugin.frames import posefree
+
+    saved = posefree.sift_features, naming_block.frame_features, posefree.read_decimated
+    if features:
+        posefree.sift_features = lambda grey, size, p: _Grey(grey)
+        naming_block.frame_features = lambda frame, p: naming_features.sift_features(frame.features.grey, frame.size, p)
+    if tiles:
+        posefree.read_decimated = lambda *a: None
+    try:
+        yield
+    finally:
+        posefree.sift_features, naming_block.frame_features, posefree.read_decimated = saved
+
+
+# the wired path's variants, the first the baseline
+VARIANTS = (("before: serial features, tiles read one by one", lambda: before()),
+            ("features in the jobs, tiles read one by one", lambda: before(features=False)),
+            ("after: features in the jobs, tiles cut from one read", nullcontext))
+
+
+def _peak_reset() -> bool:
+    """Reset this process's peak resident memory (Linux 4.0+); False where it cannot be."""
+    try:
+        with open("/proc/self/clear_refs", "w") as fh:
+            fh.write("5")
+        return True
+    except OSError:
+        return False
+
+
+def _peak_mb() -> Optional[float]:
+    try:
+        with open("/proc/self/status") as fh:
+            return next(int(line.split()[1]) / 1024.0 for line in fh if line.startswith("VmHWM:"))
+    except (OSError, StopIteration):
+        return None
+
+
+def _busy_seconds() -> Optional[float]:
+    """CPU seconds the whole machine has been busy since boot (/proc/stat), None elsewhere."""
+    try:
+        with open("/proc/stat") as fh:
+            ticks = [int(v) for v in fh.readline().split()[1:]]
+    except (OSError, ValueError):
+        return None
+    return (sum(ticks[:8]) - ticks[3] - ticks[4]) / float(os.sysconf("SC_CLK_TCK"))
+
+
+def wired_run(block: sb.Block, args, variant) -> dict:
+    """One run of ``run_frames`` with poses off on the block: seconds, frames/s, peak MB, others' cores
+    and the outputs (to compare)."""
+    from gcp_detect.gcp_plugin.frames import FramesParams, run_frames
+    from gcp_detect.gcp_plugin.params import parse_scales
+    from gcp_detect.gcp_plugin.survey import read_survey
+    from gcp_detect.gcp_plugin.targets import builtin_template
+
+    spec = block.spec
+    survey = read_survey(block.survey_path, block.scene.crs, "orthometric")
+    tol = args.ground_tol if args.ground_tol is not None else (spec.loose_m[1] if spec.survey == "loose" else 0.0)
+    params = FramesParams(poses="no", scales=parse_scales(args.scales), gsd_m=None if args.no_hint else spec.gsd_m,
+                          max_workers=args.workers, survey_tolerance_m=tol)
+    template = builtin_template("cross", round(spec.target_px))
+    paths = [fr.path for fr in block.frames]
+    reset = _peak_reset()
+    busy, t, cpu = _busy_seconds(), time.perf_counter(), time.process_time()
+    with variant():
+        res = run_frames(paths, [template], survey, params)
+    seconds, cpu = time.perf_counter() - t, time.process_time() - cpu
+    others = None if busy is None else max(0.0, (_busy_seconds() - busy - cpu) / seconds)
+    outputs = ([d.to_dict() for d in res.records], res.frames, res.missing, res.naming, sorted(res.chips.items()))
+    return {"seconds": seconds, "fps": len(paths) / seconds, "peak": _peak_mb() if reset else None, "others": others,
+            "outputs": outputs}
+
+
+def wired(blocks: List[sb.Block], args) -> List[str]:
+    """The wired path as it is beside its baseline, by turns (module doc): the lines to print."""
+    runs: Dict[str, List[List[dict]]] = {name: [] for name, _ in VARIANTS}
+    for _ in range(max(1, args.repeat)):
+        for name, variant in VARIANTS:
+            runs[name].append([wired_run(b, args, variant) for b in blocks])
+    frames = sum(len(b.frames) for b in blocks)
+    base = [sum(r["seconds"] for r in rnd) for rnd in runs[VARIANTS[0][0]]]
+    out = [f"\nwired path (run_frames, poses off, {args.workers} workers): {len(blocks)} blocks, {frames} frames, "
+           f"{max(1, args.repeat)} rounds by turns\n",
+           "| path | frames/s (median) | rounds, s | ratio to before (median, range) | outputs identical | peak MB | "
+           "other processes, cores |",
+           "| --- | --- | --- | --- | --- | --- | --- |"]
+    for name, _ in VARIANTS:
+        secs = [sum(r["seconds"] for r in rnd) for rnd in runs[name]]
+        ratios = sorted(b / s for b, s in zip(base, secs))
+        same = all(a["outputs"] == b["outputs"] for ra, rb in zip(runs[VARIANTS[0][0]], runs[name]) for a, b in zip(ra, rb))
+        peaks = [r["peak"] for rnd in runs[name] for r in rnd if r["peak"] is not None]
+        others = [r["others"] for rnd in runs[name] for r in rnd if r["others"] is not None]
+        out.append(f"| {name} | {frames / statistics.median(secs):.2f} | {', '.join(f'{s:.1f}' for s in secs)} | "
+                   f"{statistics.median(ratios):.2f} ({ratios[0]:.2f}-{ratios[-1]:.2f}) | {'yes' if same else 'NO'} | "
+                   f"{f'{max(peaks):.0f}' if peaks else '-'} | {f'{min(others):.2f}-{max(others):.2f}' if others else '-'} |")
+    return out
+
+
 def _size(text: Optional[str]) -> Optional[Tuple[int, int]]:
     if not text:
         return None
@@ -211,12 +345,15 @@ def main(argv=None) -> int:
     ap.add_argument("--ground-tol", type=float, default=None, help="survey error allowed, m (default: the loose preset's largest)")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--keep", default=None, help="write the blocks here (default: a temporary folder)")
+    ap.add_argument("--reuse", action="store_true", help="take the blocks already rendered in --keep")
     ap.add_argument("--verbose", action="store_true", help="list every observation of a connected frame not named right")
+    ap.add_argument("--wired", action="store_true", help="also run_frames with poses off, beside the path before (module doc)")
+    ap.add_argument("--repeat", type=int, default=3, help="rounds of --wired")
     args = ap.parse_args(argv)
     logging.getLogger("gcp_plugin").setLevel(logging.ERROR)  # one "no CRS" warning per frame
     presets = [p.strip() for p in args.presets.split(",") if p.strip()]
     size = _size(args.size)
-    rows = []
+    rows, blocks = [], []
     with tempfile.TemporaryDirectory(prefix="gcp-blocks-") as tmp:
         base = args.keep or tmp
         for preset in presets:
@@ -226,11 +363,16 @@ def main(argv=None) -> int:
             tally = Tally()
             for seed in range(args.seed0, args.seed0 + args.blocks):
                 t = time.perf_counter()
-                block = render(os.path.join(base, f"{preset}_{seed}"), spec, seed)
-                print(f"{preset} seed {seed}: {len(block.frames)} frames of {spec.width}x{spec.height} rendered in "
-                      f"{time.perf_counter() - t:.0f} s", file=sys.stderr)
+                folder = os.path.join(base, f"{preset}_{seed}")
+                block = rendered(folder, spec, seed) if args.reuse and args.keep else None
+                if block is None:
+                    block = render(folder, spec, seed)
+                    print(f"{preset} seed {seed}: {len(block.frames)} frames of {spec.width}x{spec.height} rendered in "
+                          f"{time.perf_counter() - t:.0f} s", file=sys.stderr)
                 run_block(block, args, tally)
+                blocks.append(block)
             rows.append((preset, spec, tally, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0))
+        wired_lines = wired(blocks, args) if args.wired else []
     print(f"detections: {args.detections}; {args.blocks} blocks per preset from seed {args.seed0}; GSD hint "
           f"{'none' if args.no_hint else 'nominal'}; a detection within {FOUND_PX:g} px of a true centre is that target\n")
     print("| preset | frames | blocks | frames connected / not (truth) | in a named block | observations | named right | "
@@ -247,6 +389,8 @@ def main(argv=None) -> int:
     notes = [f"[{preset}] {n}" for preset, _, t, _ in rows for n in t.notes]
     if notes:
         print("\n" + "\n".join(f"- {n}" for n in notes))
+    for line in wired_lines:
+        print(line)
     return 0
 
 
