@@ -138,7 +138,7 @@ def _decimated(path: str, width: int, height: int, factor: int):
     tile is then read, and reports its own failure)."""
     try:
         return read_decimated(path, width, height, factor)
-    except Exception:  # noqa: BLE001 - a read failure is reported by the tile that meets it
+    except Exception:  # GDAL/rasterio failure: reported by the tile that meets it, read on its own
         return None
 
 
