@@ -271,6 +271,15 @@ def pipeline(args) -> int:
     folder = real_frames.copr_dir()
     truth = real_frames.load_truth(folder)
     names, ground = read_survey(folder)
+    if args.survey == "mosaic":  # the labels' targets where the links put them (see mosaic_survey), in the zone
+        paths = real_frames.frame_paths(folder)
+        frames = []
+        for path in paths:
+            img = grey(path)
+            frames.append(BlockFrame(os.path.basename(path), [(t.x, t.y) for t in truth.labels.get(os.path.basename(path), [])],
+                                     (img.shape[1] * FEATURE_REDUCTION, img.shape[0] * FEATURE_REDUCTION), img))
+        names, ground = mosaic_survey(name_block(frames, names, ground, NamingHints(), BlockParams()), truth)
+        ground = [(x + 235000.0, y + 3811000.0) for x, y in ground]
     with tempfile.TemporaryDirectory() as tmp:
         csv = os.path.join(tmp, "gcps.csv")
         with open(csv, "w", encoding="utf-8") as fh:

@@ -13,7 +13,11 @@ Detections (``--detections``):
 - ``engine``: ``run_detection`` on each JPEG as an ungeoreferenced raster (every hit is a
   ``no_georeference`` record, as ``real_frames.py`` runs it), the built-in ``cross`` at the block's
   nominal target size in px, SCALES ``--scales`` (default 0.45:1.4 of it: heights +-20 %, tilts to 35 deg);
-- ``truth``: each wholly visible target's true centre plus 0.5 px of noise (the naming alone).
+- ``truth``: each wholly visible target's true centre plus 0.5 px of noise (the naming alone);
+- ``wired``: ``run_frames`` with poses off, as a user runs it (the built-in cross of the block's target
+  size in metres, the nominal GSD hint, the squeezed search of oblique frames unless ``--no-oblique``):
+  detection and naming together, a name counted only on a validated record (its time is all in the
+  detection column).
 
 Scoring, per true observation (a target wholly inside a frame): *missed* when no detection lies within
 5 px, else *right* / *wrong* / *review* (with the reason) by the name its detection got. A name on a
@@ -191,8 +195,44 @@ def score(block: sb.Block, pixels, result, tally: Tally, verbose: bool) -> None:
                 tally.notes.append(f"seed {block.seed} {fr.key}: a false hit at ({o.pixel[0]:.0f}, {o.pixel[1]:.0f}) WRONG {o.name}")
 
 
+def wired_detections(block: sb.Block, args):
+    """(pixels, result, seconds) of ``run_frames`` with poses off on the block, as a user runs it: the built-in
+    cross of the block's target size in metres, the nominal GSD hint; ``result`` holds per frame the records'
+    names as the naming's observations would (a name only on a validated record: a suggestion is review)."""
+    from types import SimpleNamespace
+
+    from gcp_detect.gcp_plugin.frames import FramesParams, run_frames
+    from gcp_detect.gcp_plugin.records import VALIDATED
+    from gcp_detect.gcp_plugin.survey import read_survey
+    from gcp_detect.gcp_plugin.targets import resolve_templates
+
+    spec = block.spec
+    survey = read_survey(block.survey_path, block.scene.crs, "orthometric")
+    tol = args.ground_tol if args.ground_tol is not None else (spec.loose_m[1] if spec.survey == "loose" else 0.0)
+    params = FramesParams(poses="no", gsd_m=None if args.no_hint else spec.gsd_m, max_workers=args.workers,
+                          survey_tolerance_m=tol, oblique=not args.no_oblique)
+    t = time.perf_counter()
+    res = run_frames([fr.path for fr in block.frames], resolve_templates([], "cross", f"{spec.target_m}m"), survey, params)
+    seconds = time.perf_counter() - t
+    pixels, frames, how = {}, {}, {}
+    for fr, info in zip(block.frames, res.frames):
+        recs = [r for r in res.records if os.path.basename(r.file) == fr.key]
+        pixels[fr.key] = [tuple(map(float, r.pixel)) for r in recs]
+        frames[fr.key] = SimpleNamespace(observations=[SimpleNamespace(
+            name=r.gcp_name if r.status == VALIDATED else None, reason=r.reason, candidates=tuple(r.candidates),
+            pixel=r.pixel) for r in recs])
+        how[fr.key] = (info.get("fit") or {}).get("connected") or "not connected"
+    return pixels, SimpleNamespace(frames=frames, how=how), seconds
+
+
 def run_block(block: sb.Block, args, tally: Tally) -> None:
     spec = block.spec
+    if args.detections == "wired":
+        pixels, result, seconds = wired_detections(block, args)
+        tally.det_s += seconds
+        tally.blocks += 1
+        score(block, pixels, result, tally, args.verbose)
+        return
     if args.detections == "engine":
         pixels, scores, seconds = engine_detections(block, args.scales, args.workers)
     else:
@@ -338,7 +378,8 @@ def main(argv=None) -> int:
     ap.add_argument("--presets", default=",".join(DEFAULT_PRESETS), help=f"comma-separated, of {', '.join(sb.PRESETS)}")
     ap.add_argument("--blocks", type=int, default=2, help="blocks (seeds) per preset")
     ap.add_argument("--seed0", type=int, default=0)
-    ap.add_argument("--detections", choices=("engine", "truth"), default="engine")
+    ap.add_argument("--detections", choices=("engine", "truth", "wired"), default="engine")
+    ap.add_argument("--no-oblique", action="store_true", help="wired: without the squeezed search of oblique frames")
     ap.add_argument("--scales", default="0.45:1.4", help="SCALES of the built-in cross at the nominal target size")
     ap.add_argument("--size", default=None, help="frame size WxH instead of the preset's (focal length and footprint scale with it)")
     ap.add_argument("--no-hint", action="store_true", help="no GSD hint (default: the nominal nadir GSD)")

@@ -155,6 +155,9 @@ def build_parser() -> argparse.ArgumentParser:
     posefree.add_argument("--survey-tolerance", type=float, metavar="M", default=FRAMES_DEFAULTS.survey_tolerance_m,
                           help="how far a surveyed point may lie from its target, m, added to the naming's tolerances: a "
                                "few cm for RTK (default %(default)s), 1-3 m for a handheld GNSS average")
+    posefree.add_argument("--no-oblique", dest="oblique", action="store_false", default=FRAMES_DEFAULTS.oblique,
+                          help="do not search a frame again squeezed across where the plain search found a weak hit "
+                               "(the targets an oblique view foreshortens)")
     posefree.add_argument("--scales", default=",".join(str(v) for v in FRAMES_DEFAULTS.scales),
                           help="without --gsd: template scales, comma separated, or a range MIN:MAX such as 0.6:1.7 "
                                "(default %(default)s)")
@@ -250,7 +253,7 @@ def _frames(args) -> int:
                                     tilt_deg=args.tilt_deg),
         altitude=args.altitude, takeoff_z=args.takeoff_height, target_size_m=size_m, local_crs=args.local_crs,
         poses=args.poses, gsd_m=args.gsd, flight_height_m=args.flight_height, focal_mm=args.focal_mm,
-        pixel_um=args.pixel_um, scales=parse_scales(args.scales), survey_tolerance_m=args.survey_tolerance,
+        pixel_um=args.pixel_um, scales=parse_scales(args.scales), survey_tolerance_m=args.survey_tolerance, oblique=args.oblique,
         **_search_values(args),
     )
     coded = _coded(args, params)

@@ -146,6 +146,7 @@ class Candidate:
     shadow_params: Optional[np.ndarray] = None  # the fitted shadow (shadow_fit.shadowed_centre)
     plain_symmetry: Optional[float] = None  # the symmetry without a shadow, when a shadow was fitted
     worn_share: Optional[float] = None  # the share of the disc a worn target's robust centre left out (worn_fit)
+    squeeze: Optional[float] = None  # found on the frame squeezed across by this factor (frames.squeeze)
 
 
 def _octave(octaves: Dict[int, np.ndarray], k: int) -> np.ndarray:

@@ -65,6 +65,9 @@ class Detection:
     # The centre was fitted robustly, leaving out this share of the disc: a worn target, its symmetry
     # broken in one place by a mark, tape or a corner's shade (worn_fit.worn_centre); None: not so fitted
     worn_share: Optional[float] = None
+    # Frames without poses: found on the frame squeezed across by this factor, an oblique view's
+    # foreshortened target (frames.squeeze); None: on the frame as it is
+    squeeze: Optional[float] = None
     # Side of the matched target in the image, px (None for coded markers and markers an operator added)
     footprint_px: Optional[float] = None
     ambiguous: bool = False

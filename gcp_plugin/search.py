@@ -283,21 +283,35 @@ def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectPa
         return "empty", None
     if not overview:
         return "ok", search_tile(grey, valid, plan, params, cancelled)
-    cands, raw = coarse_candidates(grey, valid, plan, params.min_threshold, params.k_sigma,
-                                   params.max_candidates_per_tile, cancelled, full_shape=(tile.height, tile.width))
+    cands, raw, boxes = coarse_boxes(grey, valid, tile, plan, params, cancelled)
     del grey, valid
-    boxes = []
-    for c in cands:  # the full-resolution neighbourhood verify and refine use, clipped to the tile
-        reach = verify_reach(c.footprint, search_margin(c.footprint)) + 2
-        x0, y0 = max(0, int(math.floor(c.x - reach))), max(0, int(math.floor(c.y - reach)))
-        x1, y1 = min(tile.width, int(math.ceil(c.x + reach))), min(tile.height, int(math.ceil(c.y + reach)))
-        boxes.append(Tile(len(boxes), tile.col + x0, tile.row + y0, x1 - x0, y1 - y0))
     try:
         windows = read_windows(path, boxes)
     except GcpError:
         raise
     except Exception as exc:
         return "error", first_line(exc)
+    return "ok", (check_windows(cands, boxes, windows, tile, plan, params, cancelled), raw)
+
+
+def coarse_boxes(grey, valid, tile: Tile, plan: SearchPlan, params: DetectParams, cancelled=None):
+    """(candidates, raw count, boxes) of a tile's coarse search on its decimated read (``grey``, ``valid``):
+    the candidates in full-resolution tile px, and for each the full-resolution box (raster px, clipped to
+    the tile) its check reads."""
+    cands, raw = coarse_candidates(grey, valid, plan, params.min_threshold, params.k_sigma,
+                                   params.max_candidates_per_tile, cancelled, full_shape=(tile.height, tile.width))
+    boxes = []
+    for c in cands:  # the full-resolution neighbourhood verify and refine use, clipped to the tile
+        reach = verify_reach(c.footprint, search_margin(c.footprint)) + 2
+        x0, y0 = max(0, int(math.floor(c.x - reach))), max(0, int(math.floor(c.y - reach)))
+        x1, y1 = min(tile.width, int(math.ceil(c.x + reach))), min(tile.height, int(math.ceil(c.y + reach)))
+        boxes.append(Tile(len(boxes), tile.col + x0, tile.row + y0, x1 - x0, y1 - y0))
+    return cands, raw, boxes
+
+
+def check_windows(cands, boxes, windows, tile: Tile, plan: SearchPlan, params: DetectParams, cancelled=None):
+    """The coarse candidates of :func:`coarse_boxes` verified and refined on their full-resolution
+    ``windows`` ((grey, valid) per box), in tile px."""
     hits = []
     for c, box, (g, v) in zip(cands, boxes, windows):
         if cancelled is not None and cancelled():
@@ -308,4 +322,4 @@ def tile_job(path: str, tile: Tile, plan: Optional[SearchPlan], params: DetectPa
         if hit is not None:
             hit.x, hit.y = hit.x + dx, hit.y + dy
             hits.append(hit)
-    return "ok", (suppress(hits), raw)
+    return suppress(hits)

@@ -382,7 +382,7 @@ class ReviewLayers:
 
 
 class PoseFreeParameters:
-    """POSES, GSD, FLIGHT_HEIGHT, FOCAL_MM, PIXEL_UM, SCALES and SURVEY_TOLERANCE: frames without poses (gcp:detectframes),
+    """POSES, GSD, FLIGHT_HEIGHT, FOCAL_MM, PIXEL_UM, SCALES, SURVEY_TOLERANCE and OBLIQUE: frames without poses (gcp:detectframes),
     searched whole and named by the survey's geometry; defaults from :class:`frames.FramesParams`."""
 
     POSES = "POSES"
@@ -392,6 +392,7 @@ class PoseFreeParameters:
     PIXEL_UM = "PIXEL_UM"
     SCALES = "SCALES"
     SURVEY_TOLERANCE = "SURVEY_TOLERANCE"
+    OBLIQUE = "OBLIQUE"
 
     POSES_HELP = (
         "auto: a frame without a usable pose (no GPS position, heading or focal length in its tags) is searched "
@@ -418,6 +419,12 @@ class PoseFreeParameters:
         "handheld GNSS position, at the cost of fewer names where targets are that close together."
     )
 
+    OBLIQUE_HELP = (
+        "Frames without poses: where the search finds a weak hit (an oblique view's foreshortened target looks "
+        "shorter along the tilt), search the frame again squeezed across (to 0.8 and 0.65 of its width), where "
+        "such targets look square. A forward-tilted camera is assumed (its frame's rows along the horizon)."
+    )
+
     def add_posefree_parameters(self, modes):
         defaults = self.ENGINE_DEFAULTS
         self.add(enum_parameter(self.POSES, self.tr("Frames without poses"), modes, defaults.poses), self.POSES_HELP)
@@ -435,10 +442,12 @@ class PoseFreeParameters:
         self.add(QgsProcessingParameterNumber(self.SURVEY_TOLERANCE, self.tr("Survey tolerance (m)"), NUMBER_DOUBLE,
                                               defaults.survey_tolerance_m, minValue=0.0, maxValue=20.0),
                  self.SURVEY_TOLERANCE_HELP, True)
+        self.add(QgsProcessingParameterBoolean(self.OBLIQUE, self.tr("Search oblique frames again squeezed"),
+                                               defaults.oblique), self.OBLIQUE_HELP, True)
 
     def posefree_values(self, parameters, context) -> dict:
         """The engine's keyword arguments of the group: poses, gsd_m, flight_height_m, focal_mm, pixel_um, scales,
-        survey_tolerance_m."""
+        survey_tolerance_m, oblique."""
         def number(name):
             if parameters.get(name) in (None, ""):
                 return None
@@ -450,7 +459,8 @@ class PoseFreeParameters:
         return {"poses": self.enum_value(parameters, self.POSES, context), "gsd_m": number(self.GSD),
                 "flight_height_m": number(self.FLIGHT_HEIGHT), "focal_mm": number(self.FOCAL_MM),
                 "pixel_um": number(self.PIXEL_UM), "scales": scales,
-                "survey_tolerance_m": self.parameterAsDouble(parameters, self.SURVEY_TOLERANCE, context)}
+                "survey_tolerance_m": self.parameterAsDouble(parameters, self.SURVEY_TOLERANCE, context),
+                "oblique": self.parameterAsBool(parameters, self.OBLIQUE, context)}
 
 
 class DetectionParameters(TargetParameters, MatchingParameters, SurveyParameters, ProjectParameter, ReviewLayers):

@@ -50,6 +50,8 @@ class FramesParams:
     scales: Tuple[float, ...] = DetectParams().scales
     # how far a surveyed point may lie from its target, m: a few cm for RTK, 1-3 m for a handheld GNSS average
     survey_tolerance_m: float = 0.0
+    # search an oblique frame again squeezed across where the plain search left doubt (frames.squeeze)
+    oblique: bool = True
 
     def check(self) -> None:
         self.uncertainty.check()

@@ -58,6 +58,7 @@ from ..search_plan import build_plan
 from .geometry import to_local
 from .model import FrameContext, FrameOutcome, FramesParams, set_reasons
 from .observations import gate_reasons
+from .squeeze import prefer, squeezed_candidates, wants_squeeze
 from .windows import size_plan
 
 FEATURE_SIDE = BlockParams().max_side  # the features are found on frames reduced to this longest side
@@ -75,6 +76,11 @@ def pose_problem(path: str, ctx: FrameContext) -> Optional[str]:
     return None
 
 
+# The GSD hint is the nadir one: a frame tilted 35 degrees from nadir sees the top of its 67 degree view
+# about 1.5 times further away, and the targets there (and foreshortened ones, across) that much smaller.
+OBLIQUE_REACH = 1.5
+
+
 def search_plan(templates: Sequence, params: FramesParams):
     """The search plan of pose-free frames (None for coded targets): target sides in pixels from the GSD
     hint and the target size in metres, else the templates' pixel sizes at ``params.scales``."""
@@ -85,7 +91,7 @@ def search_plan(templates: Sequence, params: FramesParams):
     if gsd is not None and sizes:
         px = float(max(sizes)) / gsd
         tol = 1.0 + params.naming_hints().gsd_tolerance
-        return size_plan(tuple(templates), px / tol, px * tol, params.rotation)
+        return size_plan(tuple(templates), px / tol / OBLIQUE_REACH, px * tol, params.rotation)
     if any(t.size_m for t in templates):
         raise InputError("frames without pose need a GSD hint (gsd_m, or the flight height with the focal length "
                          "and pixel pitch) for a target size in metres; or give the target size in pixels with "
@@ -207,6 +213,12 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled)
             c.flooded = raw_count > dp.max_candidates_per_tile
             merged.append(c)
     cands = suppress(merged)
+    if params.oblique and plan is not None and not params.coded \
+            and wants_squeeze([gate_reasons(c, params.min_threshold) for c in cands]):
+        # foreshortened targets of an oblique view: searched again on the frame squeezed across (frames.squeeze)
+        cands = prefer(cands + squeezed_candidates(path, w, h, plan, dp, chunk, overlap, factor,
+                                                         cancelled=cancelled),
+                       lambda c: bool(gate_reasons(c, params.min_threshold)))
     cands.sort(key=lambda c: (c.y, c.x))
     out.searched_px = w * h
     label = crs_label(parse_crs(ctx.crs_wkt))
@@ -217,8 +229,8 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled)
             scale=None if coded else float(c.scale / plan.factors[c.template]),
             template=params.coded if coded else plan.templates[c.template].name,
             angle_deg=c.angle, sigma_px=c.sigma_px, symmetry=c.symmetry, edge_score=c.edge,
-            extent_score=c.extent, continuation_score=c.continuation, shadow_edge=c.shadow, worn_share=c.worn_share, ambiguous=c.ambiguous,
-            footprint_px=None if coded else float(c.footprint), valid_fraction=c.valid_fraction,
+            extent_score=c.extent, continuation_score=c.continuation, shadow_edge=c.shadow, worn_share=c.worn_share, squeeze=c.squeeze,
+            ambiguous=c.ambiguous, footprint_px=None if coded else float(c.footprint), valid_fraction=c.valid_fraction,
             flood=bool(getattr(c, "flooded", False)), marker_id=str(c.marker_id) if coded else None, target_crs=label,
         )
         codes = gate_reasons(c, params.min_threshold)

@@ -221,7 +221,7 @@ def test_the_frame_job_finds_the_features_the_naming_would_find(block):
 
 
 def test_the_coarse_search_cuts_its_tiles_from_one_read_and_finds_the_same(tmp_path, monkeypatch):
-    """Frames 15 m up (GSD 1.5 cm, targets of 53 px: the coarse search reads the JPEG's overview of
+    """Frames 10 m up (GSD 1 cm, targets of 80 px: the coarse search reads the JPEG's overview of
     factor 2): the tiles are cut from one decimated read of the frame, never read one by one, and the
     job finds what it finds reading each tile from the file, to the bit."""
     from gcp_detect.gcp_plugin import search
@@ -229,10 +229,10 @@ def test_the_coarse_search_cuts_its_tiles_from_one_read_and_finds_the_same(tmp_p
 
     scene = posefree_scene()
     frames = [sf.write_frame(str(tmp_path / f"LOW_{k}.jpg"), scene,
-                             sf.TruePose(CENTRE[0] + dx, CENTRE[1] + dy, scene.ground_z + 15.0, 10.0 * k, -90.0, 0.0,
+                             sf.TruePose(CENTRE[0] + dx, CENTRE[1] + dy, scene.ground_z + 10.0, 10.0 * k, -90.0, 0.0,
                                          1000.0, 1000, 680), tags=NO_TAGS)
-              for k, (dx, dy) in enumerate([(0.0, 0.0), (3.5, -3.5)])]
-    params = FramesParams(poses="no", gsd_m=0.015)
+              for k, (dx, dy) in enumerate([(0.0, 0.0), (0.6, -0.4)])]
+    params = FramesParams(poses="no", gsd_m=0.01)
     templates, _ = prepare_templates(resolve_templates([], "cross", "0.8m"))
     ctx = replace(FrameContext(sf_crs_wkt(), ("GCP1",), ((CENTRE[0], CENTRE[1], 0.0),), 0.0, tuple(templates), params),
                   plan=search_plan(templates, params))

@@ -27,8 +27,8 @@ FROZEN_PARAMETERS = {
         "FRAMES", "FRAMES_FOLDER", "GCPS", "GCPS_CRS", "HEIGHTS", "GCPS_LAYER", "GCPS_NAME_FIELD", "GCPS_HEIGHT_FIELD",
         "TEMPLATE", "TARGET_TYPE", "TARGET_SIZE", "TARGET_SIZE_UNIT", "GCP_PATTERN", "ID_MAPPING", "ROTATION",
         "ALTITUDE", "TAKEOFF_HEIGHT", "LOCAL_CRS", "HORIZONTAL_M", "VERTICAL_M", "YAW_DEG", "TILT_DEG",
-        "POSES", "GSD", "FLIGHT_HEIGHT", "FOCAL_MM", "PIXEL_UM", "SCALES", "SURVEY_TOLERANCE", "MIN_THRESHOLD",
-        "K_SIGMA", "MAX_WORKERS",
+        "POSES", "GSD", "FLIGHT_HEIGHT", "FOCAL_MM", "PIXEL_UM", "SCALES", "SURVEY_TOLERANCE", "OBLIQUE",
+        "MIN_THRESHOLD", "K_SIGMA", "MAX_WORKERS",
         "SCHEDULER", "PROJECT_ID", "EXPORTS", "OBSERVATIONS", "REVIEW", "MISSING", "OUTPUT_FOLDER"],
     "gcp:verifyrun": ["AUDIT_JSON", "MAX_RESIDUAL_M"],
     "gcp:exportmarkers": ["VALIDATED", "REVIEW", "FORMAT", "PROJECT_ID", "OUTPUT", "AUDIT_JSON"],
@@ -77,6 +77,7 @@ def _engine_defaults(defaults):
             "POSES": frames["poses"], "GSD": frames["gsd_m"], "FLIGHT_HEIGHT": frames["flight_height_m"],
             "FOCAL_MM": frames["focal_mm"], "PIXEL_UM": frames["pixel_um"],
             "SCALES": ",".join(str(s) for s in frames["scales"]), "SURVEY_TOLERANCE": frames["survey_tolerance_m"],
+            "OBLIQUE": frames["oblique"],
         },
         "gcp:verifyrun": {
             "MAX_RESIDUAL_M": inspect.signature(verify_run).parameters["max_residual_m"].default,

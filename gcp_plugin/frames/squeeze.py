@@ -1,0 +1,90 @@
+"""Oblique frames without a pose: targets the view foreshortens, searched again on the frame squeezed across.
+
+A frame tilted from nadir sees a square target shorter along the tilt: at 30-35 degrees from nadir
+it is 0.6-0.8 as high as wide. The search matches the template turned and scaled, not stretched,
+so such a target scores lower, its pattern seems to go on beyond its outline along its long axis
+(the gate's continuation check), and the furthest ones are missed. A drone's camera tilts forward
+(gimbal pitch), so the squeeze is along the frame's columns: the frame squeezed across by the same
+factor (its width times SQUEEZES, rows kept) shows those targets square again, and they are searched
+there with everything the gate asks for. The centres of symmetry and template fits are found in the
+squeezed frame and mapped back exactly (x divided by the factor: a squeeze is affine, and the centre
+of a point-symmetric pattern stays its centre under an affine map); their sigma is divided by the
+factor too (a conservative bound: the x-component grows that much).
+
+The squeezed search runs only where the plain one left doubt (:func:`wants_squeeze`: a hit the gate
+sends to review as ``low_confidence``), so a nadir block pays nothing for it. Of two hits on one
+target the one the gate passes is kept, then the higher score (:func:`prefer`).
+
+Measured on rendered oblique and mixed blocks (15-35 degrees, ``benchmarks/naming_renders.py``):
+the plain search found 18 of 22 targets of oblique block 0 and validated 11; with the frame also
+squeezed by 0.8 and 0.65, 21 of 22 validated; no false hit in any of 4 blocks.
+"""
+
+from typing import List, Sequence, Tuple
+
+import numpy as np
+
+from ..decode import frame_grey
+from ..io import plan_tiles
+from ..match import Candidate
+from ..opencv import cv2
+from ..params import DetectParams
+from ..search import check_windows, coarse_boxes, search_tile
+from ..search_plan import SearchPlan
+
+SQUEEZES = (0.8, 0.65)  # the widths the frame is squeezed to: targets 0.72-0.9 and 0.58-0.72 as high as wide
+
+
+def wants_squeeze(reasons: Sequence[Sequence[str]]) -> bool:
+    """Whether the plain search left doubt a squeezed one may settle: a hit the gate finds weak."""
+    return any("low_confidence" in r for r in reasons)
+
+
+def squeezed_candidates(path: str, width: int, height: int, plan: SearchPlan, dp: DetectParams, chunk: int,
+                        overlap: int, factor: int = 1, squeezes: Sequence[float] = SQUEEZES,
+                        cancelled=None) -> List[Candidate]:
+    """The hits of ``plan`` on the frame squeezed across by each factor, in the frame's own px; ``factor``:
+    the decimation of the plain search's coarse read (io.overview_factor), 1 for none."""
+    grey = frame_grey(path, width, height)  # a frame is valid everywhere
+    out: List[Candidate] = []
+    for a in squeezes:
+        ws = max(1, int(round(width * a)))
+        scale = ws / float(width)  # the exact factor of the squeezed grid
+        g = cv2.resize(grey, (ws, height), interpolation=cv2.INTER_AREA)
+        # the coarse search on the squeezed frame decimated as the plain search reads its overview, each
+        # candidate checked on its full-resolution window
+        f = factor if ws % factor == 0 and height % factor == 0 else 1
+        coarse = cv2.resize(g, (ws // f, height // f), interpolation=cv2.INTER_AREA).astype(np.float32) if f > 1 else None
+        for tile in plan_tiles(ws, height, chunk, overlap):
+            if coarse is None:
+                gt = g[tile.row:tile.row + tile.height, tile.col:tile.col + tile.width].astype(np.float32)
+                cands, raw = search_tile(gt, np.ones(gt.shape, dtype=bool), plan, dp, cancelled)
+            else:
+                ct = np.ascontiguousarray(coarse[tile.row // f:(tile.row + tile.height) // f,
+                                                 tile.col // f:(tile.col + tile.width) // f])
+                cands, raw, boxes = coarse_boxes(ct, np.ones(ct.shape, dtype=bool), tile, plan, dp, cancelled)
+                windows = [(g[b.row:b.row + b.height, b.col:b.col + b.width].astype(np.float32),
+                            np.ones((b.height, b.width), dtype=bool)) for b in boxes]
+                cands = check_windows(cands, boxes, windows, tile, plan, dp, cancelled)
+            for c in cands:
+                c.x = (c.x + tile.col) / scale
+                c.y += tile.row
+                c.sigma_px = c.sigma_px / scale if c.sigma_px is not None else None
+                c.flooded = raw > dp.max_candidates_per_tile
+                c.squeeze = round(scale, 4)
+                out.append(c)
+    return out
+
+
+def prefer(cands: Sequence[Candidate], weak) -> List[Candidate]:
+    """One hit per target: of hits closer than half the smaller footprint, the one ``weak(c)`` is False
+    for (the gate passes it), then the higher score."""
+    order = sorted(cands, key=lambda c: (bool(weak(c)), -float(c.score)))
+    kept: List[Tuple[float, float, float]] = []
+    out = []
+    for c in order:
+        if any(np.hypot(c.x - x, c.y - y) < 0.5 * min(f, c.footprint) for x, y, f in kept):
+            continue
+        kept.append((c.x, c.y, c.footprint))
+        out.append(c)
+    return out

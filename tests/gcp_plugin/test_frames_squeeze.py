@@ -1,0 +1,71 @@
+"""frames.squeeze: an oblique frame without pose, its foreshortened targets searched again on the frame
+squeezed across, their centres mapped back to the frame's own px."""
+
+import math
+import os
+
+import pytest
+from gcp_detect.gcp_plugin import synthetic_blocks as sb
+from gcp_detect.gcp_plugin import synthetic_frames as sf
+from gcp_detect.gcp_plugin.frames import FramesParams, run_frames
+from gcp_detect.gcp_plugin.frames.squeeze import SQUEEZES, prefer, wants_squeeze
+from gcp_detect.gcp_plugin.match import Candidate
+from gcp_detect.gcp_plugin.survey import read_survey
+from gcp_detect.gcp_plugin.targets import resolve_templates
+
+from .test_frames_posefree import NO_TAGS
+
+CRS = "EPSG:32633"
+CENTRE = (650000.0, 5000000.0)
+SPEC = sb.BlockSpec(width=1200, height=900)
+GSD = SPEC.height_m / SPEC.focal_px  # the nominal (nadir) GSD
+
+
+@pytest.fixture(scope="module")
+def oblique(tmp_path_factory):
+    """One frame tilted 33 degrees from nadir over nine 1 m crosses: the far ones 0.6-0.7 as high as wide."""
+    d = tmp_path_factory.mktemp("oblique")
+    scene = sf.make_scene(CRS, CENTRE, n_gcps=9, spacing_m=6.0, size_m=1.0, n_decoys=0, n_distractors=15,
+                          extent_m=30.0, seed=4, kind="cross")
+    pose = sb.pose_looking_at(scene, SPEC, (CENTRE[0], CENTRE[1] + 3.0), 0.0, 33.0, 0.0, SPEC.height_m)
+    frame = sf.write_frame(os.path.join(str(d), "IMG_0001.jpg"), scene, pose, tags=NO_TAGS)
+    sf.write_survey(os.path.join(str(d), "gcps.csv"), scene)
+    return d, scene, frame
+
+
+def _detections(oblique, squeeze: bool):
+    d, scene, frame = oblique
+    survey = read_survey(str(d / "gcps.csv"), CRS, "orthometric")
+    res = run_frames([frame.path], resolve_templates([], "cross", "1m"), survey,
+                     FramesParams(poses="no", gsd_m=GSD, oblique=squeeze, max_workers=1))
+    truth = list(frame.truth.values())
+    out = []
+    for r in res.records:
+        err = min(math.hypot(r.pixel[0] - u, r.pixel[1] - v) for u, v in truth)
+        out.append((err, "low_confidence" not in r.reasons, r.squeeze))
+    return out, len(truth)
+
+
+def test_foreshortened_targets_pass_the_gate_on_the_squeezed_frame(oblique):
+    plain, n = _detections(oblique, False)
+    squeezed, _ = _detections(oblique, True)
+    assert n >= 5
+    assert all(err < 15 for err, _, _ in squeezed)  # no false hit
+    clean = [err for err, ok, _ in squeezed if ok]
+    assert len(clean) > sum(ok for _, ok, _ in plain)  # the plain search leaves some weak or missed
+    assert len(clean) >= n - 1
+    assert max(clean) < 0.1  # centres found on the squeezed frame, mapped back exactly
+    assert any(s is not None and min(abs(s - a) for a in SQUEEZES) < 0.01 for _, ok, s in squeezed if ok)
+
+
+def test_a_nadir_block_is_not_searched_again():
+    assert not wants_squeeze([[], ["ambiguous"], []])
+    assert wants_squeeze([[], ["low_confidence"]])
+
+
+def test_of_two_hits_on_one_target_the_one_the_gate_passes_is_kept():
+    weak = Candidate(100.0, 100.0, 0.95, 1.0, 0.0, 0, 40.0)
+    clean = Candidate(101.0, 100.5, 0.90, 1.0, 0.0, 0, 30.0)
+    other = Candidate(160.0, 100.0, 0.80, 1.0, 0.0, 0, 40.0)
+    kept = prefer([weak, clean, other], lambda c: c is weak)
+    assert kept == [clean, other]
