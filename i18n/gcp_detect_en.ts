@@ -49,27 +49,27 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="462" />
+            <location filename="../processing/params.py" line="479" />
             <source>The VALIDATED layer of Detect GCP targets (run with surveyed GCPs); required. A layer holding review rows nobody accepted (such as REVIEW) is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="466" />
+            <location filename="../processing/params.py" line="483" />
             <source>The edited REVIEW layer: markers ticked 'accept' are included.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="470" />
+            <location filename="../processing/params.py" line="487" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="472" />
+            <location filename="../processing/params.py" line="489" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="481" />
+            <location filename="../processing/params.py" line="498" />
             <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>
@@ -77,7 +77,7 @@
     <context>
         <name>DetectFramesAlgorithm</name>
         <message>
-            <location filename="../processing/base.py" line="202" />
+            <location filename="../processing/base.py" line="209" />
             <source>Detection</source>
             <translation type="unfinished" />
         </message>
@@ -400,588 +400,598 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="126" />
+            <location filename="../processing/params.py" line="129" />
             <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="127" />
+            <location filename="../processing/params.py" line="130" />
             <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="131" />
+            <location filename="../processing/params.py" line="134" />
             <source>Target template (image or folder)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="133" />
+            <location filename="../processing/params.py" line="136" />
             <source>Built-in target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="138" />
+            <location filename="../processing/params.py" line="141" />
             <source>Target size unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="140" />
+            <location filename="../processing/params.py" line="143" />
             <source>GCP name of a coded marker</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="142" />
+            <location filename="../processing/params.py" line="145" />
             <source>Coded marker id to GCP name (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="144" />
+            <location filename="../processing/params.py" line="147" />
             <source>Search any yaw</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="193" />
+            <location filename="../processing/params.py" line="196" />
             <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="194" />
+            <location filename="../processing/params.py" line="197" />
             <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="210" />
+            <location filename="../processing/params.py" line="213" />
             <source>Minimum correlation</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="213" />
+            <location filename="../processing/params.py" line="217" />
             <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="221" />
+            <location filename="../processing/params.py" line="226" />
             <source>Dask scheduler</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="253" />
+            <location filename="../processing/params.py" line="258" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="254" />
+            <location filename="../processing/params.py" line="259" />
             <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="255" />
+            <location filename="../processing/params.py" line="260" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="256" />
+            <location filename="../processing/params.py" line="261" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="273" />
+            <location filename="../processing/params.py" line="278" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="275" />
+            <location filename="../processing/params.py" line="280" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="277" />
+            <location filename="../processing/params.py" line="282" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="280" />
+            <location filename="../processing/params.py" line="285" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="283" />
+            <location filename="../processing/params.py" line="289" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="286" />
+            <location filename="../processing/params.py" line="293" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="288" />
+            <location filename="../processing/params.py" line="295" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="290" />
+            <location filename="../processing/params.py" line="297" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="351" />
+            <location filename="../processing/params.py" line="358" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="389" />
+            <location filename="../processing/params.py" line="397" />
             <source>auto: a frame without a usable pose (no GPS position, heading or focal length in its tags) is searched whole and its targets are named by the layout of the survey (alone with three or more targets, else through the frames it overlaps); yes: such frames are skipped; no: every frame is named so, its tags ignored.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="395" />
+            <location filename="../processing/params.py" line="403" />
             <source>Frames without poses: the rough ground sampling distance in m per pixel (right within a factor 1.5). With the target size in metres it gives the target size in pixels, and it prunes the naming. Empty: from the flight height below, else the template scales.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="400" />
+            <location filename="../processing/params.py" line="408" />
             <source>Frames without poses, instead of the GSD: the flight height above the ground, m.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="401" />
+            <location filename="../processing/params.py" line="409" />
             <source>With the flight height: the focal length of the camera, mm.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="402" />
+            <location filename="../processing/params.py" line="410" />
             <source>With the flight height: the pixel pitch of the sensor, micrometres.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="403" />
+            <location filename="../processing/params.py" line="411" />
             <source>Frames without poses and without a GSD: scale factors of the template (its size in pixels), comma separated, or a range MIN:MAX (0.6:1.7) searched in steps of about 1.3x.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="408" />
+            <location filename="../processing/params.py" line="416" />
             <source>Frames without poses: how far a surveyed point may lie from its target, in metres, added to the naming's tolerances. A few centimetres for an RTK survey (0: the image tolerances only); 1 to 3 m for an averaged handheld GNSS position, at the cost of fewer names where targets are that close together.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="416" />
+            <location filename="../processing/params.py" line="422" />
+            <source>Frames without poses: where the search finds a weak hit (an oblique view's foreshortened target looks shorter along the tilt), search the frame again squeezed across (to 0.8 and 0.65 of its width), where such targets look square. A forward-tilted camera is assumed (its frame's rows along the horizon).</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="430" />
             <source>Frames without poses</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="417" />
+            <location filename="../processing/params.py" line="431" />
             <source>Rough GSD (m/px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="420" />
+            <location filename="../processing/params.py" line="434" />
             <source>Flight height above ground (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="422" />
+            <location filename="../processing/params.py" line="436" />
             <source>Focal length (mm)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="423" />
+            <location filename="../processing/params.py" line="437" />
             <source>Pixel pitch (µm)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="426" />
+            <location filename="../processing/params.py" line="440" />
             <source>Template scales</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="428" />
+            <location filename="../processing/params.py" line="442" />
             <source>Survey tolerance (m)</source>
+            <translation type="unfinished" />
+        </message>
+        <message>
+            <location filename="../processing/params.py" line="445" />
+            <source>Search oblique frames again squeezed</source>
             <translation type="unfinished" />
         </message>
     </context>
     <context>
         <name>DetectTargetsAlgorithm</name>
         <message>
-            <location filename="../processing/base.py" line="202" />
+            <location filename="../processing/base.py" line="209" />
             <source>Detection</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="53" />
+            <location filename="../processing/detect_targets.py" line="54" />
             <source>Detect GCP targets</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="70" />
+            <location filename="../processing/detect_targets.py" line="71" />
             <source>Finds ground control point targets in georeferenced orthophotos by normalised cross-correlation with a template image, tile by tile (memory stays bounded), and ties every hit to map coordinates in one projected target CRS.&lt;br&gt;&lt;br&gt;&lt;b&gt;VALIDATED&lt;/b&gt; holds markers that passed every check; &lt;b&gt;REVIEW&lt;/b&gt; holds every doubtful hit with a reason (all listed below). The loaded layers are named after the project id and the input. A template cut from imagery with ground around the target is reduced to the target itself (and replaced by the built-in model when it shows a built-in kind); the audit says what was used. The audit JSON records parameters, input hashes, library versions and every detection; the CSV lists the validated markers.&lt;br&gt;&lt;br&gt;Pixel coordinates are continuous, (0, 0) at the top-left corner of the top-left pixel.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="86" />
+            <location filename="../processing/detect_targets.py" line="87" />
             <source>Input rasters</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="87" />
+            <location filename="../processing/detect_targets.py" line="88" />
             <source>One or more orthophotos (GeoTIFF or any GDAL raster file). A raster without CRS is still searched; its hits go to REVIEW with reason no_georeference.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="92" />
+            <location filename="../processing/detect_targets.py" line="93" />
             <source>Target CRS</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="93" />
+            <location filename="../processing/detect_targets.py" line="94" />
             <source>Projected CRS of the markers. Default: the raster's CRS when it is projected, else the UTM zone at the raster's centre. Geographic CRSs are refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="97" />
+            <location filename="../processing/detect_targets.py" line="98" />
             <source>Area of interest</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="99" />
+            <location filename="../processing/detect_targets.py" line="100" />
             <source>Optional polygons; markers outside them go to REVIEW with reason outside_aoi.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="102" />
+            <location filename="../processing/detect_targets.py" line="103" />
             <source>Tile size (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="104" />
+            <location filename="../processing/detect_targets.py" line="105" />
             <source>Side of the square tiles read at once. Peak memory grows with its square.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="107" />
+            <location filename="../processing/detect_targets.py" line="108" />
             <source>Tile overlap (px)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="109" />
+            <location filename="../processing/detect_targets.py" line="110" />
             <source>Overlap between neighbouring tiles, so no target is cut at a seam. Empty: what the largest template footprint needs with its verification window (at least 64 px; 256 px for coded targets). A value that is too small is refused.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="116" />
+            <location filename="../processing/detect_targets.py" line="117" />
             <source>Template scales</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="118" />
+            <location filename="../processing/detect_targets.py" line="119" />
             <source>Scale factors of the template, comma separated (1.0,0.75,0.5), or a range MIN:MAX (0.6:1.6) searched in steps of about 1.3x.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="124" />
-            <location filename="../processing/detect_targets.py" line="137" />
-            <location filename="../processing/detect_targets.py" line="232" />
+            <location filename="../processing/detect_targets.py" line="125" />
+            <location filename="../processing/detect_targets.py" line="138" />
+            <location filename="../processing/detect_targets.py" line="233" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="125" />
+            <location filename="../processing/detect_targets.py" line="126" />
             <source>Markers that passed every check, in the target CRS.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="129" />
+            <location filename="../processing/detect_targets.py" line="130" />
             <source>Audit log</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="130" />
+            <location filename="../processing/detect_targets.py" line="131" />
             <source>JSON files (*.json)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="131" />
+            <location filename="../processing/detect_targets.py" line="132" />
             <source>Audit JSON: summary, parameters, inputs with SHA-256, versions, every detection.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="134" />
+            <location filename="../processing/detect_targets.py" line="135" />
             <source>CSV files (*.csv)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="134" />
+            <location filename="../processing/detect_targets.py" line="135" />
             <source>Export CSV</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="135" />
+            <location filename="../processing/detect_targets.py" line="136" />
             <source>Validated markers as CSV (image_path, pixel_x, pixel_y, projected_x, projected_y, confidence, ...).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="139" />
+            <location filename="../processing/detect_targets.py" line="140" />
             <source>Target CRS used</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="146" />
-            <location filename="../processing/detect_targets.py" line="172" />
+            <location filename="../processing/detect_targets.py" line="147" />
+            <location filename="../processing/detect_targets.py" line="173" />
             <source>no input raster given</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="165" />
+            <location filename="../processing/detect_targets.py" line="166" />
             <source>an input raster layer could not be loaded</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="194" />
+            <location filename="../processing/detect_targets.py" line="195" />
             <source>the AOI layer holds no polygon</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="208" />
+            <location filename="../processing/detect_targets.py" line="209" />
             <source>no input could be processed: </source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="212" />
+            <location filename="../processing/detect_targets.py" line="213" />
             <source>cancelled</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="229" />
+            <location filename="../processing/detect_targets.py" line="230" />
             <source>could not write a marker to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="248" />
+            <location filename="../processing/detect_targets.py" line="249" />
             <source>{v} validated, {r} for review; target CRS {crs}; audit {audit}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/detect_targets.py" line="272" />
+            <location filename="../processing/detect_targets.py" line="273" />
             <source>could not write a point to {key}: {error}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="112" />
+            <location filename="../processing/params.py" line="115" />
             <source>An image of one target, cut so that the target centre is the image centre; or a folder of such images (each is matched). When given it wins over the built-in target type.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="116" />
+            <location filename="../processing/params.py" line="119" />
             <source>A built-in target searched when no template is given (no crop needed): checkerboard (2x2, dark top-left), checkerboard_border (inside a light border), cross_square (black square, white cross), cross (white cross on dark ground), ring (bull's-eye); or a coded type that reads each marker's ID and names the GCP after it: aruco_4x4_50, aruco_4x4_100, aruco_5x5_100, aruco_6x6_250, aruco_original, apriltag_36h11. On the command line and in models give the name (TARGET_TYPE=cross).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="123" />
+            <location filename="../processing/params.py" line="126" />
             <source>Built-in target size</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="124" />
+            <location filename="../processing/params.py" line="127" />
             <source>Side of the built-in target, in the unit below: metres use each raster's ground sample distance.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="125" />
+            <location filename="../processing/params.py" line="128" />
             <source>Unit of the built-in target size: px (pixels) or m (metres on the ground).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="126" />
+            <location filename="../processing/params.py" line="129" />
             <source>Pattern of the GCP name given to a coded marker; {id} is replaced by its ID.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="127" />
+            <location filename="../processing/params.py" line="130" />
             <source>CSV with a marker id and a GCP name per row; wins over the pattern.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="128" />
+            <location filename="../processing/params.py" line="131" />
             <source>Find targets at any heading (the matched angle is reported); off searches axis-aligned targets only.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="131" />
+            <location filename="../processing/params.py" line="134" />
             <source>Target template (image or folder)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="133" />
+            <location filename="../processing/params.py" line="136" />
             <source>Built-in target type</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="138" />
+            <location filename="../processing/params.py" line="141" />
             <source>Target size unit</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="140" />
+            <location filename="../processing/params.py" line="143" />
             <source>GCP name of a coded marker</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="142" />
+            <location filename="../processing/params.py" line="145" />
             <source>Coded marker id to GCP name (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="144" />
+            <location filename="../processing/params.py" line="147" />
             <source>Search any yaw</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="193" />
+            <location filename="../processing/params.py" line="196" />
             <source>Floor of the cut-off on the correlation score. Raising it cuts false positives, risks misses.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="194" />
+            <location filename="../processing/params.py" line="197" />
             <source>Coarse cut-off = max(minimum correlation - 0.05, mean + k x std of the correlation surface), never above the minimum correlation. Places no more contrasted than the ground are not candidates, so textured ground needs no tuning here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="199" />
+            <location filename="../processing/params.py" line="202" />
             <source>Parallel tiles</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="200" />
+            <location filename="../processing/params.py" line="203" />
             <source>Tiles read and matched at once; each has its own dataset handle. Results do not depend on it.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="201" />
+            <location filename="../processing/params.py" line="204" />
             <source>Address of a Dask scheduler: tls://host:8786 (certificates from Dask's security configuration), or tcp://host:8786 on a trusted network only (a plain scheduler runs code from anyone who reaches its port). The tiles run on its workers instead of here, with the same results. Every worker needs the engine (see the README) and must read the rasters under the same paths; only paths and parameters are sent, never pixels. Empty: run here.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="210" />
+            <location filename="../processing/params.py" line="213" />
             <source>Minimum correlation</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="213" />
+            <location filename="../processing/params.py" line="217" />
             <source>Adaptive cut-off k (sigma)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="221" />
+            <location filename="../processing/params.py" line="226" />
             <source>Dask scheduler</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="249" />
+            <location filename="../processing/params.py" line="254" />
             <source>CSV of surveyed points: name, easting/northing (or lon/lat), height; comma, semicolon or tab, decimal comma allowed. Each validated marker is tied to one point, its residual measured.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="253" />
+            <location filename="../processing/params.py" line="258" />
             <source>CRS of the survey's coordinates (lon/lat columns default to EPSG:4326).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="254" />
+            <location filename="../processing/params.py" line="259" />
             <source>undeclared, ellipsoidal or orthometric: carried, unchanged in value and labelled, into every export.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="255" />
+            <location filename="../processing/params.py" line="260" />
             <source>Largest distance between a marker and the surveyed point it is tied to.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="256" />
+            <location filename="../processing/params.py" line="261" />
             <source>A marker whose residual exceeds this goes to REVIEW (residual_exceeds_budget).</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="257" />
+            <location filename="../processing/params.py" line="262" />
             <source>Surveyed points as a point layer, instead of the CSV (give one of the two). The layer's CRS is the survey's (the CRS of the surveyed GCPs is ignored); heights are labelled as above.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="261" />
+            <location filename="../processing/params.py" line="266" />
             <source>Field of the GCP layer holding the point names (unique, not empty). Default 'name'; when the layer has no such field, a field called label, point, gcp, id, ... is taken.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="265" />
+            <location filename="../processing/params.py" line="270" />
             <source>Numeric field of the GCP layer holding the heights. Empty: the geometry's Z when the layer has Z, else the points carry no height.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="273" />
+            <location filename="../processing/params.py" line="278" />
             <source>Surveyed GCPs (CSV)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="275" />
+            <location filename="../processing/params.py" line="280" />
             <source>CRS of the surveyed GCPs</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="277" />
+            <location filename="../processing/params.py" line="282" />
             <source>Survey heights are</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="280" />
+            <location filename="../processing/params.py" line="285" />
             <source>Match radius (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="283" />
+            <location filename="../processing/params.py" line="289" />
             <source>Residual budget (m)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="286" />
+            <location filename="../processing/params.py" line="293" />
             <source>Surveyed GCPs (point layer)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="288" />
+            <location filename="../processing/params.py" line="295" />
             <source>GCP name field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="290" />
+            <location filename="../processing/params.py" line="297" />
             <source>GCP height field</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="348" />
+            <location filename="../processing/params.py" line="355" />
             <source>Project identifier written into the audit log.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="351" />
+            <location filename="../processing/params.py" line="358" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="365" />
+            <location filename="../processing/params.py" line="372" />
             <source>Markers for review</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="366" />
+            <location filename="../processing/params.py" line="373" />
             <source>Doubtful hits with the reason in field 'reason'; fields accept and note are for the operator.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="367" />
+            <location filename="../processing/params.py" line="374" />
             <source>Surveyed GCPs not found</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="368" />
+            <location filename="../processing/params.py" line="375" />
             <source>Surveyed points found in no raster, at their surveyed position (with GCPS only).</source>
             <translation type="unfinished" />
         </message>
@@ -1069,22 +1079,22 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="351" />
+            <location filename="../processing/params.py" line="358" />
             <source>Project id</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="470" />
+            <location filename="../processing/params.py" line="487" />
             <source>Validated markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="472" />
+            <location filename="../processing/params.py" line="489" />
             <source>Reviewed markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="481" />
+            <location filename="../processing/params.py" line="498" />
             <source>{label} is given as VALIDATED and as REVIEW; give each layer once</source>
             <translation type="unfinished" />
         </message>
@@ -1092,18 +1102,18 @@
     <context>
         <name>GcpDetect</name>
         <message>
-            <location filename="../plugin.py" line="65" />
+            <location filename="../plugin.py" line="64" />
             <source>Review GCP markers</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../plugin.py" line="68" />
+            <location filename="../plugin.py" line="67" />
             <source>Review GCP markers: step through a REVIEW layer, accept, reject, move</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../plugin.py" line="71" />
-            <location filename="../plugin.py" line="107" />
+            <location filename="../plugin.py" line="70" />
+            <location filename="../plugin.py" line="102" />
             <source>&amp;GCP Detect</source>
             <translation type="unfinished" />
         </message>
@@ -1133,62 +1143,62 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="189" />
+            <location filename="../processing/base.py" line="196" />
             <source>(the field reason of a review row)</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="189" />
+            <location filename="../processing/base.py" line="196" />
             <source>Review reasons</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="261" />
+            <location filename="../processing/base.py" line="268" />
             <source>{name}: '{value}' is not one of {options}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="264" />
+            <location filename="../processing/base.py" line="271" />
             <source>{name}: one value expected, got {value}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="307" />
+            <location filename="../processing/base.py" line="314" />
             <source>Incorrect parameter value for {name}</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="333" />
+            <location filename="../processing/base.py" line="340" />
             <source>{key}: no layer given; choose the VALIDATED (or OBSERVATIONS) layer of a detection run</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="343" />
+            <location filename="../processing/base.py" line="350" />
             <source>layer '{name}' ({key}, {path})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/base.py" line="344" />
+            <location filename="../processing/base.py" line="351" />
             <source>layer '{name}' ({key})</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="316" />
+            <location filename="../processing/params.py" line="323" />
             <source>surveyed GCPs given twice: as a CSV (GCPS) and as a point layer (GCPS_LAYER); give one of the two</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="330" />
+            <location filename="../processing/params.py" line="337" />
             <source>{label}: no GCP name field '{wanted}' (fields: {listing}); choose GCPS_NAME_FIELD</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="335" />
+            <location filename="../processing/params.py" line="342" />
             <source>GCPS_CRS is ignored for a GCP layer: its own CRS is the survey's</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/params.py" line="339" />
+            <location filename="../processing/params.py" line="346" />
             <source>{n} surveyed GCPs from {label} (names from '{field}', CRS {crs})</source>
             <translation type="unfinished" />
         </message>
@@ -1881,17 +1891,17 @@
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="37" />
+            <location filename="../processing/verify_run.py" line="38" />
             <source>Largest residual, in metres, an exported marker may have. Unknown residuals (no survey) pass.</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="39" />
+            <location filename="../processing/verify_run.py" line="40" />
             <source>Summary</source>
             <translation type="unfinished" />
         </message>
         <message>
-            <location filename="../processing/verify_run.py" line="47" />
+            <location filename="../processing/verify_run.py" line="48" />
             <source>Verification failed: {reason}</source>
             <translation type="unfinished" />
         </message>
