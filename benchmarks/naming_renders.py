@@ -215,7 +215,9 @@ def wired_detections(block: sb.Block, args):
     res = run_frames([fr.path for fr in block.frames], resolve_templates([], "cross", f"{spec.target_m}m"), survey, params)
     seconds = time.perf_counter() - t
     pixels, frames, how = {}, {}, {}
-    for fr, info in zip(block.frames, res.frames):
+    infos = {os.path.basename(info["path"]): info for info in res.frames}
+    for fr in block.frames:
+        info = infos.get(fr.key, {})
         recs = [r for r in res.records if os.path.basename(r.file) == fr.key]
         pixels[fr.key] = [tuple(map(float, r.pixel)) for r in recs]
         frames[fr.key] = SimpleNamespace(observations=[SimpleNamespace(

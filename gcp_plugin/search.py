@@ -169,7 +169,12 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     if hit.shadow and plan.point_symmetric(hit.template) and weak(hit.score, hit.sigma_px, hit.symmetry, hit.edge,
                                                                    params.min_threshold, True, hit.extent, hit.continuation,
                                                                    hit.footprint):
-        _worn_instead(grey, hit)  # a shadow model that does not hold: is it a mark the robust centre leaves out?
+        if _worn_instead(grey, hit):  # a shadow model that does not hold: a mark the robust centre leaves out
+            # the scores measured with that shadow divided out, and at the old centre, no longer stand
+            hit.score = disc_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle) or 0.0
+            hit.edge = edge_score(grey, template, hit.x, hit.y, hit.footprint, hit.angle)
+            hit.extent = extent_score(grey, template, mask, hit.x, hit.y, hit.footprint, hit.angle)
+            hit.continuation = continuation_score(grey, template, mask, hit.x, hit.y, hit.footprint, hit.angle)
     if hit.worn_share is not None and not weak(hit.score, hit.sigma_px, hit.symmetry, hit.edge, params.min_threshold,
                                                extent_score=hit.extent, continuation_score=hit.continuation,
                                                footprint_px=hit.footprint, worn=True):
@@ -178,15 +183,17 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
     return hit
 
 
-def _worn_instead(grey, hit) -> None:
+def _worn_instead(grey, hit) -> bool:
     """The worn target's robust centre (worn_fit) in place of a shadow fit the gate would not validate, when it
-    reaches the worn bar; the scores measured with the shadow divided out stay (a shadow only lowers them)."""
+    reaches the worn bar: whether it took its place (the caller measures the scores again there)."""
     if hit.footprint < WORN_MIN_FOOTPRINT_PX:
-        return
+        return False
     worn, share = worn_centre(grey, hit.x, hit.y, 0.35 * hit.footprint)
     if worn.converged and share <= MAX_WORN_SHARE and worn.symmetry >= SYMMETRY_BARS[2]:
         hit.x, hit.y, hit.sigma_px, hit.symmetry = worn.x, worn.y, worn.sigma_px, worn.symmetry
         hit.shadow, hit.shadow_params, hit.plain_symmetry, hit.worn_share = False, None, None, share
+        return True
+    return False
 
 
 GROW_STEP, GROW_MAX = 1.08, 3.0  # growth of self-similar matches: steps, and how far at most

@@ -30,8 +30,9 @@ WORN_GROW = 2  # px around every left-out pair go with it (the blurred rim of a 
 MAX_WORN_SHARE = 0.25  # a fit that leaves out more of the disc than this is not trusted
 # A target under this many px across is not fitted as worn: its disc (a radius of 0.35 of it) has too few pixels
 # to tell tape from a shadow (an 18 px checker crossed by a shadow kept 0.98 of its symmetry 0.37 px off centre,
-# and its centre held on the smaller and larger discs); the real frames' targets are 90-160 px.
-WORN_MIN_FOOTPRINT_PX = 40.0
+# and its centre held on the smaller and larger discs; marked crosses of 47-52 px under a pole's shadow were
+# 0.12 px off at up to 5 sigma); the real frames' targets are 90-160 px.
+WORN_MIN_FOOTPRINT_PX = 60.0
 WORN_RADII = (0.28, 0.42)  # of the footprint: the discs the centre must hold on (the fit itself: 0.35)
 
 

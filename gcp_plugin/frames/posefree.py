@@ -77,7 +77,8 @@ def pose_problem(path: str, ctx: FrameContext) -> Optional[str]:
 
 
 # The GSD hint is the nadir one: a frame tilted 35 degrees from nadir sees the top of its 67 degree view
-# about 1.5 times further away, and the targets there (and foreshortened ones, across) that much smaller.
+# about 1.5 times further away, and the targets there (and foreshortened ones, across) that much smaller;
+# searched down to that size with FramesParams.oblique (the default) only.
 OBLIQUE_REACH = 1.5
 
 
@@ -91,7 +92,8 @@ def search_plan(templates: Sequence, params: FramesParams):
     if gsd is not None and sizes:
         px = float(max(sizes)) / gsd
         tol = 1.0 + params.naming_hints().gsd_tolerance
-        return size_plan(tuple(templates), px / tol / OBLIQUE_REACH, px * tol, params.rotation)
+        reach = OBLIQUE_REACH if params.oblique else 1.0
+        return size_plan(tuple(templates), px / tol / reach, px * tol, params.rotation)
     if any(t.size_m for t in templates):
         raise InputError("frames without pose need a GSD hint (gsd_m, or the flight height with the focal length "
                          "and pixel pitch) for a target size in metres; or give the target size in pixels with "

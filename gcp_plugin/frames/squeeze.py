@@ -20,13 +20,13 @@ the plain search found 18 of 22 targets of oblique block 0 and validated 11; wit
 squeezed by 0.8 and 0.65, 21 of 22 validated; no false hit in any of 4 blocks.
 """
 
-from typing import List, Sequence, Tuple
+from typing import List, Sequence
 
 import numpy as np
 
 from ..decode import frame_grey
 from ..io import plan_tiles
-from ..match import Candidate
+from ..match import NMS_FRACTION, Candidate, suppress
 from ..opencv import cv2
 from ..params import DetectParams
 from ..search import check_windows, coarse_boxes, search_tile
@@ -45,19 +45,22 @@ def squeezed_candidates(path: str, width: int, height: int, plan: SearchPlan, dp
                         cancelled=None) -> List[Candidate]:
     """The hits of ``plan`` on the frame squeezed across by each factor, in the frame's own px; ``factor``:
     the decimation of the plain search's coarse read (io.overview_factor), 1 for none."""
-    grey = frame_grey(path, width, height)  # a frame is valid everywhere
+    grey = frame_grey(path, width, height).astype(np.float32)  # a frame is valid everywhere
     out: List[Candidate] = []
     for a in squeezes:
-        ws = max(1, int(round(width * a)))
+        # a width on whole coarse pixels (the mapping stays exact: it uses the grid's own factor)
+        f = factor if factor > 1 and height % factor == 0 and width * a >= factor else 1
+        ws = max(1, f * int(round(width * a / f)))
         scale = ws / float(width)  # the exact factor of the squeezed grid
         g = cv2.resize(grey, (ws, height), interpolation=cv2.INTER_AREA)
         # the coarse search on the squeezed frame decimated as the plain search reads its overview, each
         # candidate checked on its full-resolution window
-        f = factor if ws % factor == 0 and height % factor == 0 else 1
-        coarse = cv2.resize(g, (ws // f, height // f), interpolation=cv2.INTER_AREA).astype(np.float32) if f > 1 else None
+        coarse = cv2.resize(g, (ws // f, height // f), interpolation=cv2.INTER_AREA) if f > 1 else None
+        found: List[Candidate] = []
         for tile in plan_tiles(ws, height, chunk, overlap):
-            if coarse is None:
-                gt = g[tile.row:tile.row + tile.height, tile.col:tile.col + tile.width].astype(np.float32)
+            if coarse is None or tile.col % f or tile.row % f or tile.width % f or tile.height % f:
+                # a tile off the coarse grid: searched at full resolution (a cut would shift its candidates)
+                gt = np.ascontiguousarray(g[tile.row:tile.row + tile.height, tile.col:tile.col + tile.width])
                 cands, raw = search_tile(gt, np.ones(gt.shape, dtype=bool), plan, dp, cancelled)
             else:
                 ct = np.ascontiguousarray(coarse[tile.row // f:(tile.row + tile.height) // f,
@@ -72,19 +75,26 @@ def squeezed_candidates(path: str, width: int, height: int, plan: SearchPlan, dp
                 c.sigma_px = c.sigma_px / scale if c.sigma_px is not None else None
                 c.flooded = raw > dp.max_candidates_per_tile
                 c.squeeze = round(scale, 4)
-                out.append(c)
+                found.append(c)
+        out.extend(suppress(found))  # one hit per target and factor across the tiles' overlaps (and its ambiguity)
     return out
+
+
+def _reach(c: Candidate) -> float:
+    """A hit's footprint across in the frame's own px (a squeezed hit is that much wider there)."""
+    return float(c.footprint) / (c.squeeze or 1.0)
 
 
 def prefer(cands: Sequence[Candidate], weak) -> List[Candidate]:
-    """One hit per target: of hits closer than half the smaller footprint, the one ``weak(c)`` is False
-    for (the gate passes it), then the higher score."""
-    order = sorted(cands, key=lambda c: (bool(weak(c)), -float(c.score)))
-    kept: List[Tuple[float, float, float]] = []
-    out = []
+    """One hit per target: of hits closer than NMS_FRACTION of the larger footprint (across, in the frame's
+    px), the one ``weak(c)`` is False for (the gate passes it), then the higher score. A target one of whose
+    hits is ambiguous (a rival template) stays ambiguous, whichever hit is kept."""
+    order = sorted(cands, key=lambda c: (bool(weak(c)), -float(c.score), c.y, c.x))
+    kept: List[Candidate] = []
     for c in order:
-        if any(np.hypot(c.x - x, c.y - y) < 0.5 * min(f, c.footprint) for x, y, f in kept):
-            continue
-        kept.append((c.x, c.y, c.footprint))
-        out.append(c)
-    return out
+        home = next((k for k in kept if np.hypot(c.x - k.x, c.y - k.y) < NMS_FRACTION * max(_reach(k), _reach(c))), None)
+        if home is None:
+            kept.append(c)
+        elif c.ambiguous:
+            home.ambiguous = True
+    return kept

@@ -57,15 +57,15 @@ def test_worn_targets_on_sand_are_validated_with_true_centres(tmp_path, monkeypa
     rng = np.random.default_rng(7)
     shapes, truth = [], []
     for k in range(4):
-        x, y = 110.0 + 200.0 * (k % 2) + float(rng.uniform(0, 1)), 110.0 + 200.0 * (k // 2) + float(rng.uniform(0, 1))
-        shapes.append(Shape("marked_cross", x, y, 64.0, float(rng.uniform(0, 360))))
+        x, y = 140.0 + 280.0 * (k % 2) + float(rng.uniform(0, 1)), 140.0 + 280.0 * (k // 2) + float(rng.uniform(0, 1))
+        shapes.append(Shape("marked_cross", x, y, 110.0, float(rng.uniform(0, 360))))
         truth.append((x, y))
-    img = synthetic.render_array(420, 420, shapes, seed=8, noise_sigma=2.5, blur_sigma=0.9, ground="sand")
+    img = synthetic.render_array(560, 560, shapes, seed=8, noise_sigma=2.5, blur_sigma=0.9, ground="sand")
     path = str(tmp_path / "worn.tif")
-    with rasterio.open(path, "w", driver="GTiff", width=420, height=420, count=1, dtype="uint8", crs="EPSG:32633",
+    with rasterio.open(path, "w", driver="GTiff", width=560, height=560, count=1, dtype="uint8", crs="EPSG:32633",
                        transform=from_origin(500000.0, 5000000.0, 0.02, 0.02)) as dst:
         dst.write(np.clip(img, 0, 255).astype(np.uint8), 1)
-    template = make_template("cross", render_target("cross_square", 64))
+    template = make_template("cross", render_target("cross_square", 110))
 
     def validated():
         res = run_detection([path], [template], DetectParams(scales=parse_scales("0.8:1.25"), max_workers=1), hash_inputs=False)
