@@ -39,9 +39,6 @@ def needed_overlap(footprint: float) -> int:
 
 
 DEFAULT_OVERLAP = 256  # coded targets (their size is not known before decoding)
-
-
-DEFAULT_OVERLAP = 256  # coded targets (their size is not known before decoding)
 MIN_OVERLAP = 64  # the automatic overlap of template searches: what the largest template needs, at least this
 
 
@@ -101,9 +98,6 @@ def search_tile(grey, valid, plan: Optional[SearchPlan], params: DetectParams, c
 
 # A shadow fit is tried only for hits whose edges are there: a shadow edge costs some of the edge
 # score (it adds an edge of its own), so the bar sits below gate.MIN_EDGE_SCORE.
-SHADOW_EDGE = 0.6
-
-
 SHADOW_EDGE = 0.6
 SHADOW_SCORE_MARGIN = 0.1
 

@@ -69,3 +69,26 @@ def test_of_two_hits_on_one_target_the_one_the_gate_passes_is_kept():
     other = Candidate(160.0, 100.0, 0.80, 1.0, 0.0, 0, 40.0)
     kept = prefer([weak, clean, other], lambda c: c is weak)
     assert kept == [clean, other]
+
+
+def test_the_squeezed_search_runs_only_where_a_hit_is_weak_and_gives_the_same_with_one_or_two_workers(oblique, monkeypatch):
+    from gcp_detect.gcp_plugin.frames import posefree
+
+    from .test_frames_posefree import write_posefree_block
+
+    calls = []
+    real = posefree.squeezed_candidates
+    monkeypatch.setattr(posefree, "squeezed_candidates", lambda *a, **k: calls.append(a[0]) or real(*a, **k))
+    d, scene, frame = oblique
+    survey = read_survey(str(d / "gcps.csv"), CRS, "orthometric")
+    runs = [run_frames([frame.path], resolve_templates([], "cross", "1m"), survey,
+                       FramesParams(poses="no", gsd_m=GSD, max_workers=n)) for n in (1, 2)]
+    assert calls == [frame.path, frame.path]
+    assert [r.to_dict() for r in runs[0].records] == [r.to_dict() for r in runs[1].records]
+    calls.clear()
+    nadir = d / "nadir"
+    nadir.mkdir()
+    _, frames = write_posefree_block(nadir, lone=False)
+    res = run_frames([f.path for f in frames], resolve_templates([], "cross", "0.8m"),
+                     read_survey(str(nadir / "gcps.csv"), CRS, "orthometric"), FramesParams(poses="no", gsd_m=0.03))
+    assert res.records and calls == []  # a nadir block: no weak hit, no second search
