@@ -20,7 +20,7 @@ import numpy as np
 from .gauss_newton import Refined, Spline, centre_sigma, disc_offsets, neighbourhood, normal_step
 from .kernels import disc_kernel
 from .shadow_fit import SHADOW_MIN_FOOTPRINT_PX, SHADOW_SHARE, SHADOW_TRY, shadowed_centre
-from .worn_fit import MAX_WORN_SHARE, WORN_MIN_FOOTPRINT_PX, worn_centre
+from .worn_fit import trusted_worn
 
 
 def symmetric_centre(grey: np.ndarray, x: float, y: float, radius: float, iterations: int = 12) -> Refined:
@@ -118,15 +118,13 @@ def refine(grey: np.ndarray, plan, cand, bars: Tuple[float, float, float], shado
                 cand.shadow = True
                 cand.shadow_params = shaded.shadow
                 cand.plain_symmetry = plain
-        if cand.footprint >= WORN_MIN_FOOTPRINT_PX and \
-                (res.symmetry if res.converged and res.symmetry is not None else -1.0) < (shadow_bar if cand.shadow else plain_bar):
+        if (res.symmetry if res.converged and res.symmetry is not None else -1.0) < (shadow_bar if cand.shadow else plain_bar):
             # neither symmetry passes: a mark, tape or a corner's shade breaks it in one place?
             start = (res.x, res.y) if res.converged else (cand.x, cand.y)
-            worn, share = worn_centre(grey, start[0], start[1], 0.35 * cand.footprint)
-            if worn.converged and share <= MAX_WORN_SHARE and worn.symmetry >= worn_bar:
-                res = worn
+            worn = trusted_worn(grey, start[0], start[1], cand.footprint, worn_bar)
+            if worn is not None:
+                res, cand.worn_share = worn
                 cand.shadow, cand.shadow_params, cand.plain_symmetry = False, None, None
-                cand.worn_share = share
     else:
         template = plan.templates[cand.template].image
         size = max(8, int(round(cand.footprint)))

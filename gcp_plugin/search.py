@@ -25,7 +25,7 @@ from .scores import EDGE_REJECT, continuation_score, edge_score, extent_score, s
 from .search_plan import SearchPlan
 from .shadow_fit import SHADOW_ALONG_INFLATION, SHADOW_ALONG_PX, SHADOW_RADII, deshadowed, shadow_along_pattern, stable_sigma
 from .verify import disc_score, verify, verify_reach
-from .worn_fit import MAX_WORN_SHARE, WORN_MIN_FOOTPRINT_PX, worn_centre, worn_sigma
+from .worn_fit import trusted_worn, worn_sigma
 
 
 def search_margin(footprint: float) -> float:
@@ -180,14 +180,13 @@ def _check(grey, valid, plan: SearchPlan, cand: Candidate, params: DetectParams)
 def _worn_instead(grey, hit) -> bool:
     """The worn target's robust centre (worn_fit) in place of a shadow fit the gate would not validate, when it
     reaches the worn bar: whether it took its place (the caller measures the scores again there)."""
-    if hit.footprint < WORN_MIN_FOOTPRINT_PX:
+    found = trusted_worn(grey, hit.x, hit.y, hit.footprint, SYMMETRY_BARS[2])
+    if found is None:
         return False
-    worn, share = worn_centre(grey, hit.x, hit.y, 0.35 * hit.footprint)
-    if worn.converged and share <= MAX_WORN_SHARE and worn.symmetry >= SYMMETRY_BARS[2]:
-        hit.x, hit.y, hit.sigma_px, hit.symmetry = worn.x, worn.y, worn.sigma_px, worn.symmetry
-        hit.shadow, hit.shadow_params, hit.plain_symmetry, hit.worn_share = False, None, None, share
-        return True
-    return False
+    worn, hit.worn_share = found
+    hit.x, hit.y, hit.sigma_px, hit.symmetry = worn.x, worn.y, worn.sigma_px, worn.symmetry
+    hit.shadow, hit.shadow_params, hit.plain_symmetry = False, None, None
+    return True
 
 
 GROW_STEP, GROW_MAX = 1.08, 3.0  # growth of self-similar matches: steps, and how far at most

@@ -97,19 +97,10 @@ def render_frame(scene: sf.Scene, texture: Texture, pose: sf.TruePose, supersamp
         return np.where(t > 0, ground_value(scene, texture, gx, gy, shapes), 0.0)
 
     img = np.empty((h, w), np.float32)
-    offs = (np.arange(supersample) + 0.5) / supersample
-    strip = max(1, 400000 // (w * supersample * supersample))
-    for r0 in range(0, h, strip):
-        r1 = min(h, r0 + strip)
-        vv = (np.arange(r0, r1)[:, None] + offs[None, :]).reshape(-1)
-        uu = (np.arange(w)[:, None] + offs[None, :]).reshape(-1)
-        gv, gu = np.meshgrid(vv, uu, indexing="ij")
-        vals = sample(gu.ravel(), gv.ravel(), shapes=False).reshape(r1 - r0, supersample, w, supersample)
-        img[r0:r1] = vals.mean(axis=(1, 3))
+    sf.supersampled(img, lambda u, v: sample(u, v, shapes=False), 0, w, 0, h, supersample, 400000)
     # the shapes again with fine supersampling: exact anti-aliased edges and centres
     for s in scene.shapes:
         ss = target_supersample if s.kind not in sf.DISTRACTORS else max(2, target_supersample // 2)
-        offs = (np.arange(ss) + 0.5) / ss
         r = sf.reach(s)
         corners = np.array([[s.x + dx * r, s.y + dy * r, scene.ground_z] for dx in (-1, 1) for dy in (-1, 1)])
         uv = sf.project(pose, yaw, corners)
@@ -119,12 +110,7 @@ def render_frame(scene: sf.Scene, texture: Texture, pose: sf.TruePose, supersamp
         x1, y1 = int(min(w, math.ceil(uv[:, 0].max()) + 1)), int(min(h, math.ceil(uv[:, 1].max()) + 1))
         if x0 >= x1 or y0 >= y1:
             continue
-        for a0 in range(y0, y1, max(1, 200000 // ((x1 - x0) * ss * ss))):  # bounded memory for big targets
-            a1 = min(y1, a0 + max(1, 200000 // ((x1 - x0) * ss * ss)))
-            vv = (np.arange(a0, a1)[:, None] + offs[None, :]).reshape(-1)
-            uu = (np.arange(x0, x1)[:, None] + offs[None, :]).reshape(-1)
-            gv, gu = np.meshgrid(vv, uu, indexing="ij")
-            img[a0:a1, x0:x1] = sample(gu.ravel(), gv.ravel()).reshape(a1 - a0, ss, x1 - x0, ss).mean(axis=(1, 3))
+        sf.supersampled(img, sample, x0, x1, y0, y1, ss, 200000)  # bounded memory for big targets
     if blur_sigma > 0:
         img = cv2.GaussianBlur(img, (0, 0), blur_sigma)
     if noise_sigma > 0:

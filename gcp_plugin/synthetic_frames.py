@@ -243,6 +243,21 @@ def paint_shapes(scene: Scene, x: np.ndarray, y: np.ndarray, out: np.ndarray) ->
 
 # ------------------------------------------------------------------------------------ rendering
 
+
+def supersampled(img: np.ndarray, sample, x0: int, x1: int, y0: int, y1: int, ss: int,
+                 budget: Optional[int] = None) -> None:
+    """Fill ``img[y0:y1, x0:x1]`` with the mean of ``sample(u, v)`` over ss x ss points per pixel (pixel
+    coordinates, corners at integers), in strips of rows of at most ``budget`` samples (None: one strip).
+    Both renderers (this one and synthetic_block_ground) draw the ground and every shape with it."""
+    offs = (np.arange(ss) + 0.5) / ss
+    uu = (np.arange(x0, x1)[:, None] + offs[None, :]).reshape(-1)
+    strip = y1 - y0 if budget is None else max(1, budget // ((x1 - x0) * ss * ss))
+    for r0 in range(y0, y1, strip):
+        r1 = min(y1, r0 + strip)
+        vv = (np.arange(r0, r1)[:, None] + offs[None, :]).reshape(-1)
+        gv, gu = np.meshgrid(vv, uu, indexing="ij")
+        img[r0:r1, x0:x1] = sample(gu.ravel(), gv.ravel()).reshape(r1 - r0, ss, x1 - x0, ss).mean(axis=(1, 3))
+
 def render(scene: Scene, pose: TruePose, supersample: int = 2, target_supersample: int = 8, blur_sigma: float = 0.6,
            noise_sigma: float = 2.0) -> np.ndarray:
     """The frame as a float grey image (rows, cols), 0-255, before JPEG."""
@@ -258,19 +273,10 @@ def render(scene: Scene, pose: TruePose, supersample: int = 2, target_supersampl
         return np.where(t > 0, ground_value(scene, gx, gy, shapes), 0.0)
 
     img = np.empty((h, w))
-    offs = (np.arange(supersample) + 0.5) / supersample
-    strip = max(1, 250000 // (w * supersample * supersample))
-    for r0 in range(0, h, strip):
-        r1 = min(h, r0 + strip)
-        vv = (np.arange(r0, r1)[:, None] + offs[None, :]).reshape(-1)
-        uu = (np.arange(w)[:, None] + offs[None, :]).reshape(-1)
-        gv, gu = np.meshgrid(vv, uu, indexing="ij")
-        vals = sample(gu.ravel(), gv.ravel(), shapes=False).reshape(r1 - r0, supersample, w, supersample)
-        img[r0:r1] = vals.mean(axis=(1, 3))
+    supersampled(img, lambda u, v: sample(u, v, shapes=False), 0, w, 0, h, supersample, 250000)
     # Targets and distractors again with fine supersampling: exact anti-aliased edges and centres.
     for s in scene.shapes:
         ss = target_supersample if s.kind not in DISTRACTORS else max(2, target_supersample // 2)
-        offs = (np.arange(ss) + 0.5) / ss
         r = reach(s)
         corners = np.array([[s.x + dx * r, s.y + dy * r, scene.ground_z] for dx in (-1, 1) for dy in (-1, 1)])
         uv = project(pose, yaw, corners)
@@ -280,11 +286,7 @@ def render(scene: Scene, pose: TruePose, supersample: int = 2, target_supersampl
         x1, y1 = int(min(w, math.ceil(uv[:, 0].max()) + 1)), int(min(h, math.ceil(uv[:, 1].max()) + 1))
         if x0 >= x1 or y0 >= y1:
             continue
-        vv = (np.arange(y0, y1)[:, None] + offs[None, :]).reshape(-1)
-        uu = (np.arange(x0, x1)[:, None] + offs[None, :]).reshape(-1)
-        gv, gu = np.meshgrid(vv, uu, indexing="ij")
-        vals = sample(gu.ravel(), gv.ravel()).reshape(y1 - y0, ss, x1 - x0, ss)
-        img[y0:y1, x0:x1] = vals.mean(axis=(1, 3))
+        supersampled(img, sample, x0, x1, y0, y1, ss)
     if blur_sigma > 0:
         img = cv2.GaussianBlur(img, (0, 0), blur_sigma)
     rng = np.random.default_rng((scene.seed, int(pose.x * 100) % 100000, int(pose.y * 100) % 100000))

@@ -85,6 +85,18 @@ def worn_centre(grey: np.ndarray, x: float, y: float, radius: float, iterations:
     return Refined(cx + ox, cy + oy, centre_sigma(res, jac.T @ jac, 2), converged, symmetry), share
 
 
+def trusted_worn(grey: np.ndarray, x: float, y: float, footprint: float, min_symmetry: float) -> Optional[Tuple[Refined, float]]:
+    """(the worn centre of a target of ``footprint`` px near (x, y), its left-out share) when it is to be
+    trusted: the target is WORN_MIN_FOOTPRINT_PX or more, the fit converged, leaves out MAX_WORN_SHARE or less
+    and keeps ``min_symmetry`` (the gate's worn bar); else None."""
+    if footprint < WORN_MIN_FOOTPRINT_PX:
+        return None
+    worn, share = worn_centre(grey, x, y, 0.35 * footprint)
+    if worn.converged and share <= MAX_WORN_SHARE and worn.symmetry >= min_symmetry:
+        return worn, share
+    return None
+
+
 def worn_sigma(grey: np.ndarray, fitted: Refined, footprint: float) -> Optional[float]:
     """The worn centre's sigma: its standard error, or the spread of the centres fitted on discs of
     WORN_RADII of the footprint when larger (a mark or shadow the fit did not leave out pulls them apart);
