@@ -22,13 +22,16 @@ every labelled target is listed too (a named unlabelled target, or a wrong name 
 labelled target where the first pass's links put it, 4 mm/px, components 1 km apart): a check of the
 links, the merge and the naming on real frames, apart from the survey's own errors.
 
-``--random N`` instead names N random synthetic frames (no images): 5-24 survey points over
+``--few N`` names N random frames that see 3-5 targets, a false detection in half of them
+(:func:`synthetic_naming.few_targets_frame`), as the engine names them and without the camera check
+of homographies or the leave-one-out's tolerance floor. ``--random N`` instead names N random
+synthetic frames (no images): 5-24 survey points over
 30-150 m, nadir similarities (6-30 mm/px) and, every third, a pinhole camera tilted 15-50 deg from
 nadir, 0.5-6 px noise, 0-3 false detections, half of the frames cut down to 3-6 detections; it counts
 right and wrong names against the truth. Run:
 
     .venv/bin/python benchmarks/naming.py [--detections labels|seen|engine] [--survey labels|mosaic]
-        [--gsd M] [--ground-tol M] [--random N]
+        [--gsd M] [--ground-tol M] [--random N] [--few N]
 """
 
 import argparse
@@ -257,6 +260,39 @@ def random_frames(count: int, seed0: int = 0) -> Tuple[int, int, int, int]:
     return frames, dets_true, right, wrong
 
 
+def few_frames(count: int) -> List[str]:
+    """Frames that see few targets (:func:`synthetic_naming.few_targets_frame`, seeds 0 to ``count``),
+    named as the engine names them, without the camera check of homographies
+    (``max_camera_residual`` off) and without the leave-one-out's tolerance floor (``loo_tol_share``
+    0): right and wrong names, true targets called ``frame_fit_outlier``, frames with a wrong name."""
+    from gcp_detect.gcp_plugin.naming import OUTLIER, NamingParams, name_points
+    from gcp_detect.gcp_plugin.synthetic_naming import few_targets_frame
+
+    variants = [("as the engine names", NamingParams()),
+                ("without the camera check", NamingParams(max_camera_residual=math.inf)),
+                ("without the loo floor", NamingParams(loo_tol_share=0.0)),
+                ("without either", NamingParams(max_camera_residual=math.inf, loo_tol_share=0.0))]
+    tally = {v: [0, 0, 0, 0, 0] for v, _ in variants}  # frames, right, wrong, outliers, frames with a wrong name
+    for seed in range(count):
+        f = few_targets_frame(seed)
+        if f is None:
+            continue
+        for label, params in variants:
+            res = name_points(f.pixels, f.names, f.ground, f.size, hints=NamingHints(gsd_m=f.gsd_m), params=params)
+            pairs = [(o.name, t) for o, t in zip(res.observations, f.truth) if o.name]
+            wrong = sum(a != b for a, b in pairs)
+            row = tally[label]
+            row[0] += 1
+            row[1] += len(pairs) - wrong
+            row[2] += wrong
+            row[3] += sum(o.reason == OUTLIER and t is not None for o, t in zip(res.observations, f.truth))
+            row[4] += wrong > 0
+    lines = ["| naming | frames | named right | wrong | true targets called outliers | frames with a wrong name |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    lines += [f"| {label} | {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[4]} |" for label, r in tally.items()]
+    return lines
+
+
 def pipeline(args) -> int:
     """The wired path: ``run_frames`` with poses off on the copr frames (built-in cross, the survey of
     the labels as a CSV), scored per labelled target: named right validated, named right as a
@@ -327,7 +363,14 @@ def main(argv=None) -> int:
     ap.add_argument("--ground-tol", type=float, default=None, help="survey error allowed, m (BlockParams default otherwise)")
     ap.add_argument("--random", type=int, default=0, help="name this many random synthetic frames instead")
     ap.add_argument("--pipeline", action="store_true", help="the wired path: run_frames without poses, scored")
+    ap.add_argument("--few", type=int, default=0,
+                    help="name this many random frames that see few targets, with and without the camera check")
     args = ap.parse_args(argv)
+    if args.few:
+        t = time.perf_counter()
+        print("\n".join(few_frames(args.few)))
+        print(f"{time.perf_counter() - t:.1f} s")
+        return 0
     if args.pipeline:
         return pipeline(args)
     if args.random:

@@ -17,8 +17,12 @@ detections to GCP names from the shape of the point pattern alone:
    coarse tolerance (``tol_frac`` of the image diagonal, plus ``tol_rel`` of the detection's
    distance from the pair: a similarity drifts away from its pair on an oblique view). The best
    distinct assignments are refined: one-to-one assignment, least-squares similarity, again; with
-   ``homography_min`` or more matches a homography (orientation-preserving) replaces it. The
-   refined fit names the detections within the final tolerance (``final_tol_frac``).
+   ``homography_min`` or more matches a homography (orientation-preserving) replaces it. A
+   homography must be one a camera gives: square pixels, no skew, the principal point at the image
+   centre, some focal length (:func:`naming_geometry.camera_residual` at most
+   ``max_camera_residual``); five points wrongly assigned bend one that no camera has, and that fit
+   falls back to the affine map of its pairs. The refined fit names the detections within the
+   final tolerance (``final_tol_frac``).
 4. **Uniqueness.** The best refined fit (most detections within the final tolerance, then the
    smallest RMS of a similarity on its pairs: a homography fits any four points, so fits compare as
    similarities) must explain 3 or more. Any refined fit with 3 or more matches that conflicts with
@@ -47,7 +51,7 @@ through their neighbours.
 """
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -57,6 +61,7 @@ from .naming_geometry import (
     apply_h,
     as_xy,
     assign,
+    camera_residual,
     collinear,
     conflicts,
     disputed,
@@ -116,6 +121,8 @@ class NamingParams:
     max_nfa: float = 1e-4  # the best fit's expected number of chance fits as good (a-contrario) must be below
     rival_factor: float = 2.0  # a left-out detection this many final tolerances from a named point contests it
     loo_factor: float = 4.0  # a name the others' fit misses by this many times their RMS is frame_fit_outlier
+    loo_tol_share: float = 0.5  # ... their RMS counted as at least this share of the final tolerance
+    max_camera_residual: float = 0.1  # a homography further from a pinhole camera (camera_residual) is no fit
     nfa_floor_px: float = 3.0  # chance fits counted within the best fit's largest residual, at least this
     density_frac: float = 0.2  # chance_ps looks at the mapped survey within this fraction of the diagonal
 
@@ -289,14 +296,17 @@ def _coarse(z, g, diag, hints, p, anchors, centre=None):
     return [(c, cost, {i: k for i, k in enumerate(key) if k >= 0}) for key, (c, cost) in ranked], len(a)
 
 
-def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, p: NamingParams) -> set:
+def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, tol: float, p: NamingParams) -> set:
     """Matched detections that the fit of the others misses by more than ``loo_factor`` times the
-    others' RMS (floored at ``nfa_floor_px`` and at half the survey tolerance ``ground_tol_m``): a
+    others' RMS (floored at ``nfa_floor_px``, at half the survey tolerance ``ground_tol_m`` and at
+    ``loo_tol_share`` of the final tolerance ``tol``: three or four others fit exactly or nearly, and
+    their model's extrapolation to a far point carries the perspective and relief no model of so few
+    points holds, so a miss within about twice the tolerance a name is given at is no evidence): a
     point that fell near a survey point by chance, or a target moved since the survey. The worst is
     taken out and the test repeated while 4 remain. The others' model is a similarity; when a
-    similarity leaves more than twice the floor (a tilted view), an affine map (which extrapolates
-    stably) of 4 or more others and, for a homography fit, a homography of 5 or more: a point is an
-    outlier only when every one of those misses it."""
+    similarity leaves more than twice the floor (a tilted view), also an affine map (which
+    extrapolates stably) of 4 or more others and, for a homography fit, a homography of 5 or more: a
+    point is an outlier only when every one of those misses it."""
     out: set = set()
     tilted = best.kind != "similarity" and best.sim_rms > 2.0 * p.nfa_floor_px
     while True:
@@ -308,7 +318,7 @@ def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, p: NamingParams) -> 
             rest = {j: best.pairs[j] for j in idx if j != li}
             kinds = ["similarity"]
             if tilted and len(rest) >= 4:
-                kinds = ["affine"] + (["homography"] if best.kind == "homography" and len(rest) >= 5 else [])
+                kinds += ["affine"] + (["homography"] if best.kind == "homography" and len(rest) >= 5 else [])
             ratio = math.inf
             for kind in kinds:
                 h = fit_model(kind, rest, g, z)
@@ -316,7 +326,7 @@ def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, p: NamingParams) -> 
                     continue
                 src, dst = as_xy(g[list(rest.values())]), as_xy(z[list(rest)])
                 rms = max(float(np.sqrt(np.mean(((apply_h(h, src) - dst) ** 2).sum(axis=1)))), p.nfa_floor_px,
-                          0.5 * p.ground_tol_m * best.scale)
+                          0.5 * p.ground_tol_m * best.scale, p.loo_tol_share * tol)
                 miss = float(np.hypot(*(apply_h(h, as_xy(g[[best.pairs[li]]]))[0] - as_xy(z[[li]])[0])))
                 ratio = min(ratio, miss / rms)
             if math.isfinite(ratio) and ratio > worst_ratio:
@@ -410,6 +420,11 @@ def name_points(
         f = _refine(pairs, g, z, p.tol_frac * diag, local_anchor, p)
         if f is None:
             continue
+        if f.kind == "homography" and camera_residual(f.h, image_size) > p.max_camera_residual:
+            h = fit_model("affine", f.pairs, g, z)  # no camera sees the points so: their affine map, if any
+            if h is None:
+                continue
+            f = replace(f, kind="affine", h=h)
         pairs2, res2, amb2 = assign(f.h, g, z, p.final_tol_frac * diag + p.ground_tol_m * f.scale, local_anchor)
         if len(pairs2) < 2:
             continue
@@ -447,7 +462,7 @@ def name_points(
     if result.nfa > p.max_nfa:
         return fail(NOT_ENOUGH, {i: (snames[best.pairs[li]],) for li, i in enumerate(use) if li in best.pairs})
     mapped = apply_h(best.h, as_xy(g))
-    outliers = _loo_outliers(best, g, z, p)
+    outliers = _loo_outliers(best, g, z, p.final_tol_frac * diag, p)
     contested_by_rivals = disputed(best.pairs, rivals)
     # a detection the fit leaves out, near a point it gave to another detection: which one is it?
     reach = p.rival_factor * (p.final_tol_frac * diag + p.ground_tol_m * best.scale)

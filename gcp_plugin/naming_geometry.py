@@ -46,6 +46,29 @@ def orientation_ok(h: np.ndarray, g: np.ndarray) -> bool:
     return True
 
 
+FOCAL_RANGE = (0.3, 4.0)  # focal lengths tried by camera_residual, in image widths (a 118 deg to 14 deg field of view)
+
+
+def camera_residual(h: np.ndarray, size: Tuple[int, int]) -> float:
+    """How far a ground -> pixel homography is from a pinhole camera over the ground plane with square
+    pixels, no skew and its principal point at the centre of an image of ``size`` (w, h): with
+    ``r_k = K^-1 h_k`` for the first two columns, a camera has ``r1 . r2 = 0`` and ``|r1| = |r2|``. The
+    result is the least, over focal lengths in :data:`FOCAL_RANGE`, of the larger of
+    ``|cos(r1, r2)|`` and ``|1 - |r2| / |r1||``: 0 for a camera, well above it for a homography bent to
+    fit points no camera sees that way (a wrong assignment of five points). Near nadir every focal
+    length fits. The ground frame's scale, rotation, mirror and origin do not change it."""
+    t = np.array([[1.0, 0.0, -size[0] / 2.0], [0.0, 1.0, -size[1] / 2.0], [0.0, 0.0, 1.0]])
+    m = t @ np.asarray(h, dtype=np.float64)
+    m = m / max(float(np.linalg.norm(m[:, :2])), 1e-300)
+    f = np.geomspace(FOCAL_RANGE[0] * size[0], FOCAL_RANGE[1] * size[0], 240)[:, None]
+    r1 = np.concatenate([m[:2, 0][None, :] / f, np.full_like(f, m[2, 0])], axis=1)
+    r2 = np.concatenate([m[:2, 1][None, :] / f, np.full_like(f, m[2, 1])], axis=1)
+    n1, n2 = np.linalg.norm(r1, axis=1), np.linalg.norm(r2, axis=1)
+    cos = np.abs((r1 * r2).sum(axis=1)) / np.maximum(n1 * n2, 1e-300)
+    err = np.maximum(cos, np.abs(1.0 - n2 / np.maximum(n1, 1e-300)))
+    return float(err.min())
+
+
 def as_xy(z: np.ndarray) -> np.ndarray:
     return np.stack([z.real, z.imag], axis=1)
 
