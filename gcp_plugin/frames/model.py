@@ -154,6 +154,8 @@ class FrameOutcome:
     detections: List[Detection] = field(default_factory=list)
     features: Optional[object] = None  # naming_features.Features (plain arrays: they pickle)
     size: Optional[Tuple[int, int]] = None
+    squeezed: bool = False  # pose-free: the squeezed search ran (frames.squeeze)
+    plain: Optional[list] = None  # pose-free, no gate-passing hit, not squeezed: the plain search's Candidates
 
     def report(self) -> dict:
         out = {
@@ -165,6 +167,7 @@ class FrameOutcome:
         }
         if self.pose_free is not None:
             out["pose_free_reason"] = self.pose_free
+            out["squeezed"] = self.squeezed  # the squeezed search ran on it (frames.squeeze)
         return out
 
 

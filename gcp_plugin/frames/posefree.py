@@ -36,6 +36,7 @@ with their inlier counts, and every observation's residual and candidates.
 
 import math
 import os
+from dataclasses import replace
 from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
@@ -150,10 +151,13 @@ def _decimated(path: str, width: int, height: int, factor: int):
         return None
 
 
-def posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled=None) -> FrameOutcome:
-    """Search one pose-free frame whole (module doc). A plain function of plain inputs (thread or Dask worker)."""
+def posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled=None,
+                 first: Optional[FrameOutcome] = None) -> FrameOutcome:
+    """Search one pose-free frame whole (module doc). A plain function of plain inputs (thread or Dask worker).
+    ``first``: this frame's outcome without the squeezed search, to add it (:func:`squeeze.retry_squeezed`):
+    its features and the plain search's hits are taken as they are, not found again."""
     try:
-        return _posefree_job(index, path, ctx, why, cancelled)
+        return _posefree_job(index, path, ctx, why, cancelled, first)
     except Cancelled:
         raise
     except (InputError, TemplateError) as exc:
@@ -163,24 +167,27 @@ def posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled=N
                             pose_free=why)
 
 
-def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled) -> FrameOutcome:
+def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled, first: Optional[FrameOutcome]) -> FrameOutcome:
     params = ctx.params
-    raw = read_bytes(path, "frame", InputError)
-    problem = damaged(raw.tobytes()) if raw.size else "empty file"
-    if problem:
-        raise InputError(f"{path}: frame is truncated or corrupt ({problem})")
     try:
         info = raster_info(path)
     except GcpError as exc:
         raise InputError(str(exc) if path in str(exc) else f"{path}: {exc}") from None
     w, h = info.width, info.height
-    block = params.naming_params()
-    grey = feature_grey(raw, w, h, block.max_side)
-    del raw
-    if grey is None:
-        raise InputError(f"{path}: frame pixels cannot be decoded")
-    features = sift_features(grey, (w, h), block)
-    del grey
+    if first is None:
+        raw = read_bytes(path, "frame", InputError)
+        problem = damaged(raw.tobytes()) if raw.size else "empty file"
+        if problem:
+            raise InputError(f"{path}: frame is truncated or corrupt ({problem})")
+        block = params.naming_params()
+        grey = feature_grey(raw, w, h, block.max_side)
+        del raw
+        if grey is None:
+            raise InputError(f"{path}: frame pixels cannot be decoded")
+        features = sift_features(grey, (w, h), block)
+        del grey
+    else:
+        features = first.features
     out = FrameOutcome(index, path, "ok", pose_free=why, features=features, size=(w, h), decoded=True)
     lon_lat = read_position(path)
     if lon_lat is not None:  # GPS without a full pose: where the frame was taken, a hint for its naming
@@ -195,32 +202,18 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled)
     else:
         chunk, overlap = tiling(dp, plan)
         factor = overview_factor(info, min(s.level for s in plan.searches))
-    merged = []
-    tiles = plan_tiles(w, h, chunk, overlap)
-    whole = _decimated(path, w, h, factor) if factor > 1 and not params.coded else None
-    for tile in tiles:
-        if cancelled is not None and cancelled():
-            raise Cancelled("cancelled")
-        coarse = decimated_tile(whole, tile) if whole is not None else None
-        kind, found = tile_job(path, tile, plan, dp, cancelled, factor, coarse)
-        if kind == "error":
-            raise InputError(f"{path}: tile at col {tile.col}, row {tile.row} cannot be read ({found}); the frame is "
-                             f"truncated or corrupt")
-        if kind != "ok":
-            continue
-        cands, raw_count = found
-        for c in cands:
-            c.x += tile.col
-            c.y += tile.row
-            c.flooded = raw_count > dp.max_candidates_per_tile
-            merged.append(c)
-    cands = suppress(merged)
-    if params.oblique and plan is not None and not params.coded \
-            and wants_squeeze([gate_reasons(c, params.min_threshold) for c in cands]):
+    cands = [replace(c) for c in first.plain] if first is not None else _plain_search(path, w, h, plan, dp, chunk, overlap,
+                                                                                    factor, params, cancelled)
+    weak = [gate_reasons(c, params.min_threshold) for c in cands]
+    if params.oblique and plan is not None and not params.coded and (first is not None or wants_squeeze(weak)):
         # foreshortened targets of an oblique view: searched again on the frame squeezed across (frames.squeeze)
-        cands = prefer(cands + squeezed_candidates(path, w, h, plan, dp, chunk, overlap, factor,
-                                                         cancelled=cancelled),
+        out.squeezed = True
+        # searched again alone at the end of the run, the frame takes the cores the others left
+        cands = prefer(cands + squeezed_candidates(path, w, h, plan, dp, chunk, overlap, factor, cancelled=cancelled,
+                                                   threads=params.max_workers if first is not None else 1),
                        lambda c: bool(gate_reasons(c, params.min_threshold)))
+    elif not params.coded and all(weak):
+        out.plain = [replace(c) for c in cands]  # a frame left without a gate-passing hit: kept for a second search
     cands.sort(key=lambda c: (c.y, c.x))
     out.searched_px = w * h
     label = crs_label(parse_crs(ctx.crs_wkt))
@@ -242,6 +235,30 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled)
         out.detections.append(det)
     out.chips = _chips(path, out.detections, params.chip_px, w, h)
     return out
+
+
+def _plain_search(path: str, w: int, h: int, plan, dp, chunk: int, overlap: int, factor: int, params, cancelled) -> list:
+    """The frame's hits, searched tile by tile (module doc, 1.), without the squeeze."""
+    merged = []
+    tiles = plan_tiles(w, h, chunk, overlap)
+    whole = _decimated(path, w, h, factor) if factor > 1 and not params.coded else None
+    for tile in tiles:
+        if cancelled is not None and cancelled():
+            raise Cancelled("cancelled")
+        coarse = decimated_tile(whole, tile) if whole is not None else None
+        kind, found = tile_job(path, tile, plan, dp, cancelled, factor, coarse)
+        if kind == "error":
+            raise InputError(f"{path}: tile at col {tile.col}, row {tile.row} cannot be read ({found}); the frame is "
+                             f"truncated or corrupt")
+        if kind != "ok":
+            continue
+        cands, raw_count = found
+        for c in cands:
+            c.x += tile.col
+            c.y += tile.row
+            c.flooded = raw_count > dp.max_candidates_per_tile
+            merged.append(c)
+    return suppress(merged)
 
 
 def measured_gsd(dets: Sequence[Detection], target_size_m: Optional[float]) -> Optional[float]:
@@ -378,7 +395,8 @@ def name_frames(outcomes: Sequence[FrameOutcome], ctx: FrameContext) -> Optional
 
 
 def drop_images(outcomes: Sequence[FrameOutcome]) -> None:
-    """The frames' features and detection lists are not kept past the naming."""
+    """The frames' features, detection lists and plain hits are not kept past the naming."""
     for o in outcomes:
         o.features = None
         o.detections = []
+        o.plain = None

@@ -28,6 +28,7 @@ from .geometry import ground_scale, local_crs_for, size_range, target_size, to_l
 from .model import FrameContext, FrameOutcome, FramesParams, FramesResult, chip_key
 from .observations import frame_records, gate_reasons
 from .posefree import drop_images, name_frames, pose_problem, posefree_job, search_plan
+from .squeeze import retry_squeezed
 from .windows import Searcher, merge_rects, progressive_search, window_rect
 
 log = logging.getLogger("gcp_plugin")
@@ -108,6 +109,24 @@ def _frame_job(index: int, path: str, ctx: FrameContext) -> FrameOutcome:
     out.fit = fit
     frame_records(out, ctx, cam, idx, uv, sizes, cands, assign, reasons, grey, named)
     return out
+
+
+def collect(futures: Dict, into: Dict[int, FrameOutcome], cancelled: Optional[Callable[[], bool]] = None,
+            done: Optional[Callable[[FrameOutcome], None]] = None) -> None:
+    """Gather frame jobs' outcomes by index as they finish; ``cancelled()`` between them (every job
+    left is cancelled, and so on any error); ``done(outcome)`` after each."""
+    try:
+        for fut in as_completed(futures):
+            if cancelled is not None and cancelled():
+                raise Cancelled("cancelled")
+            o = fut.result()
+            into[o.index] = o
+            if done is not None:
+                done(o)
+    except BaseException:
+        for f in futures:
+            f.cancel()
+        raise
 
 
 def repeated_names(paths: Sequence[str]) -> Dict[int, str]:
@@ -207,20 +226,14 @@ def run_frames(
             todo, why = [i for i in todo if i not in why], {}
     check = None if params.scheduler else cancelled
     with task_pool(params.max_workers, params.scheduler, max(1, len(todo))) as pool:
-        futures = {(pool.submit(posefree_job, i, paths[i], ctx, why[i], check) if i in why
-                    else pool.submit(frame_job, i, paths[i], ctx)): i for i in todo}
-        try:
-            for fut in as_completed(futures):
-                if cancelled is not None and cancelled():
-                    raise Cancelled("cancelled")
-                o = fut.result()
-                outcomes[o.index] = o
-                if progress is not None:
-                    progress(len(outcomes), len(paths), os.path.basename(o.path))
-        except BaseException:
-            for f in futures:
-                f.cancel()
-            raise
+        collect({(pool.submit(posefree_job, i, paths[i], ctx, why[i], check) if i in why
+                  else pool.submit(frame_job, i, paths[i], ctx)): i for i in todo}, outcomes, cancelled,
+                lambda o: progress(len(outcomes), len(paths), os.path.basename(o.path)) if progress else None)
+        # an oblique block's frames the plain search left empty: again with the squeeze (frames.squeeze)
+        again: Dict[int, FrameOutcome] = {}
+        collect({pool.submit(posefree_job, i, paths[i], ctx, why[i], check, outcomes[i]): i
+                 for i in retry_squeezed([outcomes[i] for i in sorted(why)])}, again, cancelled)
+        outcomes.update({i: o for i, o in again.items() if o.status == "ok"})
     ordered = [outcomes[i] for i in range(len(paths))]
     naming = name_frames(ordered, ctx)
     drop_images(ordered)

@@ -12,14 +12,17 @@ of a point-symmetric pattern stays its centre under an affine map); their sigma 
 factor too (a conservative bound: the x-component grows that much).
 
 The squeezed search runs only where the plain one left doubt (:func:`wants_squeeze`: a hit the gate
-sends to review as ``low_confidence``), so a nadir block pays nothing for it. Of two hits on one
-target the one the gate passes is kept, then the higher score (:func:`prefer`).
+sends to review as ``low_confidence``), so a nadir block pays nothing for it. Once it has found a hit
+in a frame of the run, the frames left without a gate-passing hit are searched again with it
+(:func:`retry_squeezed`): a frame tilted so far that the plain search found nothing at all. Of two
+hits on one target the one the gate passes is kept, then the higher score (:func:`prefer`).
 
 Measured on rendered oblique and mixed blocks (15-35 degrees, ``benchmarks/naming_renders.py``):
 the plain search found 18 of 22 targets of oblique block 0 and validated 11; with the frame also
 squeezed by 0.8 and 0.65, 21 of 22 validated; no false hit in any of 4 blocks.
 """
 
+from concurrent.futures import ThreadPoolExecutor
 from typing import List, Sequence
 
 import numpy as np
@@ -40,14 +43,30 @@ def wants_squeeze(reasons: Sequence[Sequence[str]]) -> bool:
     return any("low_confidence" in r for r in reasons)
 
 
+def retry_squeezed(outcomes: Sequence) -> List[int]:
+    """Indices of the pose-free frames to search again with the squeeze, whatever their plain search
+    found: once a frame of the run has a hit that only the squeezed search found (the block is
+    oblique), every pose-free frame that has no gate-passing hit and did not squeeze (its outcome keeps
+    the plain search's hits for it, ``FrameOutcome.plain``: only the squeezed search is added). Its targets may
+    all be too foreshortened to leave the plain search even a weak hit. A nadir block, where no
+    squeezed search ever finds a hit, pays nothing; the choice depends on the first searches alone,
+    never on their order or the workers."""
+    free = [o for o in outcomes if o.pose_free is not None and o.status == "ok"]
+    if not any(d.squeeze for o in free for d in o.detections):
+        return []
+    return sorted(o.index for o in free if o.plain is not None)
+
+
 def squeezed_candidates(path: str, width: int, height: int, plan: SearchPlan, dp: DetectParams, chunk: int,
                         overlap: int, factor: int = 1, squeezes: Sequence[float] = SQUEEZES,
-                        cancelled=None) -> List[Candidate]:
+                        cancelled=None, threads: int = 1) -> List[Candidate]:
     """The hits of ``plan`` on the frame squeezed across by each factor, in the frame's own px; ``factor``:
-    the decimation of the plain search's coarse read (io.overview_factor), 1 for none."""
+    the decimation of the plain search's coarse read (io.overview_factor), 1 for none. ``threads``: the
+    factors searched side by side (a frame searched again alone, while the other cores wait); the hits are
+    the same, in the same order."""
     grey = frame_grey(path, width, height).astype(np.float32)  # a frame is valid everywhere
-    out: List[Candidate] = []
-    for a in squeezes:
+
+    def one(a: float) -> List[Candidate]:
         # a width on whole coarse pixels (the mapping stays exact: it uses the grid's own factor)
         f = factor if factor > 1 and height % factor == 0 and width * a >= factor else 1
         ws = max(1, f * int(round(width * a / f)))
@@ -76,8 +95,12 @@ def squeezed_candidates(path: str, width: int, height: int, plan: SearchPlan, dp
                 c.flooded = raw > dp.max_candidates_per_tile
                 c.squeeze = round(scale, 4)
                 found.append(c)
-        out.extend(suppress(found))  # one hit per target and factor across the tiles' overlaps (and its ambiguity)
-    return out
+        return suppress(found)  # one hit per target and factor across the tiles' overlaps (and its ambiguity)
+
+    if threads > 1 and len(squeezes) > 1:
+        with ThreadPoolExecutor(min(threads, len(squeezes))) as pool:
+            return [c for part in pool.map(one, squeezes) for c in part]
+    return [c for a in squeezes for c in one(a)]
 
 
 def _reach(c: Candidate) -> float:

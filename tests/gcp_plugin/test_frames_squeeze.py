@@ -8,7 +8,7 @@ import pytest
 from gcp_detect.gcp_plugin import synthetic_blocks as sb
 from gcp_detect.gcp_plugin import synthetic_frames as sf
 from gcp_detect.gcp_plugin.frames import FramesParams, run_frames
-from gcp_detect.gcp_plugin.frames.squeeze import SQUEEZES, prefer, wants_squeeze
+from gcp_detect.gcp_plugin.frames.squeeze import SQUEEZES, prefer, retry_squeezed, wants_squeeze
 from gcp_detect.gcp_plugin.match import Candidate
 from gcp_detect.gcp_plugin.survey import read_survey
 from gcp_detect.gcp_plugin.targets import resolve_templates
@@ -92,3 +92,51 @@ def test_the_squeezed_search_runs_only_where_a_hit_is_weak_and_gives_the_same_wi
     res = run_frames([f.path for f in frames], resolve_templates([], "cross", "0.8m"),
                      read_survey(str(nadir / "gcps.csv"), CRS, "orthometric"), FramesParams(poses="no", gsd_m=0.03))
     assert res.records and calls == []  # a nadir block: no weak hit, no second search
+
+
+@pytest.fixture(scope="module")
+def steep(tmp_path_factory):
+    """Two frames of the rendered oblique block 2 (35 and 31 deg from nadir over grass): in IMG_0001
+    the plain search finds none of its 3 targets, not even a weak hit; IMG_0003 has weak ones."""
+    d = tmp_path_factory.mktemp("steep")
+    block = sb.make_block(sb.PRESETS["oblique"], 2)
+    block.frames = [f for f in block.frames if f.key in ("IMG_0001.jpg", "IMG_0003.jpg")]
+    return sb.write_block(str(d), block=block)
+
+
+def _steep_run(block, keys, workers=1):
+    frames = [f for f in block.frames if f.key in keys]
+    res = run_frames([f.path for f in frames], resolve_templates([], "cross", "1m"),
+                     read_survey(block.survey_path, block.scene.crs, "orthometric"),
+                     FramesParams(poses="no", gsd_m=block.spec.gsd_m, max_workers=workers))
+    first = block.frames[0]
+    found = [n for n, (u, v) in first.targets.items()
+             if any(os.path.basename(r.file) == first.key and math.hypot(r.pixel[0] - u, r.pixel[1] - v) < 2.0
+                    for r in res.records)]
+    squeezed = {os.path.basename(f["path"]): f["squeezed"] for f in res.frames}
+    return res, found, squeezed
+
+
+def test_an_oblique_blocks_frame_left_empty_is_searched_again_squeezed(steep):
+    assert steep.frames[0].key == "IMG_0001.jpg" and len(steep.frames[0].targets) == 3
+    alone, found, squeezed = _steep_run(steep, ("IMG_0001.jpg",))
+    assert found == [] and squeezed == {"IMG_0001.jpg": False}  # no squeezed hit in the run: no second search
+    both, found, squeezed = _steep_run(steep, ("IMG_0001.jpg", "IMG_0003.jpg"))
+    assert sorted(found) == sorted(steep.frames[0].targets) and squeezed == {"IMG_0001.jpg": True, "IMG_0003.jpg": True}
+    assert any(r.squeeze is not None for r in both.records if os.path.basename(r.file) == "IMG_0003.jpg")
+    two, _, _ = _steep_run(steep, ("IMG_0001.jpg", "IMG_0003.jpg"), workers=2)
+    assert [r.to_dict() for r in two.records] == [r.to_dict() for r in both.records]
+
+
+def test_retry_squeezed_takes_only_the_empty_frames_of_a_run_with_a_squeezed_hit():
+    from types import SimpleNamespace as NS
+
+    def frame(i, dets, plain=None, free="poses=no"):
+        return NS(index=i, pose_free=free, status="ok", plain=plain, detections=[NS(squeeze=s, reasons=r) for s, r in dets])
+
+    empty, weak = frame(0, [], plain=[]), frame(1, [(None, ["low_confidence"])], plain=["a weak hit"])
+    clean = frame(2, [(None, [])])
+    assert retry_squeezed([empty, weak, clean]) == []  # nadir: nothing found squeezed
+    found = frame(3, [(0.8, [])])
+    posed = frame(5, [], plain=[], free=None)
+    assert retry_squeezed([empty, weak, clean, found, posed]) == [0, 1]
