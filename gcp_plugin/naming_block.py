@@ -241,8 +241,10 @@ def adjust_to_root(root: str, to_root: Dict[str, np.ndarray], links: Sequence[Li
     """The homographies into the root's px adjusted together over every link of the component, not
     only the spanning tree's: where links close a loop (strips of a flight), the drift a chain piles
     up is shared out. Each link asks that a grid of points of its first frame (those its homography
-    keeps inside the second) land at the same root px through either frame. The root stays fixed;
-    without a loop the tree's homographies already satisfy every link and come back unchanged."""
+    keeps inside the second) land at the same root px through either frame. The root stays fixed, and
+    so do frames tied to it only through links with fewer than 4 such points (nothing holds their scale);
+    without a loop the tree's homographies already satisfy every link and come back unchanged. An
+    adjustment that turns a frame's outline over or changes its area in the root over 2x is not kept."""
     keys = sorted(k for k in to_root if k != root)
     inner = [ln for ln in links if ln.a in to_root and ln.b in to_root]
     if not keys or len(inner) <= len(keys):
@@ -260,8 +262,24 @@ def adjust_to_root(root: str, to_root: Dict[str, np.ndarray], links: Sequence[Li
     scale = float(np.hypot(*sizes[root]))
     start = {k: to_root[k] / to_root[k][2, 2] for k in keys}
 
+    # only frames tied to the root through links with points on the grid move: frames that reach it
+    # only through links too small for the grid would otherwise shrink to one point together (every
+    # link's residual is then zero; the 12 MPix renders' mosaic named nothing so); they keep the tree's
+    # homographies
+    tied, grow = {root}, True
+    while grow:
+        grow = False
+        for a, b in pts:
+            if (a in tied) != (b in tied):
+                tied |= {a, b}
+                grow = True
+    fixed = {k: to_root[k] for k in to_root if k not in tied}
+    keys = [k for k in keys if k in tied]
+    if not keys:
+        return to_root
+
     def unpack(x) -> Dict[str, np.ndarray]:
-        out = {root: to_root[root]}
+        out = {root: to_root[root], **fixed}
         for n, k in enumerate(keys):
             out[k] = np.append(x[8 * n: 8 * n + 8], 1.0).reshape(3, 3)
         return out
@@ -277,7 +295,20 @@ def adjust_to_root(root: str, to_root: Dict[str, np.ndarray], links: Sequence[Li
     sol = least_squares(residuals, x0, method="lm", x_scale="jac", max_nfev=200 * len(x0))
     if not sol.success or not np.all(np.isfinite(sol.x)):
         return to_root
-    return unpack(sol.x)
+    out = unpack(sol.x)
+    for k in keys:  # an adjusted frame keeps its footprint's orientation and, within 2x, its area in the root
+        before, after = _footprint_area(start[k], sizes[k]), _footprint_area(out[k], sizes[k])
+        if not (before > 0 and after > 0 and 0.5 <= after / before <= 2.0):
+            return to_root
+    return out
+
+
+def _footprint_area(h: np.ndarray, size: Tuple[int, int]) -> float:
+    """Signed area of a frame's outline mapped by ``h`` (positive: orientation kept)."""
+    w, hh = size
+    q = map_points(h, np.array([[0.0, 0.0], [w, 0.0], [w, hh], [0.0, hh]]))
+    x, y = q[:, 0], q[:, 1]
+    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
 
 
 def merge_targets(frames: Dict[str, BlockFrame], to_root: Dict[str, np.ndarray], links: Sequence[Link], merge_frac: float,

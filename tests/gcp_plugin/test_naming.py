@@ -508,6 +508,26 @@ def test_links_closing_a_loop_share_out_the_chain_drift():
     assert adjusted_err < 0.9 * tree_err, (tree_err, adjusted_err)
 
 
+def test_frames_reaching_the_root_through_a_corner_are_not_shrunk_to_a_point():
+    """Three frames linked in a loop, and to the root only through a corner too small for the
+    adjustment's grid: with nothing tying them to the root, every link is met by mapping them all to
+    one point (the 12 MPix renders' mosaic named nothing so). Each frame's own place is held weakly:
+    they stay where the tree put them, and the link to the root is kept exactly."""
+    def shift(dx, dy):
+        return np.array([[1.0, 0.0, dx], [0.0, 1.0, dy], [0.0, 0.0, 1.0]])
+
+    true = {"F0": shift(0, 0), "F1": shift(800, 600), "F2": shift(1100, 600), "F3": shift(950, 850)}
+    sizes = {k: (1000, 800) for k in true}
+    off = {("F2", "F3"): _sim3(1.01, 0.5, 3.0, -2.0)}  # the loop does not quite close
+    links = [Link(a, b, 200, (off.get((a, b), np.eye(3)) @ np.linalg.inv(true[b]) @ true[a]).tolist())
+             for a, b in (("F0", "F1"), ("F1", "F2"), ("F1", "F3"), ("F2", "F3"))]
+    tree = tree_to_root("F0", list(true), links)
+    adjusted = adjust_to_root("F0", tree, links, sizes)
+    outline = [[0, 0], [1000, 0], [1000, 800], [0, 800]]
+    for k in ("F1", "F2", "F3"):
+        assert np.abs(map_points(adjusted[k], outline) - map_points(true[k], outline)).max() < 15.0, k
+
+
 def test_tilted_frames_of_four_to_six_targets_are_named():
     """Frames tilted 15-30 deg from nadir (focal 900 px on 1200 x 900) seeing 4-6 of 9 points: a
     similarity misses the far points of such a view; the refinement gathers them within a slack and
