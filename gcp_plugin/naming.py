@@ -33,10 +33,10 @@ detections to GCP names from the shape of the point pattern alone:
    rival agrees on keep their names (a loose survey lets two close points swap, not the others).
    Two survey points within tolerance of one detection, or a left-out detection within
    ``rival_factor`` tolerances of a named point, make those ``ambiguous_match`` too.
-5. **Chance.** :func:`naming_chance.chance_fits` counts the fits expected by chance as good as the best (a
-   contrario: the hypotheses tried, the matches beyond the 2 (4 for a homography) that fix the fit,
-   each as close as its own residual, from the density of the mapped survey there,
-   :func:`chance_ps`, :func:`product_tail`). Over ``max_nfa`` nothing is named
+5. **Chance.** :func:`naming_chance.fit_chance` counts the fits expected by chance as good as the
+   best (:func:`naming_chance.chance_fits`, a contrario: the hypotheses tried, the matches beyond the
+   2 (4 for a homography) that fix the fit, each as close as its own residual, from the density of
+   the mapped survey there, :func:`chance_ps`, :func:`product_tail`). Over ``max_nfa`` nothing is named
    (``not_enough_geometry``, the best fit's names as candidates).
 6. **Each name.** A name that the fit of the others (leave one out) misses by more than
    ``loo_factor`` times their RMS is ``frame_fit_outlier``.
@@ -56,7 +56,7 @@ from typing import Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .naming_chance import chance_fits, chance_ps
+from .naming_chance import fit_chance
 from .naming_geometry import (
     apply_h,
     as_xy,
@@ -336,28 +336,6 @@ def _loo_outliers(best: _Fit, g: np.ndarray, z: np.ndarray, tol: float, p: Namin
         out.add(worst)
 
 
-def _nfa(best: _Fit, g: np.ndarray, z: np.ndarray, use: List[int], diag: float, p: NamingParams, hypotheses: int) -> float:
-    """Expected number of chance fits as good as ``best``: as a similarity (two correspondences fix it,
-    each other match as close as its residual under the similarity) and, for a homography, as one
-    (four fix it, over every ordered choice of four); the smaller of the two tests, doubled for having
-    two. Radii are floored at ``nfa_floor_px``, capped at the tolerance."""
-    cap = p.final_tol_frac * diag + p.ground_tol_m * best.scale
-    reach = p.density_frac * diag
-    idx = sorted(best.pairs)
-    ks = [best.pairs[i] for i in idx]
-    n, m = len(use), len(g)
-    sim = lsq_similarity(g[ks], z[idx])
-    res = np.hypot(*(apply_h(sim, as_xy(g[ks])) - as_xy(z[idx])).T) if idx else np.zeros(0)
-    radii = np.clip(res, p.nfa_floor_px, cap)
-    out = chance_fits(hypotheses, n, chance_ps(apply_h(sim, as_xy(g)), ks, radii, reach))
-    if best.kind != "similarity":  # as the richer model: fixed by 3 (affine) or 4 (homography) matches
-        free = 3 if best.kind == "affine" else 4
-        radii = np.clip([best.res[i] for i in idx], p.nfa_floor_px, cap)
-        tries = math.comb(n, free) * math.perm(m, free)
-        out = 2.0 * min(out, chance_fits(tries, n, chance_ps(apply_h(best.h, as_xy(g)), ks, radii, reach), free=free))
-    return out
-
-
 def name_points(
     pixels: Sequence[Tuple[float, float]],
     names: Sequence[str],
@@ -458,7 +436,7 @@ def name_points(
         result.rival_explained, result.rival_rms_px = len(top.pairs), top.sim_rms
     if best.rms > p.max_rms_frac * diag + p.ground_tol_m * best.scale:
         return fail(OVER_BUDGET)
-    result.nfa = _nfa(best, g, z, use, diag, p, result.hypotheses)
+    result.nfa = fit_chance(best, g, z, len(use), diag, p, result.hypotheses)
     if result.nfa > p.max_nfa:
         return fail(NOT_ENOUGH, {i: (snames[best.pairs[li]],) for li, i in enumerate(use) if li in best.pairs})
     mapped = apply_h(best.h, as_xy(g))

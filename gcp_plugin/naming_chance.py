@@ -6,6 +6,8 @@ from typing import Sequence
 
 import numpy as np
 
+from .naming_geometry import apply_h, as_xy, lsq_similarity
+
 
 def chance_ps(mapped: np.ndarray, matched: Sequence[int], radii: Sequence[float], reach: float) -> np.ndarray:
     """Per matched point ``matched[i]``, the probability that a detection falls within ``radii[i]`` of it
@@ -47,3 +49,26 @@ def chance_fits(hypotheses: int, n: int, ps: Sequence[float], free: int = 2) -> 
     # two tests, the smaller doubled: each match as likely as the least likely one, or the product
     worst = max(rest) ** len(rest) if rest else 1.0
     return 2.0 * float(hypotheses) * math.comb(n - free, k - free) * min(worst, product_tail(t, len(rest)))
+
+
+def fit_chance(best, g: np.ndarray, z: np.ndarray, n: int, diag: float, p, hypotheses: int) -> float:
+    """Expected number of chance fits as good as ``best`` (a :class:`naming._Fit`: kind, pairs, res, h,
+    scale) among ``n`` detections ``z`` and the survey ``g``: as a similarity (two correspondences fix it,
+    each other match as close as its residual under the similarity) and, for a homography, as one
+    (four fix it, over every ordered choice of four); the smaller of the two tests, doubled for having
+    two. Radii are floored at ``nfa_floor_px``, capped at the tolerance (``p``: naming.NamingParams)."""
+    cap = p.final_tol_frac * diag + p.ground_tol_m * best.scale
+    reach = p.density_frac * diag
+    idx = sorted(best.pairs)
+    ks = [best.pairs[i] for i in idx]
+    m = len(g)
+    sim = lsq_similarity(g[ks], z[idx])
+    res = np.hypot(*(apply_h(sim, as_xy(g[ks])) - as_xy(z[idx])).T) if idx else np.zeros(0)
+    radii = np.clip(res, p.nfa_floor_px, cap)
+    out = chance_fits(hypotheses, n, chance_ps(apply_h(sim, as_xy(g)), ks, radii, reach))
+    if best.kind != "similarity":  # as the richer model: fixed by 3 (affine) or 4 (homography) matches
+        free = 3 if best.kind == "affine" else 4
+        radii = np.clip([best.res[i] for i in idx], p.nfa_floor_px, cap)
+        tries = math.comb(n, free) * math.perm(m, free)
+        out = 2.0 * min(out, chance_fits(tries, n, chance_ps(apply_h(best.h, as_xy(g)), ks, radii, reach), free=free))
+    return out

@@ -129,10 +129,11 @@ def test_an_oblique_blocks_frame_left_empty_is_searched_again_squeezed(steep):
 
 
 def test_retry_squeezed_takes_only_the_empty_frames_of_a_run_with_a_squeezed_hit():
-    from types import SimpleNamespace as NS
+    from types import SimpleNamespace
 
     def frame(i, dets, plain=None, free="poses=no"):
-        return NS(index=i, pose_free=free, status="ok", plain=plain, detections=[NS(squeeze=s, reasons=r) for s, r in dets])
+        return SimpleNamespace(index=i, pose_free=free, status="ok", plain=plain,
+                               detections=[SimpleNamespace(squeeze=s, reasons=r) for s, r in dets])
 
     empty, weak = frame(0, [], plain=[]), frame(1, [(None, ["low_confidence"])], plain=["a weak hit"])
     clean = frame(2, [(None, [])])
