@@ -169,16 +169,17 @@ def posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled=N
 
 def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled, first: Optional[FrameOutcome]) -> FrameOutcome:
     params = ctx.params
+    if first is None:  # a second search (first) has read the frame already
+        raw = read_bytes(path, "frame", InputError)
+        problem = damaged(raw.tobytes()) if raw.size else "empty file"
+        if problem:
+            raise InputError(f"{path}: frame is truncated or corrupt ({problem})")
     try:
         info = raster_info(path)
     except GcpError as exc:
         raise InputError(str(exc) if path in str(exc) else f"{path}: {exc}") from None
     w, h = info.width, info.height
     if first is None:
-        raw = read_bytes(path, "frame", InputError)
-        problem = damaged(raw.tobytes()) if raw.size else "empty file"
-        if problem:
-            raise InputError(f"{path}: frame is truncated or corrupt ({problem})")
         block = params.naming_params()
         grey = feature_grey(raw, w, h, block.max_side)
         del raw
