@@ -414,7 +414,7 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
                 out.frames[k] = own[k]
             out.how[k] = "alone" if len(by_key[k].pixels) >= 3 else "not connected"
             continue
-        root = sorted(members, key=lambda k: (-len(by_key[k].pixels), -sum(ln.inliers for ln in links if k in (ln.a, ln.b)), k))[0]
+        root = sorted(members, key=lambda k: (-whole_count(by_key[k]), -sum(ln.inliers for ln in links if k in (ln.a, ln.b)), k))[0]
         to_root = adjust_to_root(root, tree_to_root(root, members, links), links, {k: by_key[k].size for k in members})
         out.to_root.update({k: h.tolist() for k, h in to_root.items()})
         clusters, centres = merge_targets(by_key, to_root, links, p.merge_frac, root)
@@ -432,6 +432,18 @@ def name_block(frames: Sequence[BlockFrame], names: Sequence[str], ground: Seque
             out.how[k] = f"block:{root}" if k in to_root else "not connected"
             out.frames[k] = combine_namings(by_key[k], own[k], block, where, k, to_root.get(k), fitted)
     return out
+
+
+EDGE_FRAC = 0.03  # whole_count: detections this close to the frame's edge (of its diagonal) are not counted
+
+
+def whole_count(frame: BlockFrame) -> int:
+    """Detections of the frame that are not at its edge (farther than EDGE_FRAC of its diagonal from
+    it): the root of a component is the frame with the most. A hit on a target the edge cuts does not
+    make a frame the root over one that sees as many whole targets."""
+    w, h = frame.size
+    m = EDGE_FRAC * float(np.hypot(w, h))
+    return sum(1 for x, y in frame.pixels if m <= x <= w - m and m <= y <= h - m)
 
 
 def _hints(hints: NamingHints, frame: BlockFrame, tolerance: Optional[float] = None) -> NamingHints:

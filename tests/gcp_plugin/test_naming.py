@@ -528,6 +528,18 @@ def test_frames_reaching_the_root_through_a_corner_are_not_shrunk_to_a_point():
         assert np.abs(map_points(adjusted[k], outline) - map_points(true[k], outline)).max() < 15.0, k
 
 
+def test_a_hit_at_the_frame_edge_does_not_count_for_the_root():
+    """The root is the frame with the most detections not at its edge: a hit on a target the edge cuts
+    (the rendered loose block 4, wired: it made a more tilted frame the root, and its mosaic named nothing)."""
+    from gcp_detect.gcp_plugin.naming_block import EDGE_FRAC, whole_count
+
+    margin = EDGE_FRAC * math.hypot(1200, 900)
+    inside = BlockFrame("A", [(400.0, 300.0), (800.0, 600.0), (600.0, 450.0), (300.0, 700.0)], (1200, 900))
+    edge = BlockFrame("B", [(400.0, 300.0), (800.0, 600.0), (600.0, 450.0), (margin - 1.0, 400.0)], (1200, 900))
+    assert (whole_count(inside), whole_count(edge)) == (4, 3)
+    assert whole_count(BlockFrame("C", [(1200.0 - margin + 1.0, 450.0), (600.0, 900.0 - margin + 1.0)], (1200, 900))) == 0
+
+
 def test_tilted_frames_of_four_to_six_targets_are_named():
     """Frames tilted 15-30 deg from nadir (focal 900 px on 1200 x 900) seeing 4-6 of 9 points: a
     similarity misses the far points of such a view; the refinement gathers them within a slack and
