@@ -213,8 +213,8 @@ def _posefree_job(index: int, path: str, ctx: FrameContext, why: str, cancelled,
         cands = prefer(cands + squeezed_candidates(path, w, h, plan, dp, chunk, overlap, factor, cancelled=cancelled,
                                                    threads=params.max_workers if first is not None else 1),
                        lambda c: bool(gate_reasons(c, params.min_threshold)))
-    elif not params.coded and all(weak):
-        out.plain = [replace(c) for c in cands]  # a frame left without a gate-passing hit: kept for a second search
+    elif params.oblique and plan is not None and not params.coded and all(weak):
+        out.plain = cands  # a frame left without a gate-passing hit: kept for a second search (copied there)
     cands.sort(key=lambda c: (c.y, c.x))
     out.searched_px = w * h
     label = crs_label(parse_crs(ctx.crs_wkt))

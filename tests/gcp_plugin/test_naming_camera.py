@@ -74,9 +74,10 @@ def test_a_homography_bent_onto_a_false_detection_names_nothing_wrong(seed):
 def test_random_frames_name_no_more_wrong_with_the_camera_check():
     right = wrong = right0 = wrong0 = 0
     for seed in range(800):
-        if few_targets_frame(seed) is None:
+        got = named(seed, NamingParams())
+        if got is None:
             continue
-        r, w, _, _ = named(seed, NamingParams())
+        r, w, _, _ = got
         r0, w0, _, _ = named(seed, NamingParams(max_camera_residual=math.inf))
         right, wrong, right0, wrong0 = right + r, wrong + w, right0 + r0, wrong0 + w0
     assert wrong0 >= 5  # without it: 7 wrong names among 342
